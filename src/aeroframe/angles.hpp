@@ -1,0 +1,31 @@
+// The three angle sets of flight mechanics (reference §3), in degrees.
+//
+//   Attitude  (psi, theta, phi)  body Euler angles,        T_b0 = Tx(phi) Ty(theta) Tz(psi)
+//   Path      (chi, gamma, mu)   air-path angles,          T_a0 = Tx(mu)  Ty(gamma) Tz(chi)
+//   Incidence (alpha, beta)      angle of attack/sideslip, T_ba = Ty(alpha) Tz(-beta)
+//
+// Canonical ranges: psi, chi, phi, mu, alpha in (-180, 180]; theta, gamma,
+// beta in [-90, 90].  beta > 0 when the air velocity has a positive
+// component along y_b (the relative wind comes from the right).
+#pragma once
+
+namespace aeroframe {
+
+struct Attitude {
+  double psi;    ///< yaw / heading, degrees
+  double theta;  ///< pitch, degrees, [-90, 90]
+  double phi;    ///< roll, degrees
+};
+
+struct Path {
+  double chi;    ///< track azimuth, degrees
+  double gamma;  ///< flight-path angle, degrees, [-90, 90]
+  double mu;     ///< bank angle about the air velocity, degrees
+};
+
+struct Incidence {
+  double alpha;  ///< angle of attack, degrees
+  double beta;   ///< sideslip, degrees, [-90, 90]
+};
+
+}  // namespace aeroframe

@@ -1,0 +1,82 @@
+// Exact degree trigonometry and angle wrapping.
+//
+// Every angle in the library is in degrees (rates in degrees per second);
+// the CLI converts from and to radians at its edge.  Arguments are reduced
+// exactly with remquo before the conversion to radians, as GeographicLib
+// does, so that sind(180) == 0, cosd(90) == 0, sind(30) == 0.5 and
+// cosd(45) == sqrt(0.5) hold to the last bit, and never print as 6e-17.
+#pragma once
+
+#include <cmath>
+#include <numbers>
+#include <utility>
+
+namespace aeroframe {
+
+/// One degree in radians.
+inline constexpr double degree = std::numbers::pi / 180.0;
+
+/// Radians to degrees and back (the only place the factor lives).
+inline constexpr double to_degrees(double rad) { return rad / degree; }
+inline constexpr double to_radians(double deg) { return deg * degree; }
+
+/// sin and cos of x degrees, exact at every multiple of 30 and 45 degrees.
+/// Never returns -0.
+inline void sincosd(double x, double& s, double& c) {
+  int q = 0;
+  const double d = std::remquo(x, 90.0, &q);  // |d| <= 45, x = d + 90 q exactly
+  const double r = d * degree;
+  double sr = std::sin(r), cr = std::cos(r);
+  if (2 * std::fabs(d) == 90) {
+    cr = std::sqrt(0.5);
+    sr = std::copysign(cr, d);
+  } else if (3 * std::fabs(d) == 90) {
+    cr = std::sqrt(3.0) / 2;
+    sr = std::copysign(0.5, d);
+  }
+  switch (static_cast<unsigned>(q) & 3u) {
+    case 0: s = sr; c = cr; break;
+    case 1: s = cr; c = -sr; break;
+    case 2: s = -sr; c = -cr; break;
+    default: s = -cr; c = sr; break;
+  }
+  s += 0.0;  // -0 + 0 = +0: no negative zero escapes
+  c += 0.0;
+}
+
+inline double sind(double x) { double s, c; sincosd(x, s, c); return s; }
+inline double cosd(double x) { double s, c; sincosd(x, s, c); return c; }
+
+/// atan2 in degrees, in [-180, 180], exact at multiples of 45 degrees
+/// (the argument is folded into the first octant before atan2).
+inline double atan2d(double y, double x) {
+  int q = 0;
+  if (std::fabs(y) > std::fabs(x)) { std::swap(x, y); q = 2; }
+  if (std::signbit(x)) { x = -x; ++q; }
+  double ang = std::atan2(y, x) / degree;
+  switch (q) {
+    case 1: ang = std::copysign(180.0, y) - ang; break;
+    case 2: ang = 90 - ang; break;
+    case 3: ang = -90 + ang; break;
+    default: break;
+  }
+  return ang + 0.0;
+}
+
+/// asin in degrees, for |x| <= 1; computed through atan2d for accuracy near ±1.
+inline double asind(double x) { return atan2d(x, std::sqrt((1 - x) * (1 + x))); }
+
+/// x reduced to (-180, 180].
+inline double wrap180(double x) {
+  const double y = std::remainder(x, 360.0);  // exact, in [-180, 180]
+  return (y == -180 ? 180.0 : y) + 0.0;
+}
+
+/// x reduced to [0, 360).
+inline double wrap360(double x) {
+  double y = std::remainder(x, 360.0);
+  if (y < 0) y += 360;
+  return y == 360 ? 0.0 : y + 0.0;  // a tiny negative rounds to 360: it is 0
+}
+
+}  // namespace aeroframe

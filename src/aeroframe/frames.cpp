@@ -1,0 +1,133 @@
+#include "aeroframe/frames.hpp"
+
+#include <array>
+#include <cctype>
+#include <cstdio>
+#include <string>
+#include <utility>
+
+#include "aeroframe/error.hpp"
+
+namespace aeroframe {
+
+Frame parse_frame(std::string_view name) {
+  std::string n(name);
+  for (char& ch : n) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (n == "0" || n == "earth" || n == "ned") return Frame::earth;
+  if (n == "b" || n == "body") return Frame::body;
+  if (n == "a" || n == "aero" || n == "wind") return Frame::aero;
+  if (n == "i" || n == "stability") return Frame::stability;
+  throw Error("unknown frame \"" + std::string(name) +
+              "\" (0|earth|ned, b|body, a|aero|wind, i|stability)");
+}
+
+std::string_view symbol(Frame f) {
+  static constexpr std::array<std::string_view, 4> s = {"0", "b", "i", "a"};
+  return s[static_cast<int>(f)];
+}
+
+Mat3 T_b0(const Attitude& att) { return Tx(att.phi) * Ty(att.theta) * Tz(att.psi); }
+Mat3 T_a0(const Path& path) { return Tx(path.mu) * Ty(path.gamma) * Tz(path.chi); }
+Mat3 T_ba(const Incidence& inc) { return Ty(inc.alpha) * Tz(-inc.beta); }
+Mat3 T_ia(double beta) { return Tz(-beta); }
+Mat3 T_bi(double alpha) { return Ty(alpha); }
+
+namespace {
+
+// Edge e of the cycle 0 -> b -> i -> a -> 0 goes from node e to node e+1
+// (mod 4); its forward matrix is T_{next/this}.
+constexpr std::array<std::array<std::string_view, 3>, 4> edge_angles = {{
+    {"psi", "theta", "phi"},  // 0 -> b: T_b0
+    {"alpha", "", ""},        // b -> i: T_ib = Ty(-alpha)
+    {"beta", "", ""},         // i -> a: T_ai = Tz(beta)
+    {"chi", "gamma", "mu"},   // a -> 0: T_0a
+}};
+
+bool edge_known(int e, const FrameAngles& k) {
+  switch (e) {
+    case 0: return k.attitude.has_value();
+    case 1: return k.alpha.has_value();
+    case 2: return k.beta.has_value();
+    default: return k.path.has_value();
+  }
+}
+
+Mat3 edge_forward(int e, const FrameAngles& k) {
+  switch (e) {
+    case 0: return T_b0(*k.attitude);
+    case 1: return T_bi(*k.alpha).transpose();
+    case 2: return T_ia(*k.beta).transpose();
+    default: return T_a0(*k.path).transpose();
+  }
+}
+
+// The edges walked from `from` to `to` going forward (+1) or backward (-1).
+std::vector<int> walk(int from, int to, int dir) {
+  std::vector<int> edges;
+  for (int n = from; n != to; n = (n + dir + 4) % 4) edges.push_back(dir > 0 ? n : (n + 3) % 4);
+  return edges;
+}
+
+std::vector<std::string_view> needs_of(const std::vector<int>& edges) {
+  std::vector<std::string_view> names;
+  for (int e : edges)
+    for (std::string_view n : edge_angles[e])
+      if (!n.empty()) names.push_back(n);
+  return names;
+}
+
+}  // namespace
+
+std::vector<std::vector<std::string_view>> transfer_needs(Frame to, Frame from) {
+  const int f = static_cast<int>(from), t = static_cast<int>(to);
+  if (f == t) return {};
+  auto fw = walk(f, t, +1), bw = walk(f, t, -1);
+  if (needs_of(bw).size() < needs_of(fw).size()) std::swap(fw, bw);
+  return {needs_of(fw), needs_of(bw)};
+}
+
+Mat3 transfer(Frame to, Frame from, const FrameAngles& known, double tol) {
+  const int f = static_cast<int>(from), t = static_cast<int>(to);
+  if (f == t) return Mat3::Identity();
+  bool all = true;
+  for (int e = 0; e < 4; ++e) all = all && edge_known(e, known);
+  if (all) {
+    Mat3 loop = Mat3::Identity();
+    for (int e = 0; e < 4; ++e) loop = edge_forward(e, known) * loop;
+    const double d = (loop - Mat3::Identity()).cwiseAbs().maxCoeff();
+    if (d > tol) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "attitude, path and incidence disagree: T_0a T_ai T_ib T_b0 differs from I by %.3g "
+                    "(> --tol %.3g)",
+                    d, tol);
+      throw Error(buf);
+    }
+  }
+  // The shorter way first: fewer elementary products, and the one a reader
+  // of the reference expects (T_a0 from the path angles, not through b).
+  int dirs[2] = {+1, -1};
+  if (walk(f, t, -1).size() < walk(f, t, +1).size()) std::swap(dirs[0], dirs[1]);
+  for (int dir : dirs) {
+    const auto edges = walk(f, t, dir);
+    bool ok = true;
+    for (int e : edges) ok = ok && edge_known(e, known);
+    if (!ok) continue;
+    Mat3 T = Mat3::Identity();
+    for (int e : edges) T = (dir > 0 ? edge_forward(e, known) : edge_forward(e, known).transpose()) * T;
+    return T;
+  }
+  std::string msg = "T_";
+  msg.append(symbol(to)).append(symbol(from)).append(" needs ");
+  const auto needs = transfer_needs(to, from);
+  for (std::size_t w = 0; w < needs.size(); ++w) {
+    if (w) msg += ", or ";
+    for (std::size_t n = 0; n < needs[w].size(); ++n) {
+      if (n) msg += ' ';
+      msg.append(needs[w][n]);
+    }
+  }
+  throw Error(msg);
+}
+
+}  // namespace aeroframe

@@ -1,0 +1,291 @@
+#include "aeroframe/io/engine.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <memory>
+
+#include "aeroframe/degrees.hpp"
+#include "aeroframe/io/number.hpp"
+#include "aeroframe/io/sweep.hpp"
+
+namespace aeroframe::io {
+
+Field angle(std::string name, Wrap wrap) { return Field{std::move(name), Unit::angle, wrap, 0, {}}; }
+Field limited_angle(std::string name, double limit) {
+  return Field{std::move(name), Unit::angle, Wrap::none, limit, {}};
+}
+Field rate(std::string name) { return Field{std::move(name), Unit::rate, Wrap::none, 0, {}}; }
+Field plain(std::string name) { return Field{std::move(name), Unit::plain, Wrap::none, 0, {}}; }
+Field flag(std::string name, std::string warning) {
+  return Field{std::move(name), Unit::flag, Wrap::none, 0, std::move(warning)};
+}
+
+bool has(const std::vector<std::string>& known, std::string_view name) {
+  return std::find(known.begin(), known.end(), name) != known.end();
+}
+
+void require_known_subset(const std::vector<std::string>& known, const std::vector<std::string>& allowed,
+                          std::string_view what) {
+  for (const auto& k : known)
+    if (!has(allowed, k))
+      throw UsageError(fmt::format("{} does not use {} (it takes {})", what, k, fmt::join(allowed, ", ")));
+}
+
+namespace {
+
+void diag(int fd, const std::string& msg) {
+  const std::string line = "aeroframe: " + msg + "\n";
+  const ssize_t w = ::write(fd, line.data(), line.size());
+  (void)w;  // nowhere left to report a failing stderr
+}
+
+// Closes the file descriptor it opened, if any.
+struct InputFile {
+  int fd = -1;
+  bool owned = false;
+  ~InputFile() {
+    if (owned) ::close(fd);
+  }
+};
+
+}  // namespace
+
+int run(const Planner& plan, const std::vector<std::pair<std::string, std::string>>& values,
+        const RunOptions& opt) {
+  // --- the command line: constants and sweeps
+  std::vector<std::string> cli_names;
+  std::vector<double> constants;  // per cli name, when not a sweep
+  std::vector<int> sweep_of;      // per cli name: index into sweeps or -1
+  std::vector<std::string> sweep_names;
+  std::vector<Sweep> sweeps;
+  double total_rows = 1;
+  for (const auto& [name, text] : values) {
+    if (has(cli_names, name)) throw UsageError(fmt::format("--{} is given twice", name));
+    cli_names.push_back(name);
+    try {
+      if (is_sweep(text)) {
+        sweeps.push_back(parse_sweep(text));
+        sweep_names.push_back(name);
+        sweep_of.push_back(static_cast<int>(sweeps.size()) - 1);
+        constants.push_back(0);
+        total_rows *= static_cast<double>(sweeps.back().count);
+      } else {
+        constants.push_back(parse_constant(text));
+        sweep_of.push_back(-1);
+      }
+    } catch (const UsageError&) {
+      throw;
+    } catch (const Error& e) {
+      throw UsageError(fmt::format("--{}: {}", name, e.what()));
+    }
+  }
+  if (total_rows > static_cast<double>(max_sweep_rows))
+    throw UsageError(fmt::format("the sweeps give {:.0f} rows, more than the limit of {}", total_rows, max_sweep_rows));
+
+  // --- where rows come from, and the spec
+  bool batch = !opt.input.empty();
+  Spec spec;
+  std::string missing;  // why the command line alone was not enough
+  if (!batch) {
+    try {
+      spec = plan(cli_names);
+    } catch (const MissingInputs& e) {
+      if (opt.stdin_is_terminal || !sweeps.empty()) throw;
+      batch = true;  // the rest of each row comes from standard input
+      missing = e.what();
+    }
+  }
+  if (batch && !sweeps.empty()) throw UsageError("sweeps (START:STOP:STEP) cannot be combined with batch input");
+  if (!batch && (!opt.columns.empty() || opt.input_format != InputFormat::automatic))
+    throw UsageError("--columns and --input-format are for batch input (--input FILE, or rows on stdin)");
+
+  InputFile file;
+  std::unique_ptr<RowSource> src;
+  try {
+    if (batch) {
+      if (opt.input.empty() || opt.input == "-") {
+        file.fd = opt.in_fd;
+      } else {
+        file.fd = ::open(opt.input.c_str(), O_RDONLY | O_CLOEXEC);
+        if (file.fd < 0) throw Error(fmt::format("cannot open {}: {}", opt.input, std::strerror(errno)));
+        file.owned = true;
+        struct stat st {};
+        if (::fstat(file.fd, &st) == 0 && S_ISDIR(st.st_mode))
+          throw Error(fmt::format("cannot read {}: it is a directory", opt.input));
+      }
+      try {
+        src = open_batch(file.fd, opt.input_format, opt.columns);
+      } catch (const EmptyInput&) {
+        if (missing.empty()) throw;
+        throw MissingInputs(missing + " (and standard input has no rows)");
+      }
+      for (const auto& c : src->columns())
+        if (has(cli_names, c))
+          throw UsageError(fmt::format("{} is given both as a column and as --{}", c, c));
+      std::vector<std::string> known = cli_names;
+      known.insert(known.end(), src->columns().begin(), src->columns().end());
+      spec = plan(known);
+    } else {
+      src = open_sweeps(sweep_names, sweeps);
+    }
+  } catch (const UsageError&) {
+    throw;
+  } catch (const Error& e) {
+    diag(opt.err_fd, e.what());
+    return 1;
+  }
+
+  // --- bind names to slots, once
+  const std::size_t nin = spec.inputs.size(), nout = spec.outputs.size();
+  const auto& cols = src->columns();
+  std::vector<std::string> input_names;
+  for (const auto& f : spec.inputs) input_names.push_back(f.name);
+  for (const auto& n : cli_names)
+    if (!has(input_names, n)) require_known_subset({n}, input_names, "this command");
+  for (const auto& n : cols)
+    if (!has(input_names, n))
+      throw UsageError(fmt::format("unknown column {} (this command takes {})", n, fmt::join(input_names, ", ")));
+  std::vector<int> col_of(nin, -1);  // input slot -> column, or -1 for a constant
+  std::vector<double> base(nin, 0.0);
+  for (std::size_t s = 0; s < nin; ++s) {
+    const auto& n = spec.inputs[s].name;
+    const auto it = std::find(cols.begin(), cols.end(), n);
+    if (it != cols.end()) {
+      col_of[s] = static_cast<int>(it - cols.begin());
+    } else {
+      const auto c = std::find(cli_names.begin(), cli_names.end(), n);
+      if (c == cli_names.end()) throw MissingInputs("missing input " + n);
+      base[s] = constants[static_cast<std::size_t>(c - cli_names.begin())];
+    }
+  }
+
+  // --- the record: inputs then outputs, selected by --fields
+  std::vector<OutField> all;
+  for (const auto& f : spec.inputs) all.push_back({f.name, f.unit == Unit::flag});
+  for (const auto& f : spec.outputs) all.push_back({f.name, f.unit == Unit::flag});
+  std::vector<std::size_t> sel;
+  if (opt.fields.empty()) {
+    for (std::size_t k = 0; k < all.size(); ++k) sel.push_back(k);
+  } else {
+    for (const auto& want : opt.fields) {
+      const std::string w = normalise_name(want);
+      std::size_t k = 0;
+      while (k < all.size() && all[k].name != w) ++k;
+      if (k == all.size()) {
+        std::vector<std::string> names;
+        for (const auto& f : all) names.push_back(f.name);
+        throw UsageError(fmt::format("--fields: unknown field \"{}\" (available: {})", want, fmt::join(names, ",")));
+      }
+      sel.push_back(k);
+    }
+  }
+  std::vector<OutField> chosen;
+  for (std::size_t k : sel) chosen.push_back(all[k]);
+
+  OutputFormat format = opt.format;
+  if (format == OutputFormat::automatic) {
+    switch (src->format()) {
+      case InputFormat::csv: format = OutputFormat::csv; break;
+      case InputFormat::tsv:
+      case InputFormat::whitespace: format = OutputFormat::tsv; break;
+      case InputFormat::ndjson: format = OutputFormat::ndjson; break;
+      case InputFormat::json: format = OutputFormat::json; break;
+      default: format = OutputFormat::table; break;
+    }
+  }
+
+  Writer out(opt.out_fd);
+  int status = 0;
+  try {
+    auto sink = make_sink(format, chosen, out, opt.sink);
+    const std::size_t ncol = cols.size();
+    std::vector<double> colv(ncol, 0.0), rec(nin + nout, 0.0), in(nin, 0.0), outv(nout, 0.0), selv(sel.size());
+    std::unique_ptr<bool[]> colp(new bool[ncol + 1]), recp(new bool[nin + nout]), selp(new bool[sel.size() + 1]);
+    const double to_user = opt.radians ? degree : 1.0;  // degrees -> user unit
+    const bool one_liner = !batch && sweeps.empty();
+    RowStatus st;
+    try {
+    while (src->next(colv.data(), colp.get(), st)) {
+      for (std::size_t s = 0; s < nin; ++s) {
+        const int c = col_of[s];
+        rec[s] = c < 0 ? base[s] : colv[static_cast<std::size_t>(c)];
+        recp[s] = c < 0 || colp[static_cast<std::size_t>(c)];
+      }
+      std::fill(recp.get() + nin, recp.get() + nin + nout, false);
+      std::string& err = st.error;
+      if (err.empty()) {
+        for (std::size_t s = 0; s < nin; ++s) {
+          const Field& f = spec.inputs[s];
+          in[s] = (f.unit == Unit::angle || f.unit == Unit::rate) && opt.radians ? to_degrees(rec[s]) : rec[s];
+          if (f.limit > 0 && !(std::fabs(in[s]) <= f.limit + 1e-9)) {
+            err = fmt::format("{}: {} is out of range: |{}| must be at most {}", f.name, rec[s], f.name,
+                              opt.radians ? "pi/2 rad" : fmt::format("{} degrees", f.limit));
+            break;
+          }
+        }
+      }
+      if (err.empty()) {
+        try {
+          spec.kernel(in.data(), outv.data());
+          for (std::size_t k = 0; k < nout; ++k)
+            if (!std::isfinite(outv[k])) throw Error(spec.outputs[k].name + ": the result is not finite");
+        } catch (const Error& e) {
+          err = e.what();
+        }
+      }
+      const std::string where = one_liner ? std::string() : fmt::format("{} {}: ", src->unit(), st.line);
+      if (err.empty()) {
+        for (std::size_t k = 0; k < nout; ++k) {
+          const Field& f = spec.outputs[k];
+          double v = outv[k];
+          if (f.wrap == Wrap::pm180 || (f.wrap == Wrap::heading && !opt.heading360)) v = wrap180(v);
+          else if (f.wrap == Wrap::heading) v = wrap360(v);
+          if (f.unit == Unit::angle || f.unit == Unit::rate) v *= to_user;
+          rec[nin + k] = v;
+          if (f.unit == Unit::flag && v != 0 && !f.warning.empty()) diag(opt.err_fd, where + "warning: " + f.warning);
+        }
+        for (std::size_t k = 0; k < sel.size(); ++k) selv[k] = rec[sel[k]];
+        sink->record(selv.data());
+        continue;
+      }
+      status = 1;
+      diag(opt.err_fd, where + err);
+      if (opt.on_error == OnError::abort) break;
+      if (opt.on_error == OnError::skip) continue;
+      for (std::size_t k = 0; k < sel.size(); ++k) {
+        selv[k] = rec[sel[k]];
+        selp[k] = recp[sel[k]];
+      }
+      sink->error_record(selv.data(), selp.get(), src->unit(), st.line, err);
+    }
+    } catch (const WriteError&) {
+      throw;
+    } catch (const Error& e) {  // the input cannot go on: keep what was written well-formed
+      status = 1;
+      diag(opt.err_fd, e.what());
+    }
+    sink->finish();
+    out.flush();
+  } catch (const BrokenPipe&) {
+    return status;  // the reader stopped reading: its choice, not an error
+  } catch (const UsageError&) {
+    throw;
+  } catch (const Error& e) {
+    try {
+      out.flush();
+    } catch (...) {
+    }
+    diag(opt.err_fd, e.what());
+    return 1;
+  }
+  return status;
+}
+
+}  // namespace aeroframe::io

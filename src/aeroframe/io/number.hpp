@@ -1,0 +1,35 @@
+// Strict, locale-free number parsing and shortest round-trip formatting.
+//
+// Accepted: what std::from_chars(chars_format::general) accepts (decimal,
+// optional exponent, ".5" and "5."), with an optional leading '+', and
+// spaces or tabs around the number (so "30, 10, 20" reads as CSV).
+// Rejected: empty text, trailing junk ("12abc", "0x1p3"), nan and inf in
+// any spelling, and magnitudes that overflow (1e400).  Subnormal values are
+// accepted as they are.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace aeroframe::io {
+
+enum class NumStatus { ok, empty, not_number, out_of_range, not_finite };
+
+/// Parses `text` into `out`; on failure `out` is unchanged.
+NumStatus parse_number(std::string_view text, double& out);
+
+/// "not a number: \"abc\"" and so on; the text is quoted, cut at 40 bytes.
+std::string describe(NumStatus status, std::string_view text);
+
+/// `text` quoted for a message: at most 40 bytes, control bytes escaped.
+std::string quote(std::string_view text);
+
+/// Most bytes format_number writes.
+inline constexpr int max_number_chars = 32;
+
+/// Writes v at p and returns the end: shortest round-trip when
+/// precision == 0, else `precision` significant digits (%g style).
+/// -0 is written as 0.  v must be finite.
+char* format_number(char* p, double v, int precision);
+
+}  // namespace aeroframe::io

@@ -1,0 +1,593 @@
+#include "aeroframe/io/source.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <unordered_set>
+
+#include "aeroframe/error.hpp"
+#include "aeroframe/io/number.hpp"
+
+namespace aeroframe::io {
+
+InputFormat parse_input_format(std::string_view n) {
+  if (n == "auto") return InputFormat::automatic;
+  if (n == "csv") return InputFormat::csv;
+  if (n == "tsv") return InputFormat::tsv;
+  if (n == "ws" || n == "whitespace") return InputFormat::whitespace;
+  if (n == "ndjson" || n == "jsonl") return InputFormat::ndjson;
+  if (n == "json") return InputFormat::json;
+  throw Error("unknown input format \"" + std::string(n) + "\" (auto, csv, tsv, ws, ndjson, json)");
+}
+
+std::string_view name(InputFormat f) {
+  switch (f) {
+    case InputFormat::csv: return "csv";
+    case InputFormat::tsv: return "tsv";
+    case InputFormat::whitespace: return "ws";
+    case InputFormat::ndjson: return "ndjson";
+    case InputFormat::json: return "json";
+    default: return "auto";
+  }
+}
+
+std::string normalise_name(std::string_view n) {
+  while (!n.empty() && (n.front() == ' ' || n.front() == '\t')) n.remove_prefix(1);
+  while (!n.empty() && (n.back() == ' ' || n.back() == '\t')) n.remove_suffix(1);
+  if (n.size() >= 2 && n.front() == '"' && n.back() == '"') n = n.substr(1, n.size() - 2);
+  std::string s(n);
+  for (char& c : s) {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (c == '-') c = '_';
+  }
+  return s;
+}
+
+// ---------------------------------------------------------------- LineReader
+
+namespace {
+constexpr std::size_t max_line = std::size_t{64} << 20;  // a longer line is an error
+}
+
+LineReader::LineReader(int fd, std::size_t chunk) : fd_(fd), buf_(chunk + simdjson::SIMDJSON_PADDING), cap_(chunk) {}
+
+bool LineReader::fill() {
+  if (eof_) return false;
+  if (begin_ > 0) {  // keep the partial line, at the front
+    std::memmove(buf_.data(), buf_.data() + begin_, end_ - begin_);
+    end_ -= begin_;
+    begin_ = 0;
+  }
+  if (end_ == cap_) {
+    if (cap_ >= max_line) throw Error(fmt::format("line {}: longer than {} MiB", line_ + 1, max_line >> 20));
+    cap_ *= 2;
+    buf_.resize(cap_ + simdjson::SIMDJSON_PADDING);
+  }
+  for (;;) {
+    const ssize_t n = ::read(fd_, buf_.data() + end_, cap_ - end_);
+    if (n > 0) {
+      end_ += static_cast<std::size_t>(n);
+      return true;
+    }
+    if (n == 0) {
+      eof_ = true;
+      return false;
+    }
+    if (errno == EINTR) continue;
+    throw Error(std::string("read error: ") + std::strerror(errno));
+  }
+}
+
+bool LineReader::next(std::string_view& line) {
+  if (pending_) {
+    pending_ = false;
+    line = last_;
+    return true;
+  }
+  std::size_t scan = begin_;
+  for (;;) {
+    const char* nl = static_cast<const char*>(std::memchr(buf_.data() + scan, '\n', end_ - scan));
+    if (nl) {
+      const std::size_t pos = static_cast<std::size_t>(nl - buf_.data());
+      line = std::string_view(buf_.data() + begin_, pos - begin_);
+      begin_ = pos + 1;
+      break;
+    }
+    const std::size_t done = end_ - begin_;
+    if (!fill()) {
+      if (end_ == begin_) return false;
+      line = std::string_view(buf_.data() + begin_, end_ - begin_);  // last line, no newline
+      begin_ = end_;
+      break;
+    }
+    scan = begin_ + done;
+  }
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  if (first_) {  // a UTF-8 byte-order mark is not part of the first name
+    first_ = false;
+    if (line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
+  }
+  ++line_;
+  last_ = line;
+  return true;
+}
+
+namespace {
+
+bool skippable(std::string_view line) {
+  std::size_t i = 0;
+  while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+  return i == line.size() || line[i] == '#';
+}
+
+// ------------------------------------------------------------ delimited text
+
+// Splits a line into fields.  CSV fields may be quoted ("a,b", "" for ");
+// whitespace input splits on runs of blanks.
+class Splitter {
+ public:
+  explicit Splitter(char delim) : delim_(delim) {}
+
+  // The fields of `line` (views into it, or into scratch_ for a quoted one).
+  const std::vector<std::string_view>& split(std::string_view line) {
+    fields_.clear();
+    if (delim_ == ' ') {
+      std::size_t i = 0;
+      for (;;) {
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+        if (i == line.size()) break;
+        const std::size_t b = i;
+        while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+        fields_.push_back(line.substr(b, i - b));
+      }
+      return fields_;
+    }
+    if (delim_ == ',' && line.find('"') != std::string_view::npos) return split_quoted(line);
+    std::size_t b = 0;
+    for (;;) {
+      const std::size_t e = line.find(delim_, b);
+      if (e == std::string_view::npos) {
+        fields_.push_back(line.substr(b));
+        return fields_;
+      }
+      fields_.push_back(line.substr(b, e - b));
+      b = e + 1;
+    }
+  }
+
+  bool unterminated() const { return unterminated_; }
+
+ private:
+  const std::vector<std::string_view>& split_quoted(std::string_view line) {
+    scratch_.clear();
+    scratch_.reserve(line.size());  // views into scratch_ must not move
+    unterminated_ = false;
+    std::size_t i = 0;
+    for (;;) {
+      while (i < line.size() && line[i] == ' ') ++i;
+      if (i < line.size() && line[i] == '"') {
+        const std::size_t b = scratch_.size();
+        ++i;
+        for (;;) {
+          if (i >= line.size()) {
+            unterminated_ = true;
+            break;
+          }
+          if (line[i] == '"') {
+            if (i + 1 < line.size() && line[i + 1] == '"') {
+              scratch_ += '"';
+              i += 2;
+              continue;
+            }
+            ++i;
+            break;
+          }
+          scratch_ += line[i++];
+        }
+        while (i < line.size() && line[i] != ',') scratch_ += line[i++];  // junk after the quote stays
+        fields_.push_back(std::string_view(scratch_).substr(b));
+      } else {
+        const std::size_t e = std::min(line.find(',', i), line.size());
+        fields_.push_back(line.substr(i, e - i));
+        i = e;
+      }
+      if (i >= line.size()) return fields_;
+      ++i;  // the comma
+      if (i == line.size()) {
+        fields_.push_back(std::string_view());
+        return fields_;
+      }
+    }
+  }
+
+  char delim_;
+  std::vector<std::string_view> fields_;
+  std::string scratch_;
+  bool unterminated_ = false;
+};
+
+class DelimitedSource final : public RowSource {
+ public:
+  DelimitedSource(std::unique_ptr<LineReader> reader, InputFormat fmt, const std::vector<std::string>& columns)
+      : reader_(std::move(reader)), fmt_(fmt), split_(delimiter(fmt)) {
+    if (!columns.empty()) {
+      columns_ = columns;
+    } else {
+      std::string_view line;
+      while (reader_->next(line) && skippable(line)) {
+      }
+      if (reader_->line_number() == 0 || skippable(line)) throw Error("the input has no header row");
+      for (std::string_view f : split_.split(line)) columns_.push_back(normalise_name(f));
+      std::unordered_set<std::string> seen;
+      for (const auto& c : columns_) {
+        if (c.empty()) throw Error(fmt::format("line {}: empty column name in the header", reader_->line_number()));
+        if (!seen.insert(c).second)
+          throw Error(fmt::format("line {}: column \"{}\" appears twice in the header", reader_->line_number(), c));
+        if (c.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_.") != std::string::npos ||
+            !std::isalpha(static_cast<unsigned char>(c[0])))
+          throw Error(fmt::format("line {}: {} is not a column name (no header row? name the columns with --columns)",
+                                  reader_->line_number(), quote(c)));
+      }
+    }
+  }
+
+  bool next(double* values, bool* present, RowStatus& st) override {
+    std::string_view line;
+    do {
+      if (!reader_->next(line)) return false;
+    } while (skippable(line));
+    st.line = reader_->line_number();
+    st.error.clear();
+    const auto& fields = split_.split(line);
+    const std::size_t n = columns_.size();
+    for (std::size_t c = 0; c < n; ++c) {
+      present[c] = false;
+      if (c >= fields.size()) continue;
+      const NumStatus s = parse_number(fields[c], values[c]);
+      if (s == NumStatus::ok) {
+        present[c] = true;
+      } else if (st.error.empty()) {
+        st.error = columns_[c] + ": " + describe(s, fields[c]);
+      }
+    }
+    if (split_.unterminated()) {
+      st.error = "unterminated quoted field";
+    } else if (fields.size() != n) {
+      st.error = fmt::format("expected {} fields ({}), got {}", n, fmt::join(columns_, ","), fields.size());
+    }
+    return true;
+  }
+
+  InputFormat format() const override { return fmt_; }
+
+ private:
+  static char delimiter(InputFormat f) {
+    return f == InputFormat::csv ? ',' : f == InputFormat::tsv ? '\t' : ' ';
+  }
+  std::unique_ptr<LineReader> reader_;
+  InputFormat fmt_;
+  Splitter split_;
+};
+
+// ---------------------------------------------------------------------- JSON
+
+const char* json_type_name(simdjson::ondemand::json_type t) {
+  using simdjson::ondemand::json_type;
+  switch (t) {
+    case json_type::array: return "an array";
+    case json_type::object: return "an object";
+    case json_type::string: return "a string";
+    case json_type::boolean: return "a boolean";
+    case json_type::null: return "null";
+    default: return "a number";
+  }
+}
+
+// Reads one JSON object into values by column; shared by NDJSON and JSON arrays.
+class ObjectReader {
+ public:
+  // Parses [p, p+len) (readable to p+capacity).  With `learn`, the keys
+  // become the columns (the first object of the input).
+  void read(const char* p, std::size_t len, std::size_t capacity, std::vector<std::string>& columns, bool learn,
+            double* values, bool* present, std::string& error) {
+    const std::size_t n = columns.size();
+    for (std::size_t c = 0; c < n; ++c) present[c] = false;
+    auto fail = [&](std::string msg) {
+      if (error.empty()) error = std::move(msg);
+    };
+    simdjson::ondemand::document doc;
+    if (parser_.iterate(simdjson::padded_string_view(p, len, capacity)).get(doc)) {
+      fail("not valid JSON");
+      return;
+    }
+    simdjson::ondemand::object obj;
+    if (doc.get_object().get(obj)) {
+      fail("not a JSON object");
+      return;
+    }
+    std::size_t seen = 0;
+    for (auto field : obj) {
+      std::string_view key;
+      if (field.unescaped_key().get(key)) {
+        fail("not valid JSON");
+        return;
+      }
+      const std::string k = normalise_name(key);
+      std::size_t c = 0;
+      while (c < columns.size() && columns[c] != k) ++c;
+      if (c == columns.size()) {
+        if (!learn) {
+          fail(fmt::format("unknown key {} (the first object has {})", quote(key), fmt::join(columns, ",")));
+          continue;
+        }
+        columns.push_back(k);
+        continue;
+      }
+      if (learn) {
+        fail(fmt::format("key {} appears twice", quote(key)));
+        continue;
+      }
+      if (c < n && present[c]) {
+        fail(fmt::format("key {} appears twice", quote(key)));
+        continue;
+      }
+      simdjson::ondemand::value v;
+      if (field.value().get(v)) {
+        fail("not valid JSON");
+        return;
+      }
+      simdjson::ondemand::json_type t;
+      if (v.type().get(t)) {
+        fail(k + ": not valid JSON");
+        return;
+      }
+      if (t != simdjson::ondemand::json_type::number) {
+        fail(fmt::format("{}: expected a number, got {}", k, json_type_name(t)));
+        continue;
+      }
+      double d;
+      if (v.get_double().get(d) || !std::isfinite(d)) {
+        std::string_view raw = v.raw_json_token();
+        while (!raw.empty() && (raw.back() == ' ' || raw.back() == '\n' || raw.back() == '\r')) raw.remove_suffix(1);
+        fail(k + ": not a finite number: " + quote(raw));
+        continue;
+      }
+      values[c] = d;
+      present[c] = true;
+      ++seen;
+    }
+    const char* rest = nullptr;  // in bounds after the object: something follows it
+    if (doc.current_location().get(rest) == simdjson::SUCCESS) fail("not valid JSON (content after the object)");
+    if (learn) return;
+    if (error.empty() && seen != n) {
+      std::string missing;
+      for (std::size_t c = 0; c < n; ++c)
+        if (!present[c]) missing += (missing.empty() ? "" : ",") + columns[c];
+      fail("missing key " + missing);
+    }
+  }
+
+ private:
+  simdjson::ondemand::parser parser_;
+};
+
+class NdjsonSource final : public RowSource {
+ public:
+  explicit NdjsonSource(std::unique_ptr<LineReader> reader) : reader_(std::move(reader)) {
+    std::string_view line;
+    while (reader_->next(line) && skippable(line)) {
+    }
+    if (reader_->line_number() == 0 || skippable(line)) throw Error("the input has no rows");
+    std::string error;
+    objects_.read(line.data(), line.size(), reader_->capacity_from(line.data()), columns_, true, nullptr, nullptr,
+                  error);
+    if (!error.empty()) throw Error(fmt::format("line {}: {}", reader_->line_number(), error));
+    reader_->unget();
+  }
+
+  bool next(double* values, bool* present, RowStatus& st) override {
+    std::string_view line;
+    do {
+      if (!reader_->next(line)) return false;
+    } while (skippable(line));
+    st.line = reader_->line_number();
+    st.error.clear();
+    objects_.read(line.data(), line.size(), reader_->capacity_from(line.data()), columns_, false, values, present,
+                  st.error);
+    return true;
+  }
+
+  InputFormat format() const override { return InputFormat::ndjson; }
+
+ private:
+  std::unique_ptr<LineReader> reader_;
+  ObjectReader objects_;
+};
+
+// A JSON array of objects, framed element by element so that it streams:
+// the framer only tracks strings and nesting to find where each element
+// ends; simdjson parses the element.
+class JsonArraySource final : public RowSource {
+ public:
+  explicit JsonArraySource(std::unique_ptr<LineReader> reader) : reader_(std::move(reader)) {
+    if (!frame_next()) throw Error("the JSON array has no elements");
+    std::string error;
+    objects_.read(elem_.data(), elem_len_, elem_.capacity(), columns_, true, nullptr, nullptr, error);
+    if (!error.empty()) throw Error(fmt::format("line {}: {}", elem_line_, error));
+    replay_ = true;
+  }
+
+  bool next(double* values, bool* present, RowStatus& st) override {
+    if (!replay_ && !frame_next()) return false;
+    replay_ = false;
+    st.line = elem_line_;
+    st.error.clear();
+    objects_.read(elem_.data(), elem_len_, elem_.capacity(), columns_, false, values, present, st.error);
+    return true;
+  }
+
+  InputFormat format() const override { return InputFormat::json; }
+
+ private:
+  // Next byte of the input, or -1 at the end.
+  int get() {
+    while (pos_ >= line_.size() + 1) {  // +1: the newline after each line
+      if (!reader_->next(line_)) return -1;
+      pos_ = 0;
+    }
+    const int c = pos_ < line_.size() ? static_cast<unsigned char>(line_[pos_]) : '\n';
+    ++pos_;
+    return c;
+  }
+  int get_nonblank() {
+    int c;
+    do c = get();
+    while (c == ' ' || c == '\t' || c == '\n' || c == '\r');
+    return c;
+  }
+  [[noreturn]] void fatal(const std::string& msg) {
+    throw Error(fmt::format("line {}: {}", reader_->line_number(), msg));
+  }
+
+  // Frames the next element into elem_; false after the closing ']'.
+  bool frame_next() {
+    int c = get_nonblank();
+    if (state_ == 0) {
+      if (c != '[') fatal("a JSON input must be an array of objects or NDJSON (one object a line)");
+      state_ = 1;
+      c = get_nonblank();
+      if (c == ']') {
+        state_ = 3;
+        return false;
+      }
+    } else if (state_ == 2) {
+      if (c == ']') {
+        state_ = 3;
+        if (get_nonblank() != -1) fatal("content after the end of the JSON array");
+        return false;
+      }
+      if (c != ',') fatal(c == -1 ? "the JSON array is not closed at the end of the input"
+                                  : "expected ',' or ']' between array elements");
+      c = get_nonblank();
+    } else if (state_ == 3) {
+      return false;
+    }
+    if (c == -1) fatal("the JSON array is not closed at the end of the input");
+    elem_line_ = reader_->line_number();
+    elem_.clear();
+    int depth = 0;
+    bool in_string = false, escape = false;
+    for (;; c = get()) {
+      if (c == -1) fatal("the JSON array is not closed at the end of the input");
+      if (in_string) {
+        if (escape) escape = false;
+        else if (c == '\\') escape = true;
+        else if (c == '"') in_string = false;
+      } else if (c == '"') {
+        in_string = true;
+      } else if (c == '{' || c == '[') {
+        ++depth;
+      } else if (c == '}' || c == ']') {
+        if (depth == 0) {  // the array's own ']': unread it
+          --pos_;
+          break;
+        }
+        --depth;
+      } else if (c == ',' && depth == 0) {
+        --pos_;
+        break;
+      }
+      if (elem_.size() > max_line) fatal("a JSON array element longer than 64 MiB");
+      elem_.push_back(static_cast<char>(c));
+    }
+    elem_len_ = elem_.size();
+    elem_.resize(elem_len_ + simdjson::SIMDJSON_PADDING);
+    elem_.resize(elem_len_);  // capacity keeps the padding simdjson reads
+    state_ = 2;
+    return true;
+  }
+
+  std::unique_ptr<LineReader> reader_;
+  ObjectReader objects_;
+  std::string_view line_;
+  std::size_t pos_ = 1;  // past the (absent) line: the first get() reads
+  int state_ = 0;        // 0 before '[', 1 after it, 2 after an element, 3 after ']'
+  std::string elem_;
+  std::size_t elem_len_ = 0;
+  std::uint64_t elem_line_ = 0;
+  bool replay_ = false;
+};
+
+// ------------------------------------------------------------------- sweeps
+
+class SweepSource final : public RowSource {
+ public:
+  SweepSource(std::vector<std::string> names, std::vector<Sweep> sweeps) : sweeps_(std::move(sweeps)), idx_(sweeps_.size(), 0) {
+    columns_ = std::move(names);
+  }
+
+  bool next(double* values, bool* present, RowStatus& st) override {
+    if (done_) return false;
+    st.line = ++row_;
+    st.error.clear();
+    for (std::size_t k = 0; k < sweeps_.size(); ++k) {
+      values[k] = sweeps_[k].at(idx_[k]);
+      present[k] = true;
+    }
+    // advance the odometer, last sweep fastest
+    std::size_t k = sweeps_.size();
+    for (;;) {
+      if (k == 0) {
+        done_ = true;
+        break;
+      }
+      --k;
+      if (++idx_[k] < sweeps_[k].count) break;
+      idx_[k] = 0;
+    }
+    return true;
+  }
+
+  std::string_view unit() const override { return "row"; }
+  InputFormat format() const override { return InputFormat::automatic; }
+
+ private:
+  std::vector<Sweep> sweeps_;
+  std::vector<std::uint64_t> idx_;
+  std::uint64_t row_ = 0;
+  bool done_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<RowSource> open_batch(int fd, InputFormat format, const std::vector<std::string>& columns) {
+  auto reader = std::make_unique<LineReader>(fd);
+  if (format == InputFormat::automatic) {
+    std::string_view line;
+    while (reader->next(line) && skippable(line)) {
+    }
+    if (reader->line_number() == 0 || skippable(line)) throw EmptyInput("the input is empty");
+    const std::size_t i = line.find_first_not_of(" \t");
+    if (line[i] == '{') format = InputFormat::ndjson;
+    else if (line[i] == '[') format = InputFormat::json;
+    else if (line.find(',') != std::string_view::npos) format = InputFormat::csv;
+    else if (line.find('\t') != std::string_view::npos) format = InputFormat::tsv;
+    else format = InputFormat::whitespace;
+    reader->unget();
+  }
+  if (format == InputFormat::ndjson || format == InputFormat::json) {
+    if (!columns.empty()) throw Error("--columns is for delimited input; JSON objects name their keys");
+    if (format == InputFormat::ndjson) return std::make_unique<NdjsonSource>(std::move(reader));
+    return std::make_unique<JsonArraySource>(std::move(reader));
+  }
+  return std::make_unique<DelimitedSource>(std::move(reader), format, columns);
+}
+
+std::unique_ptr<RowSource> open_sweeps(std::vector<std::string> names, std::vector<Sweep> sweeps) {
+  return std::make_unique<SweepSource>(std::move(names), std::move(sweeps));
+}
+
+}  // namespace aeroframe::io

@@ -1,0 +1,96 @@
+// Where rows come from: delimited text with a header (CSV, TSV, whitespace),
+// NDJSON, a JSON array of objects, or the sweeps of the command line.
+//
+// Every source streams: it reads its file descriptor through one buffer of
+// fixed size (grown only for a line longer than it), so memory stays flat
+// whatever the row count, and a row is handed out as soon as it is read.
+// Column names are normalised once (lower case, '-' -> '_'); a row is then
+// a fixed array of doubles indexed by column.
+#pragma once
+
+#include <simdjson.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "aeroframe/error.hpp"
+#include "aeroframe/io/sweep.hpp"
+
+namespace aeroframe::io {
+
+/// Thrown by open_batch when the input holds no row at all.
+struct EmptyInput : Error {
+  using Error::Error;
+};
+
+enum class InputFormat { automatic, csv, tsv, whitespace, ndjson, json };
+
+InputFormat parse_input_format(std::string_view name);  // throws Error
+std::string_view name(InputFormat f);
+
+/// Lower case and '-' -> '_': "Cy-Beta" and "cy_beta" name the same input.
+std::string normalise_name(std::string_view name);
+
+/// Hands out the lines of a file descriptor, without '\n' and a final '\r'.
+/// The bytes after a returned line stay readable for simdjson's padding.
+class LineReader {
+ public:
+  explicit LineReader(int fd, std::size_t chunk = std::size_t{1} << 20);
+  /// False at the end of the input.
+  bool next(std::string_view& line);
+  /// Puts the last line back, to be returned again by next().
+  void unget() { pending_ = true; }
+  /// 1-based number of the line last returned.
+  std::uint64_t line_number() const { return line_; }
+  /// Bytes readable from `p` on (for simdjson::padded_string_view).
+  std::size_t capacity_from(const char* p) const { return static_cast<std::size_t>(buf_.data() + buf_.size() - p); }
+
+ private:
+  bool fill();
+  int fd_;
+  std::vector<char> buf_;
+  std::size_t cap_;  // usable bytes; buf_ has SIMDJSON_PADDING more
+  std::size_t begin_ = 0, end_ = 0;
+  bool eof_ = false, pending_ = false, first_ = true;
+  std::string_view last_;
+  std::uint64_t line_ = 0;
+};
+
+/// How a row fared; `error` is empty for a good row.
+struct RowStatus {
+  std::uint64_t line = 0;
+  std::string error;
+};
+
+class RowSource {
+ public:
+  virtual ~RowSource() = default;
+  /// The normalised column names, fixed when the source is opened.
+  const std::vector<std::string>& columns() const { return columns_; }
+  /// Reads the next row: values[c] and present[c] for each column c.  On a
+  /// bad row it returns true with st.error set (the values that did parse
+  /// are present).  False at the end.  Throws Error when the input cannot
+  /// go on at all (a JSON array that never closes, a read error).
+  virtual bool next(double* values, bool* present, RowStatus& st) = 0;
+  /// "line" for a batch input, "row" for the rows of the command line.
+  virtual std::string_view unit() const { return "line"; }
+  /// The format family of the input, for the default output format.
+  virtual InputFormat format() const = 0;
+
+ protected:
+  std::vector<std::string> columns_;
+};
+
+/// Opens a batch input.  `columns`, when not empty, names the columns of a
+/// headerless delimited input.  Throws Error for an empty input, a bad
+/// header, or --columns with JSON input.
+std::unique_ptr<RowSource> open_batch(int fd, InputFormat format, const std::vector<std::string>& columns);
+
+/// The rows of the command line: the product of the sweeps, the last one
+/// varying fastest; a single row when there is no sweep.
+std::unique_ptr<RowSource> open_sweeps(std::vector<std::string> names, std::vector<Sweep> sweeps);
+
+}  // namespace aeroframe::io

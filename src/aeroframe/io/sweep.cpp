@@ -1,0 +1,56 @@
+#include "aeroframe/io/sweep.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <string>
+
+#include "aeroframe/error.hpp"
+#include "aeroframe/io/number.hpp"
+
+namespace aeroframe::io {
+
+double Sweep::at(std::uint64_t i) const {
+  if (lands && i + 1 == count) return stop;
+  return start + static_cast<double>(i) * step;
+}
+
+bool is_sweep(std::string_view text) { return text.find(':') != std::string_view::npos; }
+
+double parse_constant(std::string_view text) {
+  double v = 0;
+  const NumStatus st = parse_number(text, v);
+  if (st != NumStatus::ok) throw Error(describe(st, text));
+  return v;
+}
+
+Sweep parse_sweep(std::string_view text) {
+  const auto c1 = text.find(':');
+  const auto c2 = text.find(':', c1 + 1);
+  if (c2 == std::string_view::npos || text.find(':', c2 + 1) != std::string_view::npos)
+    throw Error("a sweep is START:STOP:STEP, not " + quote(text));
+  const char* part[3] = {"START", "STOP", "STEP"};
+  const std::string_view piece[3] = {text.substr(0, c1), text.substr(c1 + 1, c2 - c1 - 1), text.substr(c2 + 1)};
+  double v[3];
+  for (int k = 0; k < 3; ++k) {
+    const NumStatus st = parse_number(piece[k], v[k]);
+    if (st != NumStatus::ok) throw Error(fmt::format("sweep {}: {}", part[k], describe(st, piece[k])));
+  }
+  Sweep s;
+  s.start = v[0];
+  s.stop = v[1];
+  s.step = v[2];
+  if (s.step == 0) throw Error("sweep " + std::string(text) + ": STEP is 0");
+  const double q = (s.stop - s.start) / s.step;  // number of steps to STOP
+  if (!std::isfinite(q)) throw Error("sweep " + std::string(text) + ": too many values");
+  if (q < -1e-9)
+    throw Error("sweep " + std::string(text) + ": STEP " + std::string(piece[2]) + " leads away from STOP");
+  const double n = std::floor(q + 1e-9);
+  if (n + 1 > static_cast<double>(max_sweep_rows))
+    throw Error(fmt::format("sweep {} has {:.0f} values, more than the limit of {}", text, n + 1, max_sweep_rows));
+  s.count = static_cast<std::uint64_t>(n) + 1;
+  s.lands = std::fabs(q - n) <= 1e-9;
+  return s;
+}
+
+}  // namespace aeroframe::io

@@ -1,0 +1,188 @@
+#include "aeroframe/rotation.hpp"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "aeroframe/degrees.hpp"
+#include "aeroframe/error.hpp"
+
+namespace aeroframe {
+
+Mat3 Tx(double a) {
+  double s, c;
+  sincosd(a, s, c);
+  Mat3 T;
+  T << 1, 0, 0,
+       0, c, s,
+       0, -s, c;
+  return T;
+}
+
+Mat3 Ty(double b) {
+  double s, c;
+  sincosd(b, s, c);
+  Mat3 T;
+  T << c, 0, -s,
+       0, 1, 0,
+       s, 0, c;
+  return T;
+}
+
+Mat3 Tz(double c_) {
+  double s, c;
+  sincosd(c_, s, c);
+  Mat3 T;
+  T << c, s, 0,
+       -s, c, 0,
+       0, 0, 1;
+  return T;
+}
+
+Mat3 T_axis(Axis axis, double angle) {
+  switch (axis) {
+    case Axis::x: return Tx(angle);
+    case Axis::y: return Ty(angle);
+    default: return Tz(angle);
+  }
+}
+
+Sequence Sequence::parse(std::string_view name) {
+  std::string lower(name);
+  for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  for (std::string_view valid : sequence_names) {
+    if (lower == valid) {
+      Sequence seq{};
+      for (int i = 0; i < 3; ++i) seq.axes[i] = static_cast<Axis>(valid[i] - 'x');
+      return seq;
+    }
+  }
+  throw Error("unknown Euler sequence \"" + std::string(name) +
+              "\" (one of xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz)");
+}
+
+std::string Sequence::name() const {
+  std::string s(3, 'x');
+  for (int i = 0; i < 3; ++i) s[i] = static_cast<char>('x' + static_cast<int>(axes[i]));
+  return s;
+}
+
+Mat3 euler_matrix(Sequence seq, double angle1, double angle2, double angle3) {
+  return T_axis(seq.axes[2], angle3) * T_axis(seq.axes[1], angle2) * T_axis(seq.axes[0], angle1);
+}
+
+namespace {
+
+// +1 when (i, j, k) is a cyclic permutation of (0, 1, 2), -1 otherwise.
+int parity(int i, int j) { return (j - i + 3) % 3 == 1 ? 1 : -1; }
+
+}  // namespace
+
+// The extraction works on the active matrix R = T^T, which for the sequence
+// (i, j, k) is the intrinsic product R_i(a1) R_j(a2) R_k(a3).  The formulas
+// are the classic ones (Shoemake, Graphics Gems IV) written for any axes
+// with the parity sign s of (i, j, third axis).
+EulerAngles euler_angles(const Mat3& T, Sequence seq, GimbalPolicy policy, double tol) {
+  const Mat3 R = T.transpose();
+  const int i = static_cast<int>(seq.axes[0]);
+  const int j = static_cast<int>(seq.axes[1]);
+  const int m = 3 - i - j;  // the axis that is neither i nor j
+  const int s = parity(i, j);
+  EulerAngles e{};
+  double lock_measure;  // cos a2 (Tait-Bryan) or sin a2 (proper), >= 0
+  if (!seq.proper()) {
+    const int k = m;
+    lock_measure = std::hypot(R(i, i), R(i, j));
+    e.angle2 = atan2d(s * R(i, k), lock_measure);
+    e.angle1 = atan2d(-s * R(j, k), R(k, k));
+    e.angle3 = atan2d(-s * R(i, j), R(i, i));
+  } else {
+    lock_measure = std::hypot(R(i, j), R(i, m));
+    e.angle2 = atan2d(lock_measure, R(i, i));
+    e.angle1 = atan2d(R(j, i), -s * R(m, i));
+    e.angle3 = atan2d(R(i, j), s * R(i, m));
+  }
+  e.gimbal_lock = lock_measure <= tol;
+  if (e.gimbal_lock) {
+    // Only a1 ± a3 is defined.  With a3 = 0, R = R_i(a1) R_j(a2) and its
+    // column j is R_i(a1) e_j = e_j cos a1 + s e_m sin a1.  With a1 = 0,
+    // R = R_j(a2) R_k(a3) and its row j is e_j^T R_k(a3), whose m-th
+    // element is -s' sin a3 with s' the parity of (k, j, m).
+    if (policy == GimbalPolicy::zero_last) {
+      e.angle3 = 0;
+      e.angle1 = atan2d(s * R(m, j), R(j, j));
+    } else {
+      const int k = static_cast<int>(seq.axes[2]);
+      const int o = 3 - k - j;
+      e.angle1 = 0;
+      e.angle3 = atan2d(-parity(k, j) * R(j, o), R(j, j));
+    }
+  }
+  e.angle1 = wrap180(e.angle1);
+  e.angle3 = wrap180(e.angle3);
+  e.angle2 += 0.0;
+  return e;
+}
+
+RotationDefect rotation_defect(const Mat3& T) {
+  const Mat3 E = T.transpose() * T - Mat3::Identity();
+  return {E.cwiseAbs().maxCoeff(), T.determinant()};
+}
+
+void check_rotation(const Mat3& T, double tol) {
+  if (!T.allFinite()) throw Error("matrix has a non-finite element");
+  const RotationDefect d = rotation_defect(T);
+  char buf[160];
+  if (d.determinant < 0) {
+    std::snprintf(buf, sizeof buf, "matrix is not a rotation: determinant is %.6g (a reflection), not +1",
+                  d.determinant);
+    throw Error(buf);
+  }
+  if (d.orthonormality > tol) {
+    std::snprintf(buf, sizeof buf,
+                  "matrix is not a rotation: max |T^T T - I| = %.3g exceeds --tol %.3g", d.orthonormality,
+                  tol);
+    throw Error(buf);
+  }
+}
+
+Quaternion quaternion(const Mat3& T) {
+  // Shepperd: choose the largest of 4 q0^2, 4 q1^2, 4 q2^2, 4 q3^2 (from the
+  // trace and the diagonal) and divide by it, so no division is by a small
+  // number.  T = quat2dcm(q) gives T(1,2) - T(2,1) = 4 q0 q3 and so on.
+  const double t = T.trace();
+  const double d[4] = {t, T(0, 0), T(1, 1), T(2, 2)};
+  const int best = static_cast<int>(std::max_element(d, d + 4) - d);
+  Quaternion q{};
+  if (best == 0) {
+    const double r = std::sqrt(1 + t) * 2;  // 4 q0
+    q = {r / 4, (T(1, 2) - T(2, 1)) / r, (T(2, 0) - T(0, 2)) / r, (T(0, 1) - T(1, 0)) / r};
+  } else if (best == 1) {
+    const double r = std::sqrt(1 + 2 * T(0, 0) - t) * 2;  // 4 |q1|
+    q = {(T(1, 2) - T(2, 1)) / r, r / 4, (T(0, 1) + T(1, 0)) / r, (T(0, 2) + T(2, 0)) / r};
+  } else if (best == 2) {
+    const double r = std::sqrt(1 + 2 * T(1, 1) - t) * 2;
+    q = {(T(2, 0) - T(0, 2)) / r, (T(0, 1) + T(1, 0)) / r, r / 4, (T(1, 2) + T(2, 1)) / r};
+  } else {
+    const double r = std::sqrt(1 + 2 * T(2, 2) - t) * 2;
+    q = {(T(0, 1) - T(1, 0)) / r, (T(0, 2) + T(2, 0)) / r, (T(1, 2) + T(2, 1)) / r, r / 4};
+  }
+  if (q.q0 < 0) q = {-q.q0, -q.q1, -q.q2, -q.q3};
+  const double n = std::sqrt(q.q0 * q.q0 + q.q1 * q.q1 + q.q2 * q.q2 + q.q3 * q.q3);
+  return {q.q0 / n + 0.0, q.q1 / n + 0.0, q.q2 / n + 0.0, q.q3 / n + 0.0};
+}
+
+Mat3 matrix(const Quaternion& q) {
+  const double a = q.q0, b = q.q1, c = q.q2, d = q.q3;
+  Mat3 T;
+  T << a * a + b * b - c * c - d * d, 2 * (b * c + a * d), 2 * (b * d - a * c),
+       2 * (b * c - a * d), a * a - b * b + c * c - d * d, 2 * (c * d + a * b),
+       2 * (b * d + a * c), 2 * (c * d - a * b), a * a - b * b - c * c + d * d;
+  return T;
+}
+
+}  // namespace aeroframe

@@ -1,0 +1,96 @@
+// Transfer matrices (reference §2): elementary rotations, the twelve Euler
+// sequences, angle extraction with a gimbal-lock policy, DCM validation and
+// quaternions.
+//
+// Convention: every matrix here is *passive*.  T_{2/1} takes the coordinates
+// of a vector in frame 1 to its coordinates in frame 2, T_{2/1}[i][j] =
+// e_i(2) . e_j(1); chains compose right to left, T_31 = T_32 T_21; the
+// reverse transfer is the transpose.  Angles are in degrees.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <string_view>
+
+namespace aeroframe {
+
+using Mat3 = Eigen::Matrix3d;
+using Vec3 = Eigen::Vector3d;
+
+enum class Axis { x = 0, y = 1, z = 2 };
+
+/// Elementary transfer matrices: the frame turned by +a degrees about one axis.
+///   Tx(a) = [1 0 0; 0 ca sa; 0 -sa ca], Ty(b) = [cb 0 -sb; 0 1 0; sb 0 cb],
+///   Tz(c) = [cc sc 0; -sc cc 0; 0 0 1].
+Mat3 Tx(double a);
+Mat3 Ty(double b);
+Mat3 Tz(double c);
+Mat3 T_axis(Axis axis, double angle);
+
+/// An Euler sequence such as "zyx": the first letter is the first rotation.
+/// The twelve valid ones are the six Tait-Bryan (xyz xzy yxz yzx zxy zyx)
+/// and the six proper Euler sequences (xyx xzx yxy yzy zxz zyz).
+struct Sequence {
+  std::array<Axis, 3> axes;
+
+  /// Parses a sequence name, case-insensitive; throws Error otherwise.
+  static Sequence parse(std::string_view name);
+  /// The lower-case name, e.g. "zyx".
+  std::string name() const;
+  /// True for the proper Euler sequences (first axis = last axis).
+  bool proper() const { return axes[0] == axes[2]; }
+};
+
+/// The twelve names, in the order of the contract.
+inline constexpr std::array<std::string_view, 12> sequence_names = {
+    "xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"};
+
+/// T = T_{a3}(angle3) T_{a2}(angle2) T_{a1}(angle1) for the sequence a1 a2 a3:
+/// "zyx 30 10 20" is Tx(20) Ty(10) Tz(30), i.e. T_b0 for (psi, theta, phi).
+Mat3 euler_matrix(Sequence seq, double angle1, double angle2, double angle3);
+
+/// What to do with the free angle at gimbal lock, where only the sum or the
+/// difference of the first and third angles is defined.
+enum class GimbalPolicy {
+  zero_last,   ///< angle3 = 0 (MATLAB's ZeroR3, scipy)
+  zero_first,  ///< angle1 = 0
+};
+
+struct EulerAngles {
+  double angle1, angle2, angle3;  ///< degrees, first rotation first
+  bool gimbal_lock;               ///< the middle rotation is at a singularity
+};
+
+/// Angles of `seq` that reproduce T (T must be a rotation).  Ranges:
+/// angle1, angle3 in (-180, 180]; angle2 in [-90, 90] (Tait-Bryan) or
+/// [0, 180] (proper Euler).  Lock is declared when the cosine (Tait-Bryan)
+/// or sine (proper) of angle2 is at most `tol`; the free angle then follows
+/// `policy`.
+EulerAngles euler_angles(const Mat3& T, Sequence seq, GimbalPolicy policy, double tol);
+
+/// How far T is from a rotation: max |T^T T - I| over the elements, and
+/// its determinant.
+struct RotationDefect {
+  double orthonormality;  ///< max_ij |(T^T T - I)_ij|
+  double determinant;
+};
+RotationDefect rotation_defect(const Mat3& T);
+
+/// Throws Error unless T is orthonormal with det +1 within tol; the message
+/// says by how much it fails.
+void check_rotation(const Mat3& T, double tol);
+
+/// Unit quaternion, scalar first, MATLAB's angle2quat/quat2dcm convention:
+/// T = quat2dcm(q), so zyx (45°, 5.73°, 0) gives (0.9227, -0.0191, 0.0462, 0.3822).
+struct Quaternion {
+  double q0, q1, q2, q3;
+};
+
+/// Quaternion of a rotation matrix by Shepperd's method (largest of the four
+/// squared components first), sign fixed so that q0 >= 0.
+Quaternion quaternion(const Mat3& T);
+/// The transfer matrix of a unit quaternion.
+Mat3 matrix(const Quaternion& q);
+
+}  // namespace aeroframe

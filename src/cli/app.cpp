@@ -1,0 +1,178 @@
+#include "app.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+
+#include "aeroframe/error.hpp"
+#include "aeroframe/io/number.hpp"
+#include "aeroframe/version.hpp"
+
+namespace aeroframe::cli {
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : text) {
+    if (c == ',' || c == ' ' || c == '\t') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
+CLI::Option* add_value(Command& cmd, const std::string& option, const std::string& help) {
+  std::string name = option;
+  for (char& c : name)
+    if (c == '-') c = '_';
+  CLI::Option* o = cmd.app->add_option("--" + option, cmd.storage[name], help)->group("Inputs");
+  o->type_name("X|A:B:S");
+  cmd.value_names[o] = name;
+  return o;
+}
+
+namespace {
+
+// A positional value may be negative: `matrix x -30`.  CLI11 would read
+// "-30" as an option name, so the command line is rearranged first: the
+// options (with their values) stay, and the positionals move behind "--".
+std::vector<std::string> rearrange(CLI::App& root, const std::vector<std::string>& args) {
+  auto looks_negative = [](const std::string& t) {
+    return t.size() >= 2 && t[0] == '-' && (std::isdigit(static_cast<unsigned char>(t[1])) || t[1] == '.');
+  };
+  std::vector<std::string> out, positional;
+  CLI::App* sub = nullptr;
+  auto takes_value = [&](const std::string& name) {
+    const CLI::Option* o = sub ? sub->get_option_no_throw(name) : nullptr;
+    if (!o) o = root.get_option_no_throw(name);
+    return o && o->get_items_expected_max() > 0;
+  };
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const std::string& t = args[k];
+    if (t == "--") {
+      positional.insert(positional.end(), args.begin() + static_cast<long>(k) + 1, args.end());
+      break;
+    }
+    if (t.size() > 1 && t[0] == '-' && !looks_negative(t)) {
+      out.push_back(t);
+      const bool long_opt = t.rfind("--", 0) == 0;
+      if (t.find('=') == std::string::npos && (long_opt || t.size() == 2) && takes_value(t) && k + 1 < args.size())
+        out.push_back(args[++k]);
+      continue;
+    }
+    if (!sub) {
+      CLI::App* s = nullptr;
+      for (CLI::App* c : root.get_subcommands({}))
+        if (c->check_name(t)) s = c;
+      if (s) {
+        sub = s;
+        out.push_back(t);
+        continue;
+      }
+    }
+    positional.push_back(t);
+  }
+  if (!positional.empty()) {
+    out.push_back("--");
+    out.insert(out.end(), positional.begin(), positional.end());
+  }
+  return out;
+}
+
+}  // namespace
+
+int run(int argc, const char* const* argv) {
+  std::signal(SIGPIPE, SIG_IGN);  // a closed pipe is seen as EPIPE and ends the run quietly
+  Globals g;
+  CLI::App root{"aeroframe: flight-mechanics reference frames, transfer matrices and angle sets.\n"
+                "All angles in degrees unless --units rad; matrices are passive (T_b0 takes earth\n"
+                "coordinates to body coordinates).  See man aeroframe.",
+                "aeroframe"};
+  root.set_version_flag("--version", std::string("aeroframe ") + version);
+  root.require_subcommand(1);
+  const std::string out_g = "Output", batch_g = "Batch", conv_g = "Conventions";
+  root.add_option("-f,--format", g.format, "table|csv|tsv|json|ndjson (default: table, or the input's family)")
+      ->check(CLI::IsMember({"auto", "table", "csv", "tsv", "json", "ndjson"}))
+      ->group(out_g);
+  root.add_option("--precision", g.precision, "significant digits (default: shortest round-trip)")
+      ->check(CLI::Range(1, 17))
+      ->group(out_g);
+  root.add_option("--fields", g.fields, "select and order output fields: a,b,c")->group(out_g);
+  root.add_flag("--no-header", g.no_header, "no header row in CSV/TSV output")->group(out_g);
+  root.add_option("--heading", g.heading, "180: psi, chi in (-180,180]; 360: in [0,360)")
+      ->check(CLI::IsMember({"180", "360"}))
+      ->group(out_g);
+  root.add_option("-i,--input", g.input, "read rows from FILE (- for standard input)")->group(batch_g);
+  root.add_option("--input-format", g.input_format, "auto|csv|tsv|ws|ndjson|json")
+      ->check(CLI::IsMember({"auto", "csv", "tsv", "ws", "ndjson", "json"}))
+      ->group(batch_g);
+  root.add_option("--columns", g.columns, "names of the columns of a headerless input: a,b,c")->group(batch_g);
+  root.add_option("--on-error", g.on_error, "record|skip|abort: what a bad row does (default record)")
+      ->check(CLI::IsMember({"record", "skip", "abort"}))
+      ->group(batch_g);
+  root.add_option("--units", g.units, "deg|rad for every angle and angular rate, in and out (default deg)")
+      ->check(CLI::IsMember({"deg", "rad"}))
+      ->group(conv_g);
+  root.add_option("--tol", g.tol, "tolerance of checks: rotation matrices, gimbal lock, consistency (default 1e-9)")
+      ->check(CLI::PositiveNumber)
+      ->group(conv_g);
+  root.add_option("--gimbal", g.gimbal, "zero-last|zero-first: the free angle at gimbal lock (default zero-last)")
+      ->check(CLI::IsMember({"zero-last", "zero-first"}))
+      ->group(conv_g);
+
+  std::vector<Command*> commands;
+  add_matrix(root, g, commands);
+  for (auto& c : commands) c->app->fallthrough();
+
+  std::vector<std::string> args(argv + 1, argv + argc);
+  args = rearrange(root, args);
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed
+  try {
+    root.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return root.exit(e);  // --help, --version
+    std::fprintf(stderr, "aeroframe: %s\nRun 'aeroframe --help' or 'aeroframe COMMAND --help' for more.\n", e.what());
+    return 2;
+  }
+
+  for (auto& c : commands) {
+    if (!c->app->parsed()) continue;
+    try {
+      std::vector<std::pair<std::string, std::string>> values;
+      if (c->extra_values) values = c->extra_values();
+      for (const CLI::Option* o : c->app->parse_order()) {
+        const auto it = c->value_names.find(o);
+        if (it != c->value_names.end()) values.emplace_back(it->second, c->storage[it->second]);
+      }
+      io::RunOptions opt;
+      opt.format = g.format == "auto" ? io::OutputFormat::automatic : io::parse_output_format(g.format);
+      opt.sink.precision = g.precision;
+      opt.sink.header = !g.no_header;
+      opt.fields = split_list(g.fields);
+      opt.on_error = g.on_error == "skip" ? io::OnError::skip : g.on_error == "abort" ? io::OnError::abort
+                                                                                    : io::OnError::record;
+      opt.radians = g.units == "rad";
+      opt.heading360 = g.heading == "360";
+      opt.input = g.input;
+      opt.input_format = io::parse_input_format(g.input_format);
+      for (const auto& col : split_list(g.columns)) opt.columns.push_back(io::normalise_name(col));
+      opt.stdin_is_terminal = ::isatty(0) != 0;
+      return io::run(c->planner(g), values, opt);
+    } catch (const io::UsageError& e) {
+      std::fprintf(stderr, "aeroframe: %s\n", e.what());
+      return 2;
+    } catch (const Error& e) {
+      std::fprintf(stderr, "aeroframe: %s\n", e.what());
+      return 2;
+    }
+  }
+  return 2;
+}
+
+}  // namespace aeroframe::cli

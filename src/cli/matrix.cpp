@@ -1,0 +1,241 @@
+// aeroframe matrix: elementary matrices, Euler sequences, the matrix between
+// two named frames, or a checked DCM; shown as a matrix, a quaternion or
+// Euler angles.
+#include <fmt/format.h>
+
+#include <array>
+
+#include "aeroframe/degrees.hpp"
+#include "aeroframe/frames.hpp"
+#include "aeroframe/rotation.hpp"
+#include "app.hpp"
+
+namespace aeroframe::cli {
+
+namespace {
+
+const std::array<std::string, 9> element_names = {"m11", "m12", "m13", "m21", "m22", "m23", "m31", "m32", "m33"};
+
+// One representation asked for with --as.
+struct Representation {
+  enum Kind { matrix, quat, euler } kind = matrix;
+  Sequence seq{};
+};
+
+std::vector<Representation> parse_as(const std::string& text) {
+  std::vector<Representation> reps;
+  for (const auto& item : split_list(text)) {
+    Representation r;
+    if (item == "matrix") r.kind = Representation::matrix;
+    else if (item == "quat") r.kind = Representation::quat;
+    else if (item.rfind("euler:", 0) == 0) {
+      r.kind = Representation::euler;
+      r.seq = Sequence::parse(item.substr(6));
+    } else {
+      throw io::UsageError("--as: unknown representation \"" + item + "\" (matrix, quat, euler:SEQ)");
+    }
+    reps.push_back(r);
+  }
+  if (reps.empty()) reps.push_back(Representation{});
+  return reps;
+}
+
+// How the matrix of one row is made.
+enum class Form { axis, sequence, frames, dcm };
+
+struct Matrix {
+  Command cmd;
+  std::string what;
+  std::vector<std::string> positional;
+  std::string dcm;
+  std::string as = "matrix";
+
+  io::Planner planner(const Globals& g) {
+    const auto reps = parse_as(as);
+    const double tol = g.tol;
+    const GimbalPolicy policy = g.gimbal == "zero-first" ? GimbalPolicy::zero_first : GimbalPolicy::zero_last;
+    const std::string what_ = what;
+    const std::size_t npos = positional.size();
+    const bool has_dcm = !dcm.empty();
+    return [=](const std::vector<std::string>& known) {
+      io::Spec spec;
+      Form form;
+      Axis axis = Axis::x;
+      Sequence seq{};
+      Frame to = Frame::body, from = Frame::earth;
+      if (what_.empty()) {
+        bool dcm_columns = true;
+        for (const auto& m : element_names) dcm_columns = dcm_columns && io::has(known, m);
+        if (!has_dcm && !dcm_columns)
+          throw io::MissingInputs(
+              "matrix needs an axis (x|y|z), a sequence (zyx ...), a frame pair (b/0 ...) or --dcm");
+        form = Form::dcm;
+      } else if (has_dcm) {
+        throw io::UsageError("--dcm is the matrix itself: give it without " + what_);
+      } else if (what_.size() == 1 && what_.find_first_of("xyzXYZ") == 0) {
+        form = Form::axis;
+        axis = static_cast<Axis>(std::tolower(what_[0]) - 'x');
+      } else if (const auto slash = what_.find('/'); slash != std::string::npos) {
+        form = Form::frames;
+        to = parse_frame(what_.substr(0, slash));
+        from = parse_frame(what_.substr(slash + 1));
+      } else {
+        form = Form::sequence;
+        seq = Sequence::parse(what_);
+      }
+      const std::size_t want = form == Form::axis ? 1 : form == Form::sequence ? 3 : 0;
+      if (npos > want)
+        throw io::UsageError(form == Form::frames || form == Form::dcm
+                                 ? "matrix " + what_ + " takes its angles as options (--psi 30 ...), not positionally"
+                                 : fmt::format("matrix {} takes {} angle{}, got {}", what_, want, want > 1 ? "s" : "", npos));
+
+      // inputs
+      std::vector<std::string> frame_angles;  // names, in input order
+      if (form == Form::axis) {
+        spec.inputs.push_back(io::angle("angle"));
+      } else if (form == Form::sequence) {
+        for (const char* n : {"a1", "a2", "a3"}) spec.inputs.push_back(io::angle(n));
+      } else if (form == Form::dcm) {
+        for (const auto& m : element_names) spec.inputs.push_back(io::plain(m));
+      } else {
+        const auto ways = transfer_needs(to, from);
+        bool any = ways.empty();
+        std::vector<std::string_view> names;
+        for (const auto& way : ways) {
+          bool all = true;
+          for (auto n : way) all = all && io::has(known, n);
+          if (!all) continue;
+          any = true;
+          for (auto n : way)
+            if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+        }
+        if (!any) {
+          std::string msg = "matrix " + what_ + " needs ";
+          for (std::size_t w = 0; w < ways.size(); ++w) {
+            msg += w ? "; or " : "";
+            std::vector<std::string> missing;
+            for (auto n : ways[w])
+              if (!io::has(known, n)) missing.emplace_back(n);
+            msg += fmt::format("--{}", fmt::join(ways[w], " --"));
+            msg += fmt::format(" (missing {})", fmt::join(missing, ", "));
+          }
+          throw io::MissingInputs(msg);
+        }
+        // inputs in the reference's order
+        for (const char* n : {"psi", "theta", "phi", "chi", "gamma", "mu", "alpha", "beta"})
+          if (std::find(names.begin(), names.end(), n) != names.end()) {
+            frame_angles.emplace_back(n);
+            const std::string s = n;
+            spec.inputs.push_back(s == "theta" || s == "gamma" || s == "beta" ? io::limited_angle(s, 90) : io::angle(s));
+          }
+      }
+
+      // outputs
+      for (const auto& r : reps) {
+        if (r.kind == Representation::matrix) {
+          if (form != Form::dcm)
+            for (const auto& m : element_names) spec.outputs.push_back(io::plain(m));
+        } else if (r.kind == Representation::quat) {
+          for (const char* n : {"q0", "q1", "q2", "q3"}) spec.outputs.push_back(io::plain(n));
+        } else {
+          for (const char* n : {"angle1", "angle2", "angle3"}) spec.outputs.push_back(io::angle(n));
+          spec.outputs.push_back(io::flag(
+              "gimbal_lock", fmt::format("gimbal lock in {}: only the sum or difference of angle1 and angle3 is "
+                                         "defined; {} set to 0 (--gimbal)",
+                                         r.seq.name(), policy == GimbalPolicy::zero_last ? "angle3" : "angle1")));
+        }
+      }
+
+      // which slot holds which frame angle
+      auto slot = [&](std::string_view n) {
+        for (std::size_t k = 0; k < frame_angles.size(); ++k)
+          if (frame_angles[k] == n) return static_cast<int>(k);
+        return -1;
+      };
+      const std::array<int, 8> at = {slot("psi"), slot("theta"), slot("phi"), slot("chi"),
+                                     slot("gamma"), slot("mu"), slot("alpha"), slot("beta")};
+      spec.kernel = [=](const double* in, double* out) {
+        Mat3 T;
+        switch (form) {
+          case Form::axis: T = T_axis(axis, in[0]); break;
+          case Form::sequence: T = euler_matrix(seq, in[0], in[1], in[2]); break;
+          case Form::dcm:
+            for (int k = 0; k < 9; ++k) T(k / 3, k % 3) = in[k];
+            check_rotation(T, tol);
+            break;
+          default: {
+            FrameAngles fa;
+            if (at[0] >= 0) fa.attitude = Attitude{in[at[0]], in[at[1]], in[at[2]]};
+            if (at[3] >= 0) fa.path = Path{in[at[3]], in[at[4]], in[at[5]]};
+            if (at[6] >= 0) fa.alpha = in[at[6]];
+            if (at[7] >= 0) fa.beta = in[at[7]];
+            T = transfer(to, from, fa, tol);
+          }
+        }
+        double* o = out;
+        for (const auto& r : reps) {
+          if (r.kind == Representation::matrix) {
+            if (form == Form::dcm) continue;
+            for (int k = 0; k < 9; ++k) *o++ = T(k / 3, k % 3);
+          } else if (r.kind == Representation::quat) {
+            const Quaternion q = quaternion(T);
+            *o++ = q.q0;
+            *o++ = q.q1;
+            *o++ = q.q2;
+            *o++ = q.q3;
+          } else {
+            const EulerAngles e = euler_angles(T, r.seq, policy, tol);
+            *o++ = e.angle1;
+            *o++ = e.angle2;
+            *o++ = e.angle3;
+            *o++ = e.gimbal_lock ? 1 : 0;
+          }
+        }
+      };
+      return spec;
+    };
+  }
+};
+
+}  // namespace
+
+Command& add_matrix(CLI::App& root, Globals&, std::vector<Command*>& all) {
+  static Matrix m;  // lives as long as the program
+  m.cmd.app = root.add_subcommand("matrix", "transfer matrices: elementary, Euler sequences, named frames, DCM");
+  CLI::App* app = m.cmd.app;
+  app->footer(
+      "Examples:\n"
+      "  aeroframe matrix x 30                              Tx(30 deg)\n"
+      "  aeroframe matrix zyx 30 10 20                      Tx(20) Ty(10) Tz(30)\n"
+      "  aeroframe matrix b/0 --psi 30 --theta 10 --phi 20  T_b0\n"
+      "  aeroframe matrix --dcm \"1 0 0 0 0 1 0 -1 0\" --as euler:zyx");
+  app->add_option("what", m.what, "x|y|z, a sequence (zyx, zxz, ...), or frames TO/FROM of 0 b a i")->group("Inputs");
+  app->add_option("angles", m.positional, "the angle (axis) or the three angles (sequence), first rotation first")
+      ->group("Inputs");
+  for (const char* n : {"psi", "theta", "phi"}) add_value(m.cmd, n, std::string("attitude angle ") + n + " [angle]");
+  for (const char* n : {"chi", "gamma", "mu"}) add_value(m.cmd, n, std::string("path angle ") + n + " [angle]");
+  add_value(m.cmd, "alpha", "angle of attack [angle]");
+  add_value(m.cmd, "beta", "sideslip, > 0 with wind from the right [angle]");
+  app->add_option("--dcm", m.dcm, "a matrix to check and convert: \"m11 m12 m13 m21 ... m33\" (row by row)")
+      ->group("Inputs");
+  app->add_option("--as", m.as, "matrix|quat|euler:SEQ, or several: quat,euler:zyx (default matrix)")
+      ->group("Output");
+  m.cmd.extra_values = [] {
+    std::vector<std::pair<std::string, std::string>> v;
+    if (!m.dcm.empty()) {
+      const auto parts = split_list(m.dcm);
+      if (parts.size() != 9)
+        throw io::UsageError(fmt::format("--dcm takes 9 numbers (row by row), got {}", parts.size()));
+      for (std::size_t k = 0; k < 9; ++k) v.emplace_back(element_names[k], parts[k]);
+    }
+    const bool axis = m.what.size() == 1;
+    for (std::size_t k = 0; k < m.positional.size(); ++k)
+      v.emplace_back(axis ? std::string("angle") : fmt::format("a{}", k + 1), m.positional[k]);
+    return v;
+  };
+  m.cmd.planner = [](const Globals& g) { return m.planner(g); };
+  all.push_back(&m.cmd);
+  return m.cmd;
+}
+
+}  // namespace aeroframe::cli
