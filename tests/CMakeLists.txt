@@ -1,1 +1,28 @@
+find_package(Catch2 2 REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+include(Catch)
 
+# One test file per library header, as {fmt} does.
+add_executable(unit_tests
+  main.cpp
+  test_degrees.cpp
+  test_rotation.cpp
+  test_frames.cpp
+  test_number.cpp
+  test_sweep.cpp
+  test_source.cpp
+  test_engine.cpp)
+target_link_libraries(unit_tests PRIVATE aeroframe_io Catch2::Catch2 aeroframe_warnings)
+catch_discover_tests(unit_tests)
+
+# Golden tests of the real binary: exact stdout, stderr and exit status.
+file(GLOB golden_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.t)
+foreach(case ${golden_cases})
+  get_filename_component(name ${case} NAME_WE)
+  add_test(NAME cli.${name}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden.py $<TARGET_FILE:aeroframe_cli> ${case})
+endforeach()
+
+# The README's console examples, run as they are written.
+add_test(NAME readme.examples
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden.py $<TARGET_FILE:aeroframe_cli> ${PROJECT_SOURCE_DIR}/README.md)

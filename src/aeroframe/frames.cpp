@@ -104,10 +104,10 @@ Mat3 transfer(Frame to, Frame from, const FrameAngles& known, double tol) {
       throw Error(buf);
     }
   }
-  // The shorter way first: fewer elementary products, and the one a reader
-  // of the reference expects (T_a0 from the path angles, not through b).
+  // The way with fewer angles first: fewer elementary products, and the one a
+  // reader of the reference expects (T_a0 from the path angles, not through b).
   int dirs[2] = {+1, -1};
-  if (walk(f, t, -1).size() < walk(f, t, +1).size()) std::swap(dirs[0], dirs[1]);
+  if (needs_of(walk(f, t, -1)).size() < needs_of(walk(f, t, +1)).size()) std::swap(dirs[0], dirs[1]);
   for (int dir : dirs) {
     const auto edges = walk(f, t, dir);
     bool ok = true;

@@ -55,7 +55,6 @@ struct Matrix {
     const double tol = g.tol;
     const GimbalPolicy policy = g.gimbal == "zero-first" ? GimbalPolicy::zero_first : GimbalPolicy::zero_last;
     const std::string what_ = what;
-    const std::size_t npos = positional.size();
     const bool has_dcm = !dcm.empty();
     return [=](const std::vector<std::string>& known) {
       io::Spec spec;
@@ -83,12 +82,6 @@ struct Matrix {
         form = Form::sequence;
         seq = Sequence::parse(what_);
       }
-      const std::size_t want = form == Form::axis ? 1 : form == Form::sequence ? 3 : 0;
-      if (npos > want)
-        throw io::UsageError(form == Form::frames || form == Form::dcm
-                                 ? "matrix " + what_ + " takes its angles as options (--psi 30 ...), not positionally"
-                                 : fmt::format("matrix {} takes {} angle{}, got {}", what_, want, want > 1 ? "s" : "", npos));
-
       // inputs
       std::vector<std::string> frame_angles;  // names, in input order
       if (form == Form::axis) {
@@ -141,8 +134,9 @@ struct Matrix {
           for (const char* n : {"angle1", "angle2", "angle3"}) spec.outputs.push_back(io::angle(n));
           spec.outputs.push_back(io::flag(
               "gimbal_lock", fmt::format("gimbal lock in {}: only the sum or difference of angle1 and angle3 is "
-                                         "defined; {} set to 0 (--gimbal)",
-                                         r.seq.name(), policy == GimbalPolicy::zero_last ? "angle3" : "angle1")));
+                                         "defined; {} set to 0 (--gimbal {})",
+                                         r.seq.name(), policy == GimbalPolicy::zero_last ? "angle3" : "angle1",
+                                         policy == GimbalPolicy::zero_last ? "zero-last" : "zero-first")));
         }
       }
 
@@ -229,6 +223,12 @@ Command& add_matrix(CLI::App& root, Globals&, std::vector<Command*>& all) {
       for (std::size_t k = 0; k < 9; ++k) v.emplace_back(element_names[k], parts[k]);
     }
     const bool axis = m.what.size() == 1;
+    const bool sequence = !axis && !m.what.empty() && m.what.find('/') == std::string::npos;
+    const std::size_t most = axis ? 1 : sequence ? 3 : 0;
+    if (m.positional.size() > most)
+      throw io::UsageError(most == 0 ? "matrix " + m.what + " takes its angles as options (--psi 30 ...), not positionally"
+                                     : fmt::format("matrix {} takes {} angle{}, got {}", m.what, most,
+                                                   most > 1 ? "s" : "", m.positional.size()));
     for (std::size_t k = 0; k < m.positional.size(); ++k)
       v.emplace_back(axis ? std::string("angle") : fmt::format("a{}", k + 1), m.positional[k]);
     return v;

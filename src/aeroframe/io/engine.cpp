@@ -55,6 +55,16 @@ struct InputFile {
   }
 };
 
+// The planner's spec, checked: every input it needs must be known.
+Spec plan_checked(const Planner& plan, const std::vector<std::string>& known) {
+  Spec spec = plan(known);
+  std::vector<std::string> missing;
+  for (const auto& f : spec.inputs)
+    if (!has(known, f.name)) missing.push_back(f.name);
+  if (!missing.empty()) throw MissingInputs(fmt::format("missing input {}", fmt::join(missing, ", ")));
+  return spec;
+}
+
 }  // namespace
 
 int run(const Planner& plan, const std::vector<std::pair<std::string, std::string>>& values,
@@ -95,7 +105,7 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
   std::string missing;  // why the command line alone was not enough
   if (!batch) {
     try {
-      spec = plan(cli_names);
+      spec = plan_checked(plan, cli_names);
     } catch (const MissingInputs& e) {
       if (opt.stdin_is_terminal || !sweeps.empty()) throw;
       batch = true;  // the rest of each row comes from standard input
@@ -131,7 +141,7 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
           throw UsageError(fmt::format("{} is given both as a column and as --{}", c, c));
       std::vector<std::string> known = cli_names;
       known.insert(known.end(), src->columns().begin(), src->columns().end());
-      spec = plan(known);
+      spec = plan_checked(plan, known);
     } else {
       src = open_sweeps(sweep_names, sweeps);
     }
@@ -160,8 +170,7 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
     if (it != cols.end()) {
       col_of[s] = static_cast<int>(it - cols.begin());
     } else {
-      const auto c = std::find(cli_names.begin(), cli_names.end(), n);
-      if (c == cli_names.end()) throw MissingInputs("missing input " + n);
+      const auto c = std::find(cli_names.begin(), cli_names.end(), n);  // known: plan_checked
       base[s] = constants[static_cast<std::size_t>(c - cli_names.begin())];
     }
   }
@@ -205,6 +214,7 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
   int status = 0;
   try {
     auto sink = make_sink(format, chosen, out, opt.sink);
+    src->on_refill([&out] { out.flush(); });  // results reach a pipe before the input ends
     const std::size_t ncol = cols.size();
     std::vector<double> colv(ncol, 0.0), rec(nin + nout, 0.0), in(nin, 0.0), outv(nout, 0.0), selv(sel.size());
     std::unique_ptr<bool[]> colp(new bool[ncol + 1]), recp(new bool[nin + nout]), selp(new bool[sel.size() + 1]);

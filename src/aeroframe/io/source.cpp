@@ -66,6 +66,7 @@ bool LineReader::fill() {
     cap_ *= 2;
     buf_.resize(cap_ + simdjson::SIMDJSON_PADDING);
   }
+  if (refill_hook_) refill_hook_();
   for (;;) {
     const ssize_t n = ::read(fd_, buf_.data() + end_, cap_ - end_);
     if (n > 0) {
@@ -262,6 +263,7 @@ class DelimitedSource final : public RowSource {
   }
 
   InputFormat format() const override { return fmt_; }
+  void on_refill(std::function<void()> hook) override { reader_->on_refill(std::move(hook)); }
 
  private:
   static char delimiter(InputFormat f) {
@@ -304,8 +306,11 @@ class ObjectReader {
       return;
     }
     simdjson::ondemand::object obj;
-    if (doc.get_object().get(obj)) {
-      fail("not a JSON object");
+    if (const auto err = doc.get_object().get(obj)) {
+      simdjson::ondemand::json_type t;
+      const bool typed = err == simdjson::INCORRECT_TYPE && !doc.type().get(t);
+      fail(typed ? fmt::format("not a JSON object but {}", json_type_name(t))
+                 : fmt::format("not valid JSON ({})", simdjson::error_message(err)));
       return;
     }
     std::size_t seen = 0;
@@ -401,6 +406,7 @@ class NdjsonSource final : public RowSource {
   }
 
   InputFormat format() const override { return InputFormat::ndjson; }
+  void on_refill(std::function<void()> hook) override { reader_->on_refill(std::move(hook)); }
 
  private:
   std::unique_ptr<LineReader> reader_;
@@ -430,6 +436,7 @@ class JsonArraySource final : public RowSource {
   }
 
   InputFormat format() const override { return InputFormat::json; }
+  void on_refill(std::function<void()> hook) override { reader_->on_refill(std::move(hook)); }
 
  private:
   // Next byte of the input, or -1 at the end.
@@ -495,7 +502,10 @@ class JsonArraySource final : public RowSource {
           --pos_;
           break;
         }
-        --depth;
+        if (--depth == 0) {  // the element is complete
+          elem_.push_back(static_cast<char>(c));
+          break;
+        }
       } else if (c == ',' && depth == 0) {
         --pos_;
         break;
@@ -575,7 +585,8 @@ std::unique_ptr<RowSource> open_batch(int fd, InputFormat format, const std::vec
     else if (line[i] == '[') format = InputFormat::json;
     else if (line.find(',') != std::string_view::npos) format = InputFormat::csv;
     else if (line.find('\t') != std::string_view::npos) format = InputFormat::tsv;
-    else format = InputFormat::whitespace;
+    else if (line.find_first_of(" ", i) < line.find_last_not_of(" ")) format = InputFormat::whitespace;
+    else format = InputFormat::csv;  // a single column: CSV, the common case
     reader->unget();
   }
   if (format == InputFormat::ndjson || format == InputFormat::json) {

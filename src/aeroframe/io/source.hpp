@@ -11,6 +11,7 @@
 #include <simdjson.h>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -45,6 +46,9 @@ class LineReader {
   void unget() { pending_ = true; }
   /// 1-based number of the line last returned.
   std::uint64_t line_number() const { return line_; }
+  /// Called before each read(2) that may wait for more input, so that what
+  /// was computed so far reaches the reader of our output first.
+  void on_refill(std::function<void()> hook) { refill_hook_ = std::move(hook); }
   /// Bytes readable from `p` on (for simdjson::padded_string_view).
   std::size_t capacity_from(const char* p) const { return static_cast<std::size_t>(buf_.data() + buf_.size() - p); }
 
@@ -57,6 +61,7 @@ class LineReader {
   bool eof_ = false, pending_ = false, first_ = true;
   std::string_view last_;
   std::uint64_t line_ = 0;
+  std::function<void()> refill_hook_;
 };
 
 /// How a row fared; `error` is empty for a good row.
@@ -79,6 +84,8 @@ class RowSource {
   virtual std::string_view unit() const { return "line"; }
   /// The format family of the input, for the default output format.
   virtual InputFormat format() const = 0;
+  /// See LineReader::on_refill; sources without a reader ignore it.
+  virtual void on_refill(std::function<void()>) {}
 
  protected:
   std::vector<std::string> columns_;

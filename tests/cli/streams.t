@@ -1,0 +1,45 @@
+# Streams: a closed pipe ends quietly, a full disk is an error, results
+# reach a pipe before the input ends.
+# head closes the pipe after two lines of a 12 MB output: no message, status 0.
+$ aeroframe matrix b/0 --psi 0:359:1 --theta -89:89:1 --phi 0 -f csv | head -2
+psi,theta,phi,m11,m12,m13,m21,m22,m23,m31,m32,m33
+0,-89,0,0.01745240643728351,0,0.9998476951563913,0,1,0,-0.9998476951563913,0,0.01745240643728351
+
+# A write error is reported and gives status 1.
+$ aeroframe matrix x 30 -f csv > /dev/full
+2> aeroframe: write error: No space left on device
+[1]
+
+# The first row comes out while the input is still open (the writer
+# flushes before each read that may wait); timeout then stops the run.
+$ { printf 'angle\n30\n'; sleep 3; } | (timeout 1 aeroframe matrix x -f csv --fields m22; echo "status $?")
+m22
+0.8660254037844386
+status 124
+
+# Standard input is read when the command line lacks inputs and stdin is not a terminal.
+$ printf 'a1,a2,a3\n30,10,20\n' | aeroframe matrix zyx --as quat -f csv --precision 6
+a1,a2,a3,q0,q1,q2,q3
+30,10,20,0.951549,0.144878,0.127679,0.239298
+
+# ... and a command line that is complete does not read it.
+$ printf 'junk\n' | aeroframe matrix x 90 -f csv --fields m23
+m23
+1
+
+# --input - reads standard input explicitly.
+$ printf 'angle\n90\n' | aeroframe matrix x --input - -f csv --fields m23
+m23
+1
+
+$ aeroframe matrix x --input missing.csv
+2> aeroframe: cannot open missing.csv: No such file or directory
+[1]
+
+$ aeroframe matrix x --input .
+2> aeroframe: cannot read .: it is a directory
+[1]
+
+$ aeroframe matrix x
+2> aeroframe: missing input angle (and standard input has no rows)
+[2]

@@ -1,0 +1,132 @@
+#include "aeroframe/frames.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "aeroframe/degrees.hpp"
+#include "aeroframe/error.hpp"
+
+using namespace aeroframe;
+using Catch::Matchers::Contains;
+using Catch::Matchers::Equals;
+
+namespace {
+
+double max_diff(const Mat3& a, const Mat3& b) { return (a - b).cwiseAbs().maxCoeff(); }
+
+Mat3 rows(std::initializer_list<double> v) {
+  Mat3 m;
+  auto it = v.begin();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = *it++;
+  return m;
+}
+
+// A consistent set of all the angles: path from attitude and incidence
+// through T_a0 = T_ab T_b0, extracted as the zyx sequence.
+FrameAngles consistent(double psi, double theta, double phi, double alpha, double beta) {
+  const Mat3 Ta0 = T_ba({alpha, beta}).transpose() * T_b0({psi, theta, phi});
+  const EulerAngles e = euler_angles(Ta0, Sequence::parse("zyx"), GimbalPolicy::zero_last, 1e-12);
+  return {Attitude{psi, theta, phi}, Path{e.angle1, e.angle2, e.angle3}, alpha, beta};
+}
+
+}  // namespace
+
+TEST_CASE("frame names and aliases") {
+  CHECK(parse_frame("0") == Frame::earth);
+  CHECK(parse_frame("NED") == Frame::earth);
+  CHECK(parse_frame("earth") == Frame::earth);
+  CHECK(parse_frame("b") == Frame::body);
+  CHECK(parse_frame("Body") == Frame::body);
+  CHECK(parse_frame("wind") == Frame::aero);
+  CHECK(parse_frame("aero") == Frame::aero);
+  CHECK(parse_frame("i") == Frame::stability);
+  CHECK(parse_frame("stability") == Frame::stability);
+  CHECK_THROWS_WITH(parse_frame("x"), Contains("unknown frame \"x\""));
+}
+
+TEST_CASE("T_b0, T_a0 and T_ba match the reference's expanded matrices") {
+  const double psi = GENERATE(take(20, random(-180.0, 180.0)));
+  const double theta = GENERATE(take(3, random(-90.0, 90.0)));
+  const double phi = GENERATE(take(3, random(-180.0, 180.0)));
+  const double cps = cosd(psi), sps = sind(psi), ct = cosd(theta), st = sind(theta), cph = cosd(phi),
+               sph = sind(phi);
+  // T_b0 as written in the reference, §3
+  const Mat3 ref = rows({ct * cps, ct * sps, -st,
+                         sph * st * cps - cph * sps, sph * st * sps + cph * cps, sph * ct,
+                         cph * st * cps + sph * sps, cph * st * sps - sph * cps, cph * ct});
+  CHECK(max_diff(T_b0({psi, theta, phi}), ref) <= 1e-15);
+  CHECK(max_diff(T_a0({psi, theta, phi}), ref) <= 1e-15);  // same form with (chi, gamma, mu)
+  // T_ba, with alpha = psi / 2 and beta = theta as samples
+  const double a = psi / 2, b = theta, ca = cosd(a), sa = sind(a), cb = cosd(b), sb = sind(b);
+  const Mat3 ref_ba = rows({ca * cb, -ca * sb, -sa, sb, cb, 0, sa * cb, -sa * sb, ca});
+  CHECK(max_diff(T_ba({a, b}), ref_ba) <= 1e-15);
+  CHECK(max_diff(T_ba({a, b}), T_bi(a) * T_ia(b)) <= 1e-15);
+}
+
+TEST_CASE("useful columns: weight direction and air velocity direction") {
+  const double theta = 20, phi = -35, alpha = 7, beta = -3, chi = 100, gamma = 12;
+  // local vertical in Rb: z_0 = (-s theta, c theta s phi, c theta c phi)
+  const Vec3 z0 = T_b0({10, theta, phi}) * Vec3(0, 0, 1);
+  CHECK((z0 - Vec3(-sind(theta), cosd(theta) * sind(phi), cosd(theta) * cosd(phi))).norm() <= 1e-15);
+  // x_a in Rb = (c alpha c beta, s beta, s alpha c beta)
+  const Vec3 xa = T_ba({alpha, beta}) * Vec3(1, 0, 0);
+  CHECK((xa - Vec3(cosd(alpha) * cosd(beta), sind(beta), sind(alpha) * cosd(beta))).norm() <= 1e-15);
+  // positive sideslip: the air velocity has a positive component along y_b
+  CHECK((T_ba({0, 5}) * Vec3(1, 0, 0)).y() > 0);
+  // x_a in R0 = (c gamma c chi, c gamma s chi, -s gamma)
+  const Vec3 xa0 = T_a0({chi, gamma, 40}).transpose() * Vec3(1, 0, 0);
+  CHECK((xa0 - Vec3(cosd(gamma) * cosd(chi), cosd(gamma) * sind(chi), -sind(gamma))).norm() <= 1e-15);
+}
+
+TEST_CASE("transfer between any two frames: reverse is the transpose, chains compose") {
+  const double psi = GENERATE(take(6, random(-180.0, 180.0)));
+  const double theta = GENERATE(take(2, random(-80.0, 80.0)));
+  const double alpha = GENERATE(take(2, random(-30.0, 30.0)));
+  const FrameAngles k = consistent(psi, theta, 25, alpha, -4);
+  const Frame all[] = {Frame::earth, Frame::body, Frame::stability, Frame::aero};
+  for (Frame x : all)
+    for (Frame y : all) {
+      INFO(symbol(x) << "/" << symbol(y));
+      const Mat3 T = transfer(x, y, k, 1e-9);
+      CHECK(max_diff(T, transfer(y, x, k, 1e-9).transpose()) <= 1e-15);
+      CHECK((T.transpose() * T - Mat3::Identity()).cwiseAbs().maxCoeff() <= 1e-15);
+      for (Frame z : all) CHECK(max_diff(transfer(x, z, k, 1e-9), T * transfer(y, z, k, 1e-9)) <= 1e-14);
+    }
+  CHECK(max_diff(transfer(Frame::body, Frame::earth, k, 1e-9), T_b0(*k.attitude)) == 0);
+  CHECK(max_diff(transfer(Frame::aero, Frame::earth, k, 1e-9), T_a0(*k.path)) == 0);
+  CHECK(max_diff(transfer(Frame::body, Frame::aero, k, 1e-9), T_ba({*k.alpha, *k.beta})) <= 1e-16);
+}
+
+TEST_CASE("transfer takes the way whose angles are known") {
+  FrameAngles k;
+  k.attitude = Attitude{30, 10, 20};
+  k.alpha = 5;
+  k.beta = 2;
+  const Mat3 Ta0 = transfer(Frame::aero, Frame::earth, k, 1e-9);
+  CHECK(max_diff(Ta0, T_ba({5, 2}).transpose() * T_b0({30, 10, 20})) <= 1e-15);
+  FrameAngles only_alpha;
+  only_alpha.alpha = 5;
+  CHECK(max_diff(transfer(Frame::body, Frame::stability, only_alpha, 1e-9), Ty(5)) == 0);
+}
+
+TEST_CASE("transfer names what is missing and rejects angles that disagree") {
+  FrameAngles k;
+  k.attitude = Attitude{30, 10, 20};
+  CHECK_THROWS_WITH(transfer(Frame::aero, Frame::earth, k, 1e-9),
+                    Equals("T_a0 needs chi gamma mu, or psi theta phi alpha beta"));
+  CHECK_THROWS_WITH(transfer(Frame::stability, Frame::body, {}, 1e-9),
+                    Equals("T_ib needs alpha, or psi theta phi chi gamma mu beta"));
+  FrameAngles bad = consistent(30, 10, 20, 5, 2);
+  bad.path->gamma += 1e-3;
+  CHECK_THROWS_WITH(transfer(Frame::body, Frame::earth, bad, 1e-9), Contains("disagree"));
+  CHECK_NOTHROW(transfer(Frame::body, Frame::earth, bad, 1e-3));
+}
+
+TEST_CASE("transfer_needs lists the shorter way first") {
+  const auto n = transfer_needs(Frame::aero, Frame::earth);
+  REQUIRE(n.size() == 2);
+  CHECK(n[0] == std::vector<std::string_view>{"chi", "gamma", "mu"});
+  CHECK(n[1] == std::vector<std::string_view>{"psi", "theta", "phi", "alpha", "beta"});
+  CHECK(transfer_needs(Frame::body, Frame::body).empty());
+}

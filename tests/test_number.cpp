@@ -1,0 +1,78 @@
+#include "aeroframe/io/number.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+#include <string>
+
+using namespace aeroframe::io;
+
+namespace {
+std::string fmt_num(double v, int precision = 0) {
+  char buf[max_number_chars];
+  return std::string(buf, format_number(buf, v, precision));
+}
+}  // namespace
+
+TEST_CASE("parse_number accepts decimal numbers, a leading + and blanks around") {
+  struct Case { const char* text; double value; };
+  const Case ok[] = {{"30", 30},       {"-30", -30},   {"+5", 5},         {"  12.5\t", 12.5}, {".5", 0.5},
+                     {"5.", 5},        {"1e3", 1000},  {"-1.5E-3", -1.5e-3}, {"0", 0},       {"-0", 0},
+                     {"1e-310", 1e-310}, {"4.9e-324", 4.9e-324}};
+  for (const auto& c : ok) {
+    double v = -999;
+    INFO(c.text);
+    CHECK(parse_number(c.text, v) == NumStatus::ok);
+    CHECK(v == c.value);
+  }
+}
+
+TEST_CASE("parse_number rejects what is not a plain finite number") {
+  struct Case { const char* text; NumStatus status; };
+  const Case bad[] = {{"", NumStatus::empty},           {"  ", NumStatus::empty},
+                      {"abc", NumStatus::not_number},   {"12abc", NumStatus::not_number},
+                      {"0x1p3", NumStatus::not_number}, {"0x10", NumStatus::not_number},
+                      {"1 2", NumStatus::not_number},   {"++1", NumStatus::not_number},
+                      {"+-1", NumStatus::not_number},   {"--1", NumStatus::not_number},
+                      {"1,5", NumStatus::not_number},   {"nan", NumStatus::not_finite},
+                      {"-nan", NumStatus::not_finite},  {"NaN", NumStatus::not_finite},
+                      {"inf", NumStatus::not_finite},   {"-Infinity", NumStatus::not_finite},
+                      {"1e400", NumStatus::out_of_range}, {"-1e400", NumStatus::out_of_range},
+                      {"1e", NumStatus::not_number},    {"+", NumStatus::not_number}};
+  for (const auto& c : bad) {
+    double v = 42;
+    INFO(c.text);
+    CHECK(parse_number(c.text, v) == c.status);
+    CHECK(v == 42);  // untouched
+  }
+  double nul = 0;
+  CHECK(parse_number(std::string_view("1\0", 2), nul) == NumStatus::not_number);  // a NUL byte
+}
+
+TEST_CASE("describe names the problem and quotes the text") {
+  CHECK(describe(NumStatus::not_number, "abc") == "not a number: \"abc\"");
+  CHECK(describe(NumStatus::empty, "") == "empty value");
+  CHECK(describe(NumStatus::not_finite, "nan") == "not a finite number: \"nan\"");
+  CHECK(describe(NumStatus::out_of_range, "1e400") == "out of the range of a double: \"1e400\"");
+  CHECK(quote(std::string(50, 'x')) == "\"" + std::string(40, 'x') + "...\"");
+  CHECK(quote(std::string_view("a\0\xff", 3)) == "\"a\\x00\\xff\"");
+}
+
+TEST_CASE("format_number is shortest round-trip and never prints -0") {
+  CHECK(fmt_num(30) == "30");
+  CHECK(fmt_num(0.1) == "0.1");
+  CHECK(fmt_num(-0.0) == "0");
+  CHECK(fmt_num(1e-5) == "1e-05");
+  CHECK(fmt_num(0.8660254037844386) == "0.8660254037844386");
+  CHECK(fmt_num(1.0 / 3, 4) == "0.3333");
+  CHECK(fmt_num(30.000000000000004, 6) == "30");
+  CHECK(fmt_num(-0.0, 3) == "0");
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1e6, 1e6);
+  for (int i = 0; i < 2000; ++i) {  // round trip through our own parser
+    const double x = u(rng) * std::pow(10.0, static_cast<int>(rng() % 40) - 20);
+    double y = 0;
+    REQUIRE(parse_number(fmt_num(x), y) == NumStatus::ok);
+    CHECK(y == x);
+  }
+}
