@@ -61,17 +61,30 @@ Mat3 edge_forward(int e, const FrameAngles& k) {
   }
 }
 
-// The edges walked from `from` to `to` going forward (+1) or backward (-1).
-std::vector<int> walk(int from, int to, int dir) {
-  std::vector<int> edges;
-  for (int n = from; n != to; n = (n + dir + 4) % 4) edges.push_back(dir > 0 ? n : (n + 3) % 4);
-  return edges;
+// The edges walked from `from` to `to` going forward (+1) or backward (-1):
+// at most three of the four, kept in place (transfer runs once per row).
+struct Walk {
+  std::array<int, 4> edge{};
+  int count = 0;
+  int names = 0;  // how many angles the walk needs
+};
+
+constexpr std::array<int, 4> edge_name_count = {3, 1, 1, 3};
+
+Walk walk(int from, int to, int dir) {
+  Walk w;
+  for (int n = from; n != to; n = (n + dir + 4) % 4) {
+    const int e = dir > 0 ? n : (n + 3) % 4;
+    w.edge[w.count++] = e;
+    w.names += edge_name_count[e];
+  }
+  return w;
 }
 
-std::vector<std::string_view> needs_of(const std::vector<int>& edges) {
+std::vector<std::string_view> needs_of(const Walk& w) {
   std::vector<std::string_view> names;
-  for (int e : edges)
-    for (std::string_view n : edge_angles[e])
+  for (int k = 0; k < w.count; ++k)
+    for (std::string_view n : edge_angles[w.edge[k]])
       if (!n.empty()) names.push_back(n);
   return names;
 }
@@ -81,8 +94,8 @@ std::vector<std::string_view> needs_of(const std::vector<int>& edges) {
 std::vector<std::vector<std::string_view>> transfer_needs(Frame to, Frame from) {
   const int f = static_cast<int>(from), t = static_cast<int>(to);
   if (f == t) return {};
-  auto fw = walk(f, t, +1), bw = walk(f, t, -1);
-  if (needs_of(bw).size() < needs_of(fw).size()) std::swap(fw, bw);
+  Walk fw = walk(f, t, +1), bw = walk(f, t, -1);
+  if (bw.names < fw.names) std::swap(fw, bw);
   return {needs_of(fw), needs_of(bw)};
 }
 
@@ -106,15 +119,21 @@ Mat3 transfer(Frame to, Frame from, const FrameAngles& known, double tol) {
   }
   // The way with fewer angles first: fewer elementary products, and the one a
   // reader of the reference expects (T_a0 from the path angles, not through b).
+  Walk ways[2] = {walk(f, t, +1), walk(f, t, -1)};
   int dirs[2] = {+1, -1};
-  if (needs_of(walk(f, t, -1)).size() < needs_of(walk(f, t, +1)).size()) std::swap(dirs[0], dirs[1]);
-  for (int dir : dirs) {
-    const auto edges = walk(f, t, dir);
+  if (ways[1].names < ways[0].names) {
+    std::swap(ways[0], ways[1]);
+    std::swap(dirs[0], dirs[1]);
+  }
+  for (int k = 0; k < 2; ++k) {
+    const Walk& w = ways[k];
     bool ok = true;
-    for (int e : edges) ok = ok && edge_known(e, known);
+    for (int i = 0; i < w.count; ++i) ok = ok && edge_known(w.edge[i], known);
     if (!ok) continue;
-    Mat3 T = Mat3::Identity();
-    for (int e : edges) T = (dir > 0 ? edge_forward(e, known) : edge_forward(e, known).transpose()) * T;
+    Mat3 T = edge_forward(w.edge[0], known);
+    if (dirs[k] < 0) T.transposeInPlace();
+    for (int i = 1; i < w.count; ++i)
+      T = (dirs[k] > 0 ? edge_forward(w.edge[i], known) : edge_forward(w.edge[i], known).transpose()) * T;
     return T;
   }
   std::string msg = "T_";
