@@ -223,3 +223,15 @@ $ aeroframe matrix x 30 --fields m11,zz
 $ aeroframe matrix b/0 --psi 30 --theta 10
 2> aeroframe: matrix b/0 needs --psi --theta --phi (missing phi); or --chi --gamma --mu --beta --alpha (missing chi, gamma, mu, beta, alpha) (and standard input has no rows)
 [2]
+
+$ aeroframe matrix b/0 --as quat --input attitude.ndjson --precision 6 --on-error skip
+{"psi":30,"theta":10,"phi":20,"q0":0.951549,"q1":0.144878,"q2":0.127679,"q3":0.239298}
+{"psi":90,"theta":0,"phi":0,"q0":0.707107,"q1":0,"q2":0,"q3":0.707107}
+2> aeroframe: line 2: theta: expected a number, got a string
+[1]
+
+$ aeroframe matrix b/0 --as quat --input attitude.ndjson --precision 6 --on-error abort -f csv
+psi,theta,phi,q0,q1,q2,q3
+30,10,20,0.951549,0.144878,0.127679,0.239298
+2> aeroframe: line 2: theta: expected a number, got a string
+[1]
