@@ -35,7 +35,9 @@ configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/aerofram
 # The library: the mathematics, no text, no streams.
 add_library(aeroframe
   src/aeroframe/rotation.cpp
-  src/aeroframe/frames.cpp)
+  src/aeroframe/frames.cpp
+  src/aeroframe/conversions.cpp
+  src/aeroframe/rates.cpp)
 add_library(aeroframe::aeroframe ALIAS aeroframe)
 target_include_directories(aeroframe PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
@@ -58,7 +60,9 @@ target_link_libraries(aeroframe_io PUBLIC aeroframe fmt::fmt simdjson::simdjson 
 add_executable(aeroframe_cli
   src/cli/main.cpp
   src/cli/app.cpp
-  src/cli/matrix.cpp)
+  src/cli/matrix.cpp
+  src/cli/angles.cpp
+  src/cli/rates.cpp)
 set_target_properties(aeroframe_cli PROPERTIES OUTPUT_NAME aeroframe)
 target_link_libraries(aeroframe_cli PRIVATE aeroframe_io CLI11::CLI11 aeroframe_warnings)
 

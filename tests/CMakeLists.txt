@@ -11,7 +11,9 @@ add_executable(unit_tests
   test_number.cpp
   test_sweep.cpp
   test_source.cpp
-  test_engine.cpp)
+  test_engine.cpp
+  test_conversions.cpp
+  test_rates.cpp)
 target_link_libraries(unit_tests PRIVATE aeroframe_io Catch2::Catch2 aeroframe_warnings)
 catch_discover_tests(unit_tests)
 

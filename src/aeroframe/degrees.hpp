@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cmath>
+#include <concepts>
 #include <numbers>
 #include <utility>
 
@@ -21,18 +22,20 @@ inline constexpr double to_degrees(double rad) { return rad / degree; }
 inline constexpr double to_radians(double deg) { return deg * degree; }
 
 /// sin and cos of x degrees, exact at every multiple of 30 and 45 degrees.
-/// Never returns -0.
-inline void sincosd(double x, double& s, double& c) {
+/// Never returns -0.  T is double, or long double where the conversions
+/// need the extra bits near a singularity.
+template <std::floating_point T>
+inline void sincosd(T x, T& s, T& c) {
   int q = 0;
-  const double d = std::remquo(x, 90.0, &q);  // |d| <= 45, x = d + 90 q exactly
-  const double r = d * degree;
-  double sr = std::sin(r), cr = std::cos(r);
+  const T d = std::remquo(x, T(90), &q);  // |d| <= 45, x = d + 90 q exactly
+  const T r = d * (std::numbers::pi_v<T> / 180);
+  T sr = std::sin(r), cr = std::cos(r);
   if (2 * std::fabs(d) == 90) {
-    cr = std::sqrt(0.5);
+    cr = std::sqrt(T(0.5));
     sr = std::copysign(cr, d);
   } else if (3 * std::fabs(d) == 90) {
-    cr = std::sqrt(3.0) / 2;
-    sr = std::copysign(0.5, d);
+    cr = std::sqrt(T(3)) / 2;
+    sr = std::copysign(T(0.5), d);
   }
   switch (static_cast<unsigned>(q) & 3u) {
     case 0: s = sr; c = cr; break;
@@ -40,8 +43,8 @@ inline void sincosd(double x, double& s, double& c) {
     case 2: s = -sr; c = -cr; break;
     default: s = -cr; c = sr; break;
   }
-  s += 0.0;  // -0 + 0 = +0: no negative zero escapes
-  c += 0.0;
+  s += T(0);  // -0 + 0 = +0: no negative zero escapes
+  c += T(0);
 }
 
 inline double sind(double x) { double s, c; sincosd(x, s, c); return s; }
@@ -49,19 +52,21 @@ inline double cosd(double x) { double s, c; sincosd(x, s, c); return c; }
 
 /// atan2 in degrees, in [-180, 180], exact at multiples of 45 degrees
 /// (the argument is folded into the first octant before atan2).
-inline double atan2d(double y, double x) {
+template <std::floating_point T>
+inline T atan2d(T y, T x) {
   int q = 0;
   if (std::fabs(y) > std::fabs(x)) { std::swap(x, y); q = 2; }
   if (std::signbit(x)) { x = -x; ++q; }
-  double ang = std::atan2(y, x) / degree;
+  T ang = std::atan2(y, x) / (std::numbers::pi_v<T> / 180);
   switch (q) {
-    case 1: ang = std::copysign(180.0, y) - ang; break;
+    case 1: ang = std::copysign(T(180), y) - ang; break;
     case 2: ang = 90 - ang; break;
     case 3: ang = -90 + ang; break;
     default: break;
   }
-  return ang + 0.0;
+  return ang + T(0);
 }
+inline double atan2d(double y, double x) { return atan2d<double>(y, x); }
 
 /// asin in degrees, for |x| <= 1; computed through atan2d for accuracy near ±1.
 inline double asind(double x) { return atan2d(x, std::sqrt((1 - x) * (1 + x))); }

@@ -13,43 +13,30 @@
 
 namespace aeroframe {
 
-Mat3 Tx(double a) {
-  double s, c;
-  sincosd(a, s, c);
-  Mat3 T;
-  T << 1, 0, 0,
-       0, c, s,
-       0, -s, c;
-  return T;
-}
+namespace detail {
 
-Mat3 Ty(double b) {
-  double s, c;
-  sincosd(b, s, c);
-  Mat3 T;
-  T << c, 0, -s,
-       0, 1, 0,
-       s, 0, c;
-  return T;
-}
-
-Mat3 Tz(double c_) {
-  double s, c;
-  sincosd(c_, s, c);
-  Mat3 T;
-  T << c, s, 0,
-       -s, c, 0,
-       0, 0, 1;
-  return T;
-}
-
-Mat3 T_axis(Axis axis, double angle) {
+template <class T>
+Mat3T<T> axis_matrix(Axis axis, T angle) {
+  T s, c;
+  sincosd(angle, s, c);
+  Mat3T<T> M;
   switch (axis) {
-    case Axis::x: return Tx(angle);
-    case Axis::y: return Ty(angle);
-    default: return Tz(angle);
+    case Axis::x: M << 1, 0, 0, 0, c, s, 0, -s, c; break;
+    case Axis::y: M << c, 0, -s, 0, 1, 0, s, 0, c; break;
+    default: M << c, s, 0, -s, c, 0, 0, 0, 1; break;
   }
+  return M;
 }
+
+template Mat3T<double> axis_matrix(Axis, double);
+template Mat3T<long double> axis_matrix(Axis, long double);
+
+}  // namespace detail
+
+Mat3 Tx(double a) { return detail::axis_matrix(Axis::x, a); }
+Mat3 Ty(double b) { return detail::axis_matrix(Axis::y, b); }
+Mat3 Tz(double c) { return detail::axis_matrix(Axis::z, c); }
+Mat3 T_axis(Axis axis, double angle) { return detail::axis_matrix(axis, angle); }
 
 Sequence Sequence::parse(std::string_view name) {
   std::string lower(name);
@@ -82,50 +69,59 @@ int parity(int i, int j) { return (j - i + 3) % 3 == 1 ? 1 : -1; }
 
 }  // namespace
 
+namespace detail {
+
 // The extraction works on the active matrix R = T^T, which for the sequence
 // (i, j, k) is the intrinsic product R_i(a1) R_j(a2) R_k(a3).  The formulas
 // are the classic ones (Shoemake, Graphics Gems IV) written for any axes
 // with the parity sign s of (i, j, third axis).
-EulerAngles euler_angles(const Mat3& T, Sequence seq, GimbalPolicy policy, double tol) {
-  const Mat3 R = T.transpose();
+template <class T>
+std::array<T, 4> euler_angles(const Mat3T<T>& T_, Sequence seq, GimbalPolicy policy, double tol) {
+  const Mat3T<T> R = T_.transpose();
   const int i = static_cast<int>(seq.axes[0]);
   const int j = static_cast<int>(seq.axes[1]);
   const int m = 3 - i - j;  // the axis that is neither i nor j
-  const int s = parity(i, j);
-  EulerAngles e{};
-  double lock_measure;  // cos a2 (Tait-Bryan) or sin a2 (proper), >= 0
+  const T s = parity(i, j);
+  T a1, a2, a3;
+  T lock_measure;  // cos a2 (Tait-Bryan) or sin a2 (proper), >= 0
   if (!seq.proper()) {
     const int k = m;
     lock_measure = std::hypot(R(i, i), R(i, j));
-    e.angle2 = atan2d(s * R(i, k), lock_measure);
-    e.angle1 = atan2d(-s * R(j, k), R(k, k));
-    e.angle3 = atan2d(-s * R(i, j), R(i, i));
+    a2 = atan2d(s * R(i, k), lock_measure);
+    a1 = atan2d(-s * R(j, k), R(k, k));
+    a3 = atan2d(-s * R(i, j), R(i, i));
   } else {
     lock_measure = std::hypot(R(i, j), R(i, m));
-    e.angle2 = atan2d(lock_measure, R(i, i));
-    e.angle1 = atan2d(R(j, i), -s * R(m, i));
-    e.angle3 = atan2d(R(i, j), s * R(i, m));
+    a2 = atan2d(lock_measure, R(i, i));
+    a1 = atan2d(R(j, i), -s * R(m, i));
+    a3 = atan2d(R(i, j), s * R(i, m));
   }
-  e.gimbal_lock = lock_measure <= tol;
-  if (e.gimbal_lock) {
+  if (lock_measure <= tol) {
     // Only a1 ± a3 is defined.  With a3 = 0, R = R_i(a1) R_j(a2) and its
     // column j is R_i(a1) e_j = e_j cos a1 + s e_m sin a1.  With a1 = 0,
     // R = R_j(a2) R_k(a3) and its row j is e_j^T R_k(a3), whose m-th
     // element is -s' sin a3 with s' the parity of (k, j, m).
     if (policy == GimbalPolicy::zero_last) {
-      e.angle3 = 0;
-      e.angle1 = atan2d(s * R(m, j), R(j, j));
+      a3 = 0;
+      a1 = atan2d(s * R(m, j), R(j, j));
     } else {
       const int k = static_cast<int>(seq.axes[2]);
       const int o = 3 - k - j;
-      e.angle1 = 0;
-      e.angle3 = atan2d(-parity(k, j) * R(j, o), R(j, j));
+      a1 = 0;
+      a3 = atan2d(T(-parity(k, j)) * R(j, o), R(j, j));
     }
   }
-  e.angle1 = wrap180(e.angle1);
-  e.angle3 = wrap180(e.angle3);
-  e.angle2 += 0.0;
-  return e;
+  return {a1, a2, a3, lock_measure};
+}
+
+template std::array<double, 4> euler_angles(const Mat3T<double>&, Sequence, GimbalPolicy, double);
+template std::array<long double, 4> euler_angles(const Mat3T<long double>&, Sequence, GimbalPolicy, double);
+
+}  // namespace detail
+
+EulerAngles euler_angles(const Mat3& T, Sequence seq, GimbalPolicy policy, double tol) {
+  const auto a = detail::euler_angles(T, seq, policy, tol);
+  return {wrap180(a[0]), a[1] + 0.0, wrap180(a[2]), a[3] <= tol};
 }
 
 RotationDefect rotation_defect(const Mat3& T) {

@@ -93,4 +93,23 @@ Quaternion quaternion(const Mat3& T);
 /// The transfer matrix of a unit quaternion.
 Mat3 matrix(const Quaternion& q);
 
+namespace detail {
+
+// The same computations on other scalar types (long double), for the
+// conversions that need more than 53 bits near a singularity.
+template <class T>
+using Mat3T = Eigen::Matrix<T, 3, 3>;
+template <class T>
+Mat3T<T> axis_matrix(Axis axis, T angle);
+/// {angle1, angle2, angle3, lock measure}, angles not yet wrapped
+template <class T>
+std::array<T, 4> euler_angles(const Mat3T<T>& T_, Sequence seq, GimbalPolicy policy, double tol);
+
+extern template Mat3T<double> axis_matrix(Axis, double);
+extern template Mat3T<long double> axis_matrix(Axis, long double);
+extern template std::array<double, 4> euler_angles(const Mat3T<double>&, Sequence, GimbalPolicy, double);
+extern template std::array<long double, 4> euler_angles(const Mat3T<long double>&, Sequence, GimbalPolicy, double);
+
+}  // namespace detail
+
 }  // namespace aeroframe

@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdio>
 
+#include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
 #include "aeroframe/io/number.hpp"
 #include "aeroframe/version.hpp"
@@ -35,6 +36,81 @@ CLI::Option* add_value(Command& cmd, const std::string& option, const std::strin
   o->type_name("X|A:B:S");
   cmd.value_names[o] = name;
   return o;
+}
+
+io::Field angle_in(const std::string& name) {
+  if (name == "theta" || name == "gamma" || name == "beta") return io::limited_angle(name, 90);
+  return io::angle(name);
+}
+
+io::Field angle_out(const std::string& name) {
+  if (name == "psi" || name == "chi") return io::angle(name, io::Wrap::heading);
+  if (name == "phi" || name == "mu" || name == "alpha") return io::angle(name, io::Wrap::pm180);
+  return io::angle(name);
+}
+
+bool all_known(const std::vector<std::string>& names, const std::vector<std::string>& known) {
+  for (const auto& n : names)
+    if (!io::has(known, n)) return false;
+  return true;
+}
+
+std::string needs(const std::vector<std::string>& names, const std::vector<std::string>& known) {
+  std::vector<std::string> missing;
+  for (const auto& n : names)
+    if (!io::has(known, n)) missing.push_back(n);
+  return fmt::format("--{}{}", fmt::join(names, " --"),
+                     missing.empty() ? "" : fmt::format(" (missing {})", fmt::join(missing, ", ")));
+}
+
+Approximation approximation(bool approx, bool compare) {
+  if (approx && compare) throw io::UsageError("--approx and --compare exclude each other");
+  return approx ? Approximation::approx : compare ? Approximation::compare : Approximation::exact;
+}
+
+io::Spec approximated(std::vector<io::Field> inputs, std::vector<io::Field> outputs, Kernel exact, Kernel approx,
+                      Approximation mode) {
+  io::Spec spec;
+  spec.inputs = std::move(inputs);
+  if (mode != Approximation::compare) {
+    spec.outputs = std::move(outputs);
+    spec.kernel = mode == Approximation::exact ? std::move(exact) : std::move(approx);
+    return spec;
+  }
+  const std::size_t n = outputs.size();
+  spec.outputs = outputs;
+  for (const auto& f : outputs) {
+    io::Field a = f;
+    a.name += "_approx";
+    spec.outputs.push_back(a);
+  }
+  std::vector<bool> angular(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    io::Field d = outputs[k];
+    d.name += "_diff";
+    angular[k] = d.unit == io::Unit::angle;
+    d.wrap = io::Wrap::none;
+    spec.outputs.push_back(d);
+  }
+  spec.kernel = [=](const double* in, double* out) {
+    exact(in, out);
+    approx(in, out + n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double d = out[n + k] - out[k];
+      out[2 * n + k] = angular[k] ? wrap180(d) : d;
+    }
+  };
+  return spec;
+}
+
+Command& new_command(CLI::App& root, std::vector<Command*>& all, const std::string& name,
+                     const std::string& description) {
+  static std::vector<std::unique_ptr<Command>> storage;  // the program's lifetime
+  storage.push_back(std::make_unique<Command>());
+  Command& c = *storage.back();
+  c.app = root.add_subcommand(name, description);
+  all.push_back(&c);
+  return c;
 }
 
 namespace {
@@ -128,6 +204,8 @@ int run(int argc, const char* const* argv) {
 
   std::vector<Command*> commands;
   add_matrix(root, g, commands);
+  add_angles(root, g, commands);
+  add_rates(root, g, commands);
   for (auto& c : commands) c->app->fallthrough();
 
   std::vector<std::string> args(argv + 1, argv + argc);

@@ -48,6 +48,35 @@ CLI::Option* add_value(Command& cmd, const std::string& option, const std::strin
 
 /// Registers each command; defined in the command's own file.
 Command& add_matrix(CLI::App& root, Globals& g, std::vector<Command*>& all);
+Command& add_angles(CLI::App& root, Globals& g, std::vector<Command*>& all);
+Command& add_rates(CLI::App& root, Globals& g, std::vector<Command*>& all);
+
+/// An angle input named as the reference does; theta, gamma and beta must
+/// lie in [-90, 90] degrees.
+io::Field angle_in(const std::string& name);
+/// An angle output, wrapped as the contract says: psi and chi as headings,
+/// phi, mu and alpha to (-180, 180]; theta, gamma, beta are in [-90, 90].
+io::Field angle_out(const std::string& name);
+
+/// "--a --b (missing b)" for the names not in known.
+std::string needs(const std::vector<std::string>& names, const std::vector<std::string>& known);
+/// True when every name is known.
+bool all_known(const std::vector<std::string>& names, const std::vector<std::string>& known);
+
+/// --approx and --compare, shared by the commands that have small-angle forms.
+enum class Approximation { exact, approx, compare };
+Approximation approximation(bool approx, bool compare);  // throws UsageError for both
+
+/// The spec for `mode`: `exact` and `approx` fill the same outputs; compare
+/// writes NAME, NAME_approx and NAME_diff (approx - exact, angles wrapped
+/// to (-180, 180]) for each output.
+using Kernel = std::function<void(const double*, double*)>;
+io::Spec approximated(std::vector<io::Field> inputs, std::vector<io::Field> outputs, Kernel exact, Kernel approx,
+                      Approximation mode);
+
+/// A Command with its storage, made once and kept for the program's life.
+Command& new_command(CLI::App& root, std::vector<Command*>& all, const std::string& name,
+                     const std::string& description);
 
 /// The whole program: parses argv, runs the command, returns the exit status.
 int run(int argc, const char* const* argv);

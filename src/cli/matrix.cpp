@@ -118,8 +118,7 @@ struct Matrix {
         for (const char* n : {"psi", "theta", "phi", "chi", "gamma", "mu", "alpha", "beta"})
           if (std::find(names.begin(), names.end(), n) != names.end()) {
             frame_angles.emplace_back(n);
-            const std::string s = n;
-            spec.inputs.push_back(s == "theta" || s == "gamma" || s == "beta" ? io::limited_angle(s, 90) : io::angle(s));
+            spec.inputs.push_back(angle_in(n));
           }
       }
 

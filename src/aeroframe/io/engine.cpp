@@ -186,7 +186,9 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
     for (const auto& want : opt.fields) {
       const std::string w = normalise_name(want);
       std::size_t k = 0;
-      while (k < all.size() && all[k].name != w) ++k;
+      while (k < all.size() && all[k].name != want) ++k;  // exact first: V (airspeed) is not v
+      if (k == all.size()) k = 0;
+      while (k < all.size() && all[k].name != want && all[k].name != w) ++k;
       if (k == all.size()) {
         std::vector<std::string> names;
         for (const auto& f : all) names.push_back(f.name);

@@ -1,0 +1,136 @@
+#include "aeroframe/conversions.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "aeroframe/degrees.hpp"
+#include "aeroframe/error.hpp"
+#include "aeroframe/frames.hpp"
+
+namespace aeroframe {
+
+namespace {
+
+const Sequence zyx = Sequence::parse("zyx");
+
+std::string fmt3(const char* f, double v) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+// mu from the approximate sin mu, on the side of phi.
+double approx_mu(double sin_mu, double phi) {
+  if (!(std::fabs(sin_mu) <= 1))
+    throw Error(fmt3("the small-angle sin mu = %.6g is outside [-1, 1]: the approximation does not hold here", sin_mu));
+  const double m = asind(sin_mu);
+  return std::fabs(wrap180(phi)) > 90 ? wrap180(180 - m) : m;
+}
+
+}  // namespace
+
+namespace {
+
+// Near its singularity (gamma or theta at ±90) an angle read from a matrix
+// loses bits as 1/cos: at 89.9 degrees one ulp of an element is 4e-12
+// degrees.  Beyond this the matrices are computed again in long double
+// (64-bit mantissa), which keeps the angles to 1e-14 degrees.
+constexpr double precise_beyond = 80;
+
+template <class T>
+detail::Mat3T<T> euler_T(const Attitude& a) {  // Tx(phi) Ty(theta) Tz(psi)
+  using detail::axis_matrix;
+  return axis_matrix<T>(Axis::x, a.phi) * axis_matrix<T>(Axis::y, a.theta) * axis_matrix<T>(Axis::z, a.psi);
+}
+
+template <class T>
+detail::Mat3T<T> incidence_T(const Incidence& i) {  // T_ba = Ty(alpha) Tz(-beta)
+  return detail::axis_matrix<T>(Axis::y, i.alpha) * detail::axis_matrix<T>(Axis::z, -T(i.beta));
+}
+
+template <class A, class T>
+A zyx_of(const detail::Mat3T<T>& M, double tol) {
+  const auto e = detail::euler_angles<T>(M, zyx, GimbalPolicy::zero_last, tol);
+  return {wrap180(static_cast<double>(e[0])), static_cast<double>(e[1]) + 0.0, wrap180(static_cast<double>(e[2]))};
+}
+
+}  // namespace
+
+Path path_from(const Attitude& att, const Incidence& inc, double tol) {
+  // T_a0 = T_ab T_b0, and the path angles are its zyx sequence
+  Path p = zyx_of<Path, double>(incidence_T<double>(inc).transpose() * euler_T<double>(att), tol);
+  if (std::fabs(p.gamma) > precise_beyond)
+    p = zyx_of<Path, long double>(incidence_T<long double>(inc).transpose() * euler_T<long double>(att), tol);
+  return p;
+}
+
+Attitude attitude_from(const Path& path, const Incidence& inc, double tol) {
+  // T_b0 = T_ba T_a0, with T_a0 of the same form as T_b0
+  const Attitude as_path{path.chi, path.gamma, path.mu};
+  Attitude a = zyx_of<Attitude, double>(incidence_T<double>(inc) * euler_T<double>(as_path), tol);
+  if (std::fabs(a.theta) > precise_beyond)
+    a = zyx_of<Attitude, long double>(incidence_T<long double>(inc) * euler_T<long double>(as_path), tol);
+  return a;
+}
+
+IncidenceBank incidence_from(const Attitude& att, double chi, double gamma, double tol) {
+  double sc, cc, sg, cg;
+  sincosd(chi, sc, cc);
+  sincosd(gamma, sg, cg);
+  const Mat3 Tb0 = T_b0(att);
+  const Vec3 xa = Tb0 * Vec3(cg * cc, cg * sc, -sg);  // (ca cb, sb, sa cb)
+  const double cb = std::hypot(xa.x(), xa.z());
+  if (cb <= tol)
+    throw Error("the air velocity is along y_b (beta = ±90 degrees): alpha and mu are undefined");
+  IncidenceBank r{};
+  r.incidence.alpha = atan2d(xa.z(), xa.x());
+  r.incidence.beta = atan2d(xa.y(), cb);
+  // Tx(mu) = T_a0 (Ty(gamma) Tz(chi))^T with T_a0 = T_ab T_b0
+  const Mat3 M = T_ba(r.incidence).transpose() * Tb0 * (Ty(gamma) * Tz(chi)).transpose();
+  r.mu = atan2d(M(1, 2), M(1, 1));
+  return r;
+}
+
+AirData air_data(const Vec3& uvw) {
+  const double V = uvw.norm();
+  if (V == 0) throw Error("V = 0: alpha and beta are undefined without an air velocity");
+  if (uvw.x() == 0 && uvw.z() == 0)
+    throw Error("u = w = 0: the air velocity is along y_b, so alpha = atan2(w, u) is undefined");
+  const double cb = std::hypot(uvw.x(), uvw.z());
+  return {V, {atan2d(uvw.z(), uvw.x()), atan2d(uvw.y(), cb)}};
+}
+
+PathVelocity path_from_velocity(const Vec3& ground_ned, const Vec3& wind_ned) {
+  const Vec3 air = ground_ned - wind_ned;
+  const double V = air.norm();
+  if (V == 0) throw Error("V = 0: chi and gamma are undefined without an air velocity");
+  const double h = std::hypot(air.x(), air.y());
+  if (h == 0) throw Error("vertical flight (vn = ve = 0 relative to the air): chi = atan2(ve, vn) is undefined");
+  return {V, atan2d(air.y(), air.x()), atan2d(-air.z(), h)};
+}
+
+Path path_from_approx(const Attitude& att, const Incidence& inc) {
+  double sp, cp;
+  sincosd(att.phi, sp, cp);
+  Path p{};
+  p.chi = att.psi + inc.beta * cp - inc.alpha * sp;
+  p.gamma = att.theta - inc.alpha * cp - inc.beta * sp;
+  const double sin_mu = sp + to_radians(inc.beta) * (to_radians(att.theta) - to_radians(inc.alpha) * cp);
+  p.mu = approx_mu(sin_mu, att.phi);
+  return p;
+}
+
+IncidenceBank incidence_from_approx(const Attitude& att, double chi, double gamma) {
+  double sp, cp;
+  sincosd(att.phi, sp, cp);
+  const double dchi = wrap180(chi - att.psi), dth = att.theta - gamma;
+  IncidenceBank r{};
+  r.incidence.alpha = dth * cp - dchi * sp;
+  r.incidence.beta = dchi * cp + dth * sp;
+  const double sin_mu =
+      sp + to_radians(r.incidence.beta) * (to_radians(att.theta) - to_radians(r.incidence.alpha) * cp);
+  r.mu = approx_mu(sin_mu, att.phi);
+  return r;
+}
+
+}  // namespace aeroframe

@@ -1,0 +1,156 @@
+#include "aeroframe/conversions.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "aeroframe/degrees.hpp"
+#include "aeroframe/error.hpp"
+#include "aeroframe/frames.hpp"
+
+using namespace aeroframe;
+using Catch::Matchers::Contains;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+double angle_diff(double a, double b) { return std::fabs(wrap180(a - b)); }
+}  // namespace
+
+TEST_CASE("the issue's reference case: attitude (30, 10, 20) with incidence (5, 2)") {
+  const Path p = path_from({30, 10, 20}, {5, 2});
+  CHECK_THAT(p.chi, WithinAbs(30.172674, 5e-7));
+  CHECK_THAT(p.gamma, WithinAbs(4.618501, 5e-7));
+  CHECK_THAT(p.mu, WithinAbs(19.934662, 5e-7));
+  CHECK_THAT(path_from_approx({30, 10, 20}, {5, 2}).gamma, WithinAbs(4.6175, 5e-5));
+}
+
+TEST_CASE("exact conversions agree with the reference's closed forms") {
+  const double psi = GENERATE(take(10, random(-180.0, 180.0)));
+  const double theta = GENERATE(take(4, random(-80.0, 80.0)));
+  const double phi = GENERATE(take(3, random(-180.0, 180.0)));
+  const double alpha = GENERATE(take(2, random(-30.0, 30.0)));
+  const double beta = GENERATE(take(2, random(-30.0, 30.0)));
+  const Path p = path_from({psi, theta, phi}, {alpha, beta});
+  const double ca = cosd(alpha), sa = sind(alpha), cb = cosd(beta), sb = sind(beta), ct = cosd(theta),
+               st = sind(theta), cp = cosd(phi), sp = sind(phi);
+  // sin gamma = ca cb st - sb ct sp - sa cb ct cp
+  CHECK_THAT(sind(p.gamma), WithinAbs(ca * cb * st - sb * ct * sp - sa * cb * ct * cp, 1e-15));
+  // cos gamma sin mu = cb ct sp + ca sb st - sa sb ct cp
+  CHECK_THAT(cosd(p.gamma) * sind(p.mu), WithinAbs(cb * ct * sp + ca * sb * st - sa * sb * ct * cp, 1e-15));
+  // x_a in Rb = (ca cb, sb, sa cb): the velocity direction in R0 seen from the body
+  const Vec3 xa0(cosd(p.gamma) * cosd(p.chi), cosd(p.gamma) * sind(p.chi), -sind(p.gamma));
+  const Vec3 xab = T_b0({psi, theta, phi}) * xa0;
+  CHECK((xab - Vec3(ca * cb, sb, sa * cb)).norm() <= 1e-15);
+}
+
+// Near a pitch of ±90 only psi ∓ phi is well determined: half an ulp of the
+// intermediate (double) angles moves psi and phi by about ulp / cos theta.
+// So the round trips hold to 1e-12 degrees while |theta|, |gamma| <= 89
+// degrees, and to 1e-13 / cos degrees beyond (8e-12 at 89.9), where the
+// matrices still agree to a few ulp.
+double bound(double pitch) { return std::max(1e-12, 1e-13 / cosd(pitch)); }
+
+TEST_CASE("round trips between the angle sets: 1e-12 degrees, to the conditioning limit near ±90") {
+  const double psi = GENERATE(take(10, random(-180.0, 180.0)));
+  const double theta = GENERATE(take(5, random(-89.9, 89.9)), 89.0, -89.0, 89.9, -89.9, 0.0, 1e-9);
+  const double phi = GENERATE(take(3, random(-180.0, 180.0)));
+  const double alpha = GENERATE(take(2, random(-40.0, 40.0)));
+  const double beta = GENERATE(take(2, random(-40.0, 40.0)));
+  const Attitude att{psi, theta, phi};
+  const Incidence inc{alpha, beta};
+  const Path p = path_from(att, inc);
+  if (std::fabs(p.gamma) > 89.9) return;  // the other set at its own singularity
+  INFO(psi << " " << theta << " " << phi << " / " << alpha << " " << beta << " -> gamma " << p.gamma);
+  // attitude + incidence -> path -> attitude
+  const Attitude back = attitude_from(p, inc);
+  CHECK(angle_diff(back.psi, psi) <= bound(theta));
+  CHECK_THAT(back.theta, WithinAbs(theta, 1e-12));
+  CHECK(angle_diff(back.phi, phi) <= bound(theta));
+  CHECK((T_b0(back) - T_b0(att)).cwiseAbs().maxCoeff() <= 4e-15);
+  // attitude + path -> incidence -> path
+  const IncidenceBank ib = incidence_from(att, p.chi, p.gamma);
+  CHECK(angle_diff(ib.incidence.alpha, alpha) <= 1e-12);
+  CHECK_THAT(ib.incidence.beta, WithinAbs(beta, 1e-12));
+  CHECK(angle_diff(ib.mu, p.mu) <= bound(p.gamma));
+  // path + incidence -> attitude -> path
+  const Path again = path_from(attitude_from(p, inc), inc);
+  CHECK(angle_diff(again.chi, p.chi) <= bound(p.gamma));
+  CHECK_THAT(again.gamma, WithinAbs(p.gamma, 1e-12));
+  CHECK(angle_diff(again.mu, p.mu) <= bound(p.gamma));
+  CHECK((T_a0(again) - T_a0(p)).cwiseAbs().maxCoeff() <= 4e-15);
+}
+
+TEST_CASE("the long-double path near the singularity: gamma = 89.99 from an exact case") {
+  // theta = 89.99 with zero incidence: the path is the attitude itself
+  const Path p = path_from({123.456, 89.99, -33.3}, {0, 0});
+  CHECK_THAT(p.chi, WithinAbs(123.456, 2e-13));
+  CHECK_THAT(p.gamma, WithinAbs(89.99, 1e-13));
+  CHECK_THAT(p.mu, WithinAbs(-33.3, 2e-13));
+}
+
+TEST_CASE("air data from body velocity: MATLAB alphabeta values and the undefined cases") {
+  const AirData a = air_data({84.3905, 33.7562, 10.1269});
+  CHECK_THAT(to_radians(a.incidence.alpha), WithinAbs(0.1194, 5e-5));
+  CHECK_THAT(to_radians(a.incidence.beta), WithinAbs(0.3780, 5e-5));
+  const AirData b = air_data({5, 0.5, 2});
+  CHECK_THAT(to_radians(b.incidence.alpha), WithinAbs(0.3805, 5e-5));
+  CHECK_THAT(to_radians(b.incidence.beta), WithinAbs(0.0926, 5e-5));
+  CHECK_THAT(b.V, WithinAbs(std::sqrt(29.25), 1e-14));
+  CHECK(air_data({0, 0, -3}).incidence.alpha == -90);
+  CHECK(air_data({-1, 0, 0}).incidence.alpha == 180);
+  CHECK_THROWS_WITH(air_data({0, 0, 0}), Contains("V = 0"));
+  CHECK_THROWS_WITH(air_data({0, 2, 0}), Contains("u = w = 0"));
+}
+
+TEST_CASE("path from NED velocity, with wind") {
+  const PathVelocity p = path_from_velocity({100, 100, -10});
+  CHECK(p.chi == 45);
+  CHECK_THAT(p.gamma, WithinAbs(to_degrees(std::atan(10 / std::sqrt(20000.0))), 1e-13));
+  CHECK(p.gamma > 0);  // climbing: vD < 0
+  // air velocity = ground - wind: flying north at 100 in a 20 westward... wind blowing towards east
+  const PathVelocity w = path_from_velocity({100, 20, 0}, {0, 20, 0});
+  CHECK(w.chi == 0);
+  CHECK(w.V == 100);
+  CHECK_THROWS_WITH(path_from_velocity({5, 5, 0}, {5, 5, 0}), Contains("V = 0"));
+  CHECK_THROWS_WITH(path_from_velocity({0, 0, 5}), Contains("vertical flight"));
+}
+
+TEST_CASE("small-angle forms: exact in longitudinal flight, second order otherwise") {
+  // beta = phi = 0: theta = alpha + gamma, chi = psi, mu = 0, exactly
+  const Path lon = path_from_approx({40, 12, 0}, {5, 0});
+  CHECK(lon.gamma == 7);
+  CHECK(lon.chi == 40);
+  CHECK(lon.mu == 0);
+  CHECK_THAT(path_from({40, 12, 0}, {5, 0}).gamma, WithinAbs(7, 1e-13));
+  // halving every small angle divides the errors by at least 4: they are
+  // second order or better (a wrong sign in a first-order term would leave
+  // a first-order error, divided by 2); mu's form is itself second order,
+  // so its error is third: divided by about 8
+  auto err = [](double h) {
+    const Attitude a{25, 6 * h, 5 * h};
+    const Incidence i{4 * h, 3 * h};
+    const Path e = path_from(a, i), x = path_from_approx(a, i);
+    return Vec3(std::fabs(wrap180(x.chi - e.chi)), std::fabs(x.gamma - e.gamma), std::fabs(wrap180(x.mu - e.mu)));
+  };
+  const Vec3 e1 = err(1), e2 = err(0.5), e4 = err(0.25);
+  INFO(e1.transpose() << " / " << e2.transpose() << " / " << e4.transpose());
+  for (int k = 0; k < 2; ++k) {
+    CHECK(e1[k] / e2[k] > 3.5);  // at least second order (measured: ~7.5, third)
+    CHECK(e2[k] / e4[k] > 3.5);
+  }
+  CHECK(e2[2] / e4[2] > 6.5);
+}
+
+TEST_CASE("approximate incidence inverts the approximate path exactly in its linear terms") {
+  const Attitude a{10, 4, 3};
+  const IncidenceBank ib = incidence_from_approx(a, 12, 1);
+  const Path p = path_from_approx(a, ib.incidence);
+  CHECK_THAT(p.chi, WithinAbs(12, 1e-13));
+  CHECK_THAT(p.gamma, WithinAbs(1, 1e-13));
+  CHECK(ib.mu == p.mu);
+}
+
+TEST_CASE("small-angle mu keeps the side of phi and refuses sin mu beyond 1") {
+  const Path p = path_from_approx({0, 2, 170}, {1, 1});
+  CHECK(std::fabs(p.mu) > 90);
+  CHECK_THROWS_WITH(path_from_approx({0, 80, 89}, {0, 60}), Contains("outside [-1, 1]"));
+}

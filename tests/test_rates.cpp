@@ -1,0 +1,78 @@
+#include "aeroframe/rates.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "aeroframe/degrees.hpp"
+#include "aeroframe/error.hpp"
+#include "aeroframe/frames.hpp"
+
+using namespace aeroframe;
+using Catch::Matchers::Contains;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+TEST_CASE("body rates from Euler rates, checked against the rotation vectors") {
+  const double psi = GENERATE(take(5, random(-180.0, 180.0)));
+  const double theta = GENERATE(take(4, random(-89.0, 89.0)));
+  const double phi = GENERATE(take(4, random(-180.0, 180.0)));
+  const double pd = 3, td = -2, sd = 5;
+  // Omega_b0 = psi' z_0 + theta' y_1 + phi' x_b, each expressed in Rb
+  const Vec3 expect = T_b0({psi, theta, phi}) * Vec3(0, 0, sd) + Tx(phi) * Vec3(0, td, 0) + Vec3(pd, 0, 0);
+  const BodyRates b = body_rates(phi, theta, {pd, td, sd});
+  CHECK((Vec3(b.p, b.q, b.r) - expect).norm() <= 1e-14);
+}
+
+TEST_CASE("body -> euler -> body to 1e-12 relative") {
+  const double theta = GENERATE(take(10, random(-89.9, 89.9)));
+  const double phi = GENERATE(take(10, random(-180.0, 180.0)));
+  const double p = GENERATE(take(2, random(-50.0, 50.0)));
+  const BodyRates in{p, 7, -11};
+  const EulerRates e = euler_rates(phi, theta, in);
+  const BodyRates back = body_rates(phi, theta, e);
+  CHECK_THAT(back.p, WithinRel(in.p, 1e-12) || WithinAbs(in.p, 1e-12));
+  CHECK_THAT(back.q, WithinRel(in.q, 1e-12));
+  CHECK_THAT(back.r, WithinRel(in.r, 1e-12));
+}
+
+TEST_CASE("the inverse is singular at cos theta = 0, detected with the tolerance") {
+  CHECK_THROWS_WITH(euler_rates(10, 90, {1, 2, 3}), Contains("theta = 90: the rates are singular at cos theta = 0"));
+  CHECK_THROWS_AS(euler_rates(10, -90, {1, 2, 3}), Error);
+  CHECK_THROWS_AS(euler_rates(10, 90 - 1e-12, {1, 2, 3}), Error);
+  CHECK_THROWS_WITH(euler_rates(0, 90, {1, 2, 3}, 1e-9, "gamma"), Contains("cos gamma = 0"));
+  CHECK_NOTHROW(euler_rates(10, 90 - 1e-3, {1, 2, 3}));
+}
+
+TEST_CASE("aerodynamic rates: the closed form equals Omega_ab + Omega_b0 built from vectors") {
+  const double alpha = GENERATE(take(8, random(-30.0, 30.0)));
+  const double beta = GENERATE(take(8, random(-30.0, 30.0)));
+  const double ad = 2, bd = -3;
+  const BodyRates b{10, 4, -6};
+  // In Ra: Omega_a0 = T_ab Omega_b0 + beta' z_a - alpha' T_ab y_b
+  const Mat3 Tab = T_ba({alpha, beta}).transpose();
+  const Vec3 expect = Tab * Vec3(b.p, b.q, b.r) + Vec3(0, 0, bd) - ad * (Tab * Vec3(0, 1, 0));
+  const BodyRates a = aero_rates(alpha, beta, ad, bd, b);
+  CHECK((Vec3(a.p, a.q, a.r) - expect).norm() <= 1e-13);
+}
+
+TEST_CASE("small-angle aerodynamic rates: pa and ra second order, qa drops -p sin beta") {
+  auto err = [](double h) -> Vec3 {  // a Vec3, not an expression of a dead temporary
+    const BodyRates b{10, 2, 8};     // q = alpha' = 2: the (q - alpha') sin beta term vanishes
+    const BodyRates e = aero_rates(4 * h, 3 * h, 2, 1, b), x = aero_rates_approx(4 * h, 3 * h, 2, 1, b);
+    return Vec3(x.p - e.p, x.q - e.q, x.r - e.r);
+  };
+  const Vec3 e1 = err(1), e2 = err(0.5);
+  INFO(e1.transpose() << " / " << e2.transpose());
+  CHECK(std::fabs(e1[0] / e2[0]) > 3.5);
+  CHECK(std::fabs(e1[2] / e2[2]) > 3.5);
+  // the slides' q_a ~ q - alpha' leaves out -(p ca + r sa) sb: first order in beta
+  for (double h : {1.0, 0.5}) {
+    const double a = 4 * h, b = 3 * h;
+    CHECK_THAT(err(h)[1], WithinAbs((10 * cosd(a) + 8 * sind(a)) * sind(b), 1e-14));
+  }
+  // and the first-order terms are there with their sign: p_a - p ~ + r alpha, r_a - r ~ - p alpha
+  const BodyRates x = aero_rates_approx(2, 0, 0, 0, {10, 0, 8});
+  CHECK_THAT(x.p, WithinAbs(10 + 8 * to_radians(2), 1e-15));
+  CHECK_THAT(x.r, WithinAbs(8 - 10 * to_radians(2), 1e-15));
+  CHECK(aero_rates_approx(2, 0, 3, 1, {10, 5, 8}).q == 2);
+}
