@@ -37,7 +37,8 @@ add_library(aeroframe
   src/aeroframe/rotation.cpp
   src/aeroframe/frames.cpp
   src/aeroframe/conversions.cpp
-  src/aeroframe/rates.cpp)
+  src/aeroframe/rates.cpp
+  src/aeroframe/forces.cpp)
 add_library(aeroframe::aeroframe ALIAS aeroframe)
 target_include_directories(aeroframe PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
@@ -62,7 +63,9 @@ add_executable(aeroframe_cli
   src/cli/app.cpp
   src/cli/matrix.cpp
   src/cli/angles.cpp
-  src/cli/rates.cpp)
+  src/cli/rates.cpp
+  src/cli/resolve.cpp
+  src/cli/fin.cpp)
 set_target_properties(aeroframe_cli PROPERTIES OUTPUT_NAME aeroframe)
 target_link_libraries(aeroframe_cli PRIVATE aeroframe_io CLI11::CLI11 aeroframe_warnings)
 

@@ -13,7 +13,8 @@ add_executable(unit_tests
   test_source.cpp
   test_engine.cpp
   test_conversions.cpp
-  test_rates.cpp)
+  test_rates.cpp
+  test_forces.cpp)
 target_link_libraries(unit_tests PRIVATE aeroframe_io Catch2::Catch2 aeroframe_warnings)
 catch_discover_tests(unit_tests)
 

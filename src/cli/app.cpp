@@ -63,6 +63,52 @@ std::string needs(const std::vector<std::string>& names, const std::vector<std::
                      missing.empty() ? "" : fmt::format(" (missing {})", fmt::join(missing, ", ")));
 }
 
+namespace {
+const std::array<std::string, 8> frame_angle_names = {"psi", "theta", "phi", "chi", "gamma", "mu", "alpha", "beta"};
+}
+
+FrameAngles FramePath::read(const double* in) const {
+  FrameAngles fa;
+  if (slot[0] >= 0) fa.attitude = Attitude{in[slot[0]], in[slot[1]], in[slot[2]]};
+  if (slot[3] >= 0) fa.path = Path{in[slot[3]], in[slot[4]], in[slot[5]]};
+  if (slot[6] >= 0) fa.alpha = in[slot[6]];
+  if (slot[7] >= 0) fa.beta = in[slot[7]];
+  return fa;
+}
+
+FramePath plan_frames(Frame to, Frame from, const std::vector<std::string>& known, const std::string& what) {
+  FramePath fp;
+  fp.to = to;
+  fp.from = from;
+  const auto ways = transfer_needs(to, from);
+  bool any = ways.empty();
+  std::vector<std::string> names;
+  for (const auto& way : ways) {
+    bool all = true;
+    for (auto n : way) all = all && io::has(known, n);
+    if (!all) continue;
+    any = true;
+    for (auto n : way)
+      if (!io::has(names, n)) names.emplace_back(n);
+  }
+  if (!any) {
+    std::string msg = what + " needs ";
+    for (std::size_t w = 0; w < ways.size(); ++w) {
+      std::vector<std::string> way(ways[w].begin(), ways[w].end());
+      msg += (w ? "; or " : "") + needs(way, known);
+    }
+    throw io::MissingInputs(msg);
+  }
+  for (std::size_t k = 0; k < frame_angle_names.size(); ++k) {
+    fp.slot[k] = -1;
+    if (io::has(names, frame_angle_names[k])) {
+      fp.slot[k] = static_cast<int>(fp.angles.size());
+      fp.angles.push_back(frame_angle_names[k]);
+    }
+  }
+  return fp;
+}
+
 Approximation approximation(bool approx, bool compare) {
   if (approx && compare) throw io::UsageError("--approx and --compare exclude each other");
   return approx ? Approximation::approx : compare ? Approximation::compare : Approximation::exact;
@@ -206,6 +252,8 @@ int run(int argc, const char* const* argv) {
   add_matrix(root, g, commands);
   add_angles(root, g, commands);
   add_rates(root, g, commands);
+  add_resolve(root, g, commands);
+  add_fin(root, g, commands);
   for (auto& c : commands) c->app->fallthrough();
 
   std::vector<std::string> args(argv + 1, argv + argc);

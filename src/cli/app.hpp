@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "aeroframe/frames.hpp"
 #include "aeroframe/io/engine.hpp"
 
 namespace aeroframe::cli {
@@ -50,6 +51,8 @@ CLI::Option* add_value(Command& cmd, const std::string& option, const std::strin
 Command& add_matrix(CLI::App& root, Globals& g, std::vector<Command*>& all);
 Command& add_angles(CLI::App& root, Globals& g, std::vector<Command*>& all);
 Command& add_rates(CLI::App& root, Globals& g, std::vector<Command*>& all);
+Command& add_resolve(CLI::App& root, Globals& g, std::vector<Command*>& all);
+Command& add_fin(CLI::App& root, Globals& g, std::vector<Command*>& all);
 
 /// An angle input named as the reference does; theta, gamma and beta must
 /// lie in [-90, 90] degrees.
@@ -62,6 +65,18 @@ io::Field angle_out(const std::string& name);
 std::string needs(const std::vector<std::string>& names, const std::vector<std::string>& known);
 /// True when every name is known.
 bool all_known(const std::vector<std::string>& names, const std::vector<std::string>& known);
+
+/// The angles that a transfer between two frames takes from each row: the
+/// way round the frame cycle whose angles are all known, or both ways when
+/// both are (transfer() then checks that they agree).
+struct FramePath {
+  Frame to = Frame::body, from = Frame::earth;
+  std::vector<std::string> angles;  ///< input names, in the reference's order
+  std::array<int, 8> slot{};        ///< psi theta phi chi gamma mu alpha beta -> index in angles, or -1
+  FrameAngles read(const double* in) const;
+};
+/// Throws MissingInputs, starting with `what`, when no way is known.
+FramePath plan_frames(Frame to, Frame from, const std::vector<std::string>& known, const std::string& what);
 
 /// --approx and --compare, shared by the commands that have small-angle forms.
 enum class Approximation { exact, approx, compare };

@@ -83,7 +83,7 @@ struct Matrix {
         seq = Sequence::parse(what_);
       }
       // inputs
-      std::vector<std::string> frame_angles;  // names, in input order
+      FramePath frames;
       if (form == Form::axis) {
         spec.inputs.push_back(io::angle("angle"));
       } else if (form == Form::sequence) {
@@ -91,35 +91,8 @@ struct Matrix {
       } else if (form == Form::dcm) {
         for (const auto& m : element_names) spec.inputs.push_back(io::plain(m));
       } else {
-        const auto ways = transfer_needs(to, from);
-        bool any = ways.empty();
-        std::vector<std::string_view> names;
-        for (const auto& way : ways) {
-          bool all = true;
-          for (auto n : way) all = all && io::has(known, n);
-          if (!all) continue;
-          any = true;
-          for (auto n : way)
-            if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
-        }
-        if (!any) {
-          std::string msg = "matrix " + what_ + " needs ";
-          for (std::size_t w = 0; w < ways.size(); ++w) {
-            msg += w ? "; or " : "";
-            std::vector<std::string> missing;
-            for (auto n : ways[w])
-              if (!io::has(known, n)) missing.emplace_back(n);
-            msg += fmt::format("--{}", fmt::join(ways[w], " --"));
-            msg += fmt::format(" (missing {})", fmt::join(missing, ", "));
-          }
-          throw io::MissingInputs(msg);
-        }
-        // inputs in the reference's order
-        for (const char* n : {"psi", "theta", "phi", "chi", "gamma", "mu", "alpha", "beta"})
-          if (std::find(names.begin(), names.end(), n) != names.end()) {
-            frame_angles.emplace_back(n);
-            spec.inputs.push_back(angle_in(n));
-          }
+        frames = plan_frames(to, from, known, "matrix " + what_);
+        for (const auto& n : frames.angles) spec.inputs.push_back(angle_in(n));
       }
 
       // outputs
@@ -139,14 +112,6 @@ struct Matrix {
         }
       }
 
-      // which slot holds which frame angle
-      auto slot = [&](std::string_view n) {
-        for (std::size_t k = 0; k < frame_angles.size(); ++k)
-          if (frame_angles[k] == n) return static_cast<int>(k);
-        return -1;
-      };
-      const std::array<int, 8> at = {slot("psi"), slot("theta"), slot("phi"), slot("chi"),
-                                     slot("gamma"), slot("mu"), slot("alpha"), slot("beta")};
       spec.kernel = [=](const double* in, double* out) {
         Mat3 T;
         switch (form) {
@@ -156,14 +121,7 @@ struct Matrix {
             for (int k = 0; k < 9; ++k) T(k / 3, k % 3) = in[k];
             check_rotation(T, tol);
             break;
-          default: {
-            FrameAngles fa;
-            if (at[0] >= 0) fa.attitude = Attitude{in[at[0]], in[at[1]], in[at[2]]};
-            if (at[3] >= 0) fa.path = Path{in[at[3]], in[at[4]], in[at[5]]};
-            if (at[6] >= 0) fa.alpha = in[at[6]];
-            if (at[7] >= 0) fa.beta = in[at[7]];
-            T = transfer(to, from, fa, tol);
-          }
+          default: T = transfer(to, from, frames.read(in), tol);
         }
         double* o = out;
         for (const auto& r : reps) {

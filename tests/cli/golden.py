@@ -21,14 +21,16 @@ import tempfile
 
 
 def parse(path):
-    """Blocks: comment lines ('#'), then '$ command', then what it prints."""
+    """Blocks, separated by blank lines: comment lines ('#'), then
+    '$ command', then what it prints (which may itself start with '#')."""
     cases, comments, cur = [], [], None
     with open(path, encoding="utf-8") as f:
         for line in f:
             line = line.rstrip("\n")
-            if line.startswith("#"):
-                comments.append(line)
+            if line == "":  # a blank line ends a block
                 cur = None
+            elif cur is None and line.startswith("#"):  # between blocks: a comment
+                comments.append(line)
             elif line.startswith("$ "):
                 cur = {"cmd": line[2:], "out": [], "err": [], "status": 0, "comments": comments}
                 comments = []

@@ -212,10 +212,14 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
     }
   }
 
+  SinkOptions sink_options = opt.sink;
+  if (!batch && opt.fields.empty())  // constants of a sweep: shown once by the table
+    for (std::size_t k : sel) sink_options.constant.push_back(k < nin && col_of[k] < 0);
+
   Writer out(opt.out_fd);
   int status = 0;
   try {
-    auto sink = make_sink(format, chosen, out, opt.sink);
+    auto sink = make_sink(format, chosen, out, sink_options);
     src->on_refill([&out] { out.flush(); });  // results reach a pipe before the input ends
     const std::size_t ncol = cols.size();
     std::vector<double> colv(ncol, 0.0), rec(nin + nout, 0.0), in(nin, 0.0), outv(nout, 0.0), selv(sel.size());
@@ -247,7 +251,8 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
         try {
           spec.kernel(in.data(), outv.data());
           for (std::size_t k = 0; k < nout; ++k)
-            if (!std::isfinite(outv[k])) throw Error(spec.outputs[k].name + ": the result is not finite");
+            if (!std::isfinite(outv[k]) && !(spec.outputs[k].optional && std::isnan(outv[k])))
+              throw Error(spec.outputs[k].name + ": the result is not finite");
         } catch (const Error& e) {
           err = e.what();
         }

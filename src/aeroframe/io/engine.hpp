@@ -39,6 +39,7 @@ struct Field {
   Wrap wrap = Wrap::none;
   double limit = 0;     ///< inputs: |value| must be <= limit degrees, when > 0
   std::string warning;  ///< flag outputs: a warning for stderr when set
+  bool optional = false;  ///< outputs: NaN means absent (empty in CSV, null in JSON)
 };
 
 /// Shorthands for the field kinds the commands use.

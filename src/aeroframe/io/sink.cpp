@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 
 #include "aeroframe/error.hpp"
@@ -95,6 +96,10 @@ namespace {
 
 // Appends one value as text.
 inline void put_value(Writer& out, double v, bool flag, bool json, int precision) {
+  if (std::isnan(v)) {  // an absent optional value (the engine lets no other NaN through)
+    if (json) out.put("null");
+    return;
+  }
   if (flag) {
     out.put(json ? (v != 0 ? std::string_view("true") : std::string_view("false"))
                  : (v != 0 ? std::string_view("1") : std::string_view("0")));
@@ -203,7 +208,8 @@ class TableSink final : public Sink {
     std::vector<std::string> cells(fields_.size());
     for (std::size_t k = 0; k < fields_.size(); ++k) {
       char buf[max_number_chars];
-      if (fields_[k].flag) cells[k] = v[k] != 0 ? "true" : "false";
+      if (std::isnan(v[k])) cells[k] = "-";
+      else if (fields_[k].flag) cells[k] = v[k] != 0 ? "true" : "false";
       else cells[k].assign(buf, format_number(buf, v[k], opt_.precision));
     }
     add(std::move(cells));
@@ -224,7 +230,6 @@ class TableSink final : public Sink {
   void finish() override {
     if (streaming_) return;
     if (rows_.size() == 1) {
-      if (!opt_.preamble.empty()) out_.put(opt_.preamble + "\n");
       std::size_t w = 0;
       for (const auto& f : fields_) w = std::max(w, f.name.size());
       for (std::size_t k = 0; k < fields_.size(); ++k)
@@ -236,6 +241,8 @@ class TableSink final : public Sink {
 
  private:
   static constexpr std::size_t buffered = 256;
+
+  bool hidden(std::size_t k) const { return k < opt_.constant.size() && opt_.constant[k]; }
 
   void add(std::vector<std::string> cells) {
     if (streaming_) {
@@ -249,7 +256,12 @@ class TableSink final : public Sink {
 
   void start_streaming() {
     streaming_ = true;
-    if (!opt_.preamble.empty()) out_.put(opt_.preamble + "\n");
+    if (!rows_.empty()) {  // the constants, once
+      std::string pre;
+      for (std::size_t k = 0; k < fields_.size(); ++k)
+        if (hidden(k)) pre += fmt::format("{}{} = {}", pre.empty() ? "# " : ", ", fields_[k].name, rows_[0][k]);
+      if (!pre.empty()) out_.put(pre + "\n");
+    }
     std::vector<std::string> head;
     for (const auto& f : fields_) head.push_back(f.name);
     line(head);
@@ -260,7 +272,8 @@ class TableSink final : public Sink {
   void line(const std::vector<std::string>& cells) {
     std::string s;
     for (std::size_t k = 0; k < cells.size(); ++k) {
-      if (k) s += "  ";
+      if (hidden(k)) continue;
+      if (!s.empty()) s += "  ";
       s.append(width_[k] > cells[k].size() ? width_[k] - cells[k].size() : 0, ' ');
       s += cells[k];
     }

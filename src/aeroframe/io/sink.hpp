@@ -70,7 +70,10 @@ class Sink {
 struct SinkOptions {
   int precision = 0;   ///< 0: shortest round-trip
   bool header = true;  ///< CSV/TSV header row
-  std::string preamble;  ///< table only: a line printed above the columns
+  /// table only: fields that hold the same value on every row (constants of
+  /// the command line); with several rows they are shown once, above the
+  /// columns, as "# name = value".
+  std::vector<bool> constant;
 };
 
 std::unique_ptr<Sink> make_sink(OutputFormat format, std::vector<OutField> fields, Writer& out,
