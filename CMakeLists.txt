@@ -20,11 +20,14 @@ find_package(fmt 9 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(simdjson REQUIRED)
 
-add_library(aeroframe_warnings INTERFACE)
-target_compile_options(aeroframe_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
-  # g++ 12 reports false -Wrestrict positives inside std::string (GCC bug 105329)
-  -Wno-restrict
-  $<$<BOOL:${AEROFRAME_WERROR}>:-Werror>)
+# Warnings on every target of ours (a function, not an interface target, so
+# that nothing of it reaches the exported package).
+function(aeroframe_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+    # g++ 12 reports false -Wrestrict positives inside std::string (GCC bug 105329)
+    -Wno-restrict
+    $<$<BOOL:${AEROFRAME_WERROR}>:-Werror>)
+endfunction()
 if(AEROFRAME_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -44,7 +47,8 @@ target_include_directories(aeroframe PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(aeroframe PUBLIC Eigen3::Eigen PRIVATE aeroframe_warnings)
+target_link_libraries(aeroframe PUBLIC Eigen3::Eigen)
+aeroframe_warnings(aeroframe)
 target_compile_features(aeroframe PUBLIC cxx_std_20)
 set_target_properties(aeroframe PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -55,7 +59,8 @@ add_library(aeroframe_io STATIC
   src/aeroframe/io/source.cpp
   src/aeroframe/io/sink.cpp
   src/aeroframe/io/engine.cpp)
-target_link_libraries(aeroframe_io PUBLIC aeroframe fmt::fmt simdjson::simdjson PRIVATE aeroframe_warnings)
+target_link_libraries(aeroframe_io PUBLIC aeroframe fmt::fmt simdjson::simdjson)
+aeroframe_warnings(aeroframe_io)
 
 # The command-line tool: one file per command over the two libraries.
 add_executable(aeroframe_cli
@@ -65,9 +70,45 @@ add_executable(aeroframe_cli
   src/cli/angles.cpp
   src/cli/rates.cpp
   src/cli/resolve.cpp
-  src/cli/fin.cpp)
+  src/cli/fin.cpp
+  src/cli/completion.cpp)
 set_target_properties(aeroframe_cli PROPERTIES OUTPUT_NAME aeroframe)
-target_link_libraries(aeroframe_cli PRIVATE aeroframe_io CLI11::CLI11 aeroframe_warnings)
+target_link_libraries(aeroframe_cli PRIVATE aeroframe_io CLI11::CLI11)
+aeroframe_warnings(aeroframe_cli)
+
+# Installation: the tool, its man page and completions, and the library as
+# a CMake package: find_package(aeroframe) + aeroframe::aeroframe.
+install(TARGETS aeroframe_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES man/aeroframe.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES completions/aeroframe.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+  RENAME aeroframe)
+install(FILES completions/_aeroframe DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
+install(FILES completions/aeroframe.fish DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
+
+install(TARGETS aeroframe EXPORT aeroframeTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES
+  src/aeroframe/angles.hpp
+  src/aeroframe/conversions.hpp
+  src/aeroframe/degrees.hpp
+  src/aeroframe/error.hpp
+  src/aeroframe/forces.hpp
+  src/aeroframe/frames.hpp
+  src/aeroframe/rates.hpp
+  src/aeroframe/rotation.hpp
+  ${CMAKE_CURRENT_BINARY_DIR}/include/aeroframe/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aeroframe)
+set(AEROFRAME_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/aeroframe)
+install(EXPORT aeroframeTargets NAMESPACE aeroframe:: DESTINATION ${AEROFRAME_CMAKE_DIR})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/aeroframeConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/aeroframeConfig.cmake
+  INSTALL_DESTINATION ${AEROFRAME_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/aeroframeConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/aeroframeConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/aeroframeConfigVersion.cmake
+  DESTINATION ${AEROFRAME_CMAKE_DIR})
 
 if(AEROFRAME_TESTS)
   enable_testing()

@@ -15,7 +15,8 @@ add_executable(unit_tests
   test_conversions.cpp
   test_rates.cpp
   test_forces.cpp)
-target_link_libraries(unit_tests PRIVATE aeroframe_io Catch2::Catch2 aeroframe_warnings)
+target_link_libraries(unit_tests PRIVATE aeroframe_io Catch2::Catch2)
+aeroframe_warnings(unit_tests)
 catch_discover_tests(unit_tests)
 
 # Golden tests of the real binary: exact stdout, stderr and exit status.
@@ -29,3 +30,15 @@ endforeach()
 # The README's console examples, run as they are written.
 add_test(NAME readme.examples
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden.py $<TARGET_FILE:aeroframe_cli> ${PROJECT_SOURCE_DIR}/README.md)
+
+# Shell integration: completions regenerated and loaded by each shell, the
+# man page linted, its options complete, its EXAMPLES run.
+foreach(check completions-fresh bash zsh fish man-lint man-options man-examples)
+  add_test(NAME shell.${check}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/shell_integration.py ${check}
+      $<TARGET_FILE:aeroframe_cli> ${PROJECT_SOURCE_DIR})
+endforeach()
+
+# The installed package, used by a small project of its own ({fmt}'s find-package test).
+add_test(NAME install.consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run ${PROJECT_BINARY_DIR})

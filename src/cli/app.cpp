@@ -159,6 +159,14 @@ Command& new_command(CLI::App& root, std::vector<Command*>& all, const std::stri
   return c;
 }
 
+void finish_help(CLI::App& app) {
+  const std::string common =
+      "Common options (aeroframe --help): output -f/--format --fields --precision --no-header --heading;\n"
+      "batch --input --input-format --columns --on-error; conventions --units --tol --gimbal.\n"
+      "Any numeric option takes START:STOP:STEP for a sweep.";
+  app.footer(app.get_footer().empty() ? common : app.get_footer() + "\n" + common);
+}
+
 namespace {
 
 // A positional value may be negative: `matrix x -30`.  CLI11 would read
@@ -254,7 +262,14 @@ int run(int argc, const char* const* argv) {
   add_rates(root, g, commands);
   add_resolve(root, g, commands);
   add_fin(root, g, commands);
-  for (auto& c : commands) c->app->fallthrough();
+  for (auto& c : commands) {
+    c->app->fallthrough();
+    finish_help(*c->app);
+  }
+  std::string shell;
+  CLI::App* completion = root.add_subcommand("completion", "print a completion script: bash, zsh or fish");
+  completion->add_option("shell", shell, "bash|zsh|fish")->required()->check(CLI::IsMember({"bash", "zsh", "fish"}));
+  completion->footer("Example:\n  aeroframe completion bash > ~/.local/share/bash-completion/completions/aeroframe");
 
   std::vector<std::string> args(argv + 1, argv + argc);
   args = rearrange(root, args);
@@ -267,6 +282,10 @@ int run(int argc, const char* const* argv) {
     return 2;
   }
 
+  if (completion->parsed()) {
+    std::fputs(completion_script(root, shell).c_str(), stdout);
+    return std::fflush(stdout) == 0 ? 0 : 1;
+  }
   for (auto& c : commands) {
     if (!c->app->parsed()) continue;
     try {

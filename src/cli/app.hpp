@@ -93,6 +93,15 @@ io::Spec approximated(std::vector<io::Field> inputs, std::vector<io::Field> outp
 Command& new_command(CLI::App& root, std::vector<Command*>& all, const std::string& name,
                      const std::string& description);
 
+/// Appends the line on the options common to all commands to a command's help.
+void finish_help(CLI::App& app);
+
+/// Choices that the completion scripts offer for an option (or positional)
+/// that has no IsMember validator.
+void add_completion_choices(const CLI::Option* option, std::vector<std::string> choices);
+/// The completion script for "bash", "zsh" or "fish".
+std::string completion_script(const CLI::App& root, const std::string& shell);
+
 /// The whole program: parses argv, runs the command, returns the exit status.
 int run(int argc, const char* const* argv);
 

@@ -39,7 +39,7 @@ Command& add_fin(CLI::App& root, Globals&, std::vector<Command*>& all) {
   Command& c = new_command(root, all, "fin", "fin in sideslip (alpha = 0 only): lateral lift Cy_a and drag Cx");
   c.app->footer(
       "Solves k sin(beta) Cy_a^2 - cos(beta) Cy_a + (Cy_beta beta + Cx0 sin(beta)) = 0 for the root that\n"
-      "tends to Cy_beta beta as beta -> 0; Cx = Cx0 + k Cy_a^2.  Outputs cy_a, cx, cy = Cy_beta beta,\n"
+      "goes to 0 with beta (the other goes to infinity); Cx = Cx0 + k Cy_a^2.  Outputs cy_a, cx, cy = Cy_beta beta,\n"
       "the discriminant, the body components fx_b fy_b, and the other root (absent when linear).\n"
       "The source model has alpha = 0 only.  A negative discriminant is an error for that row.\n"
       "Example:\n"

@@ -44,7 +44,6 @@ std::vector<Representation> parse_as(const std::string& text) {
 enum class Form { axis, sequence, frames, dcm };
 
 struct Matrix {
-  Command cmd;
   std::string what;
   std::vector<std::string> positional;
   std::string dcm;
@@ -152,26 +151,35 @@ struct Matrix {
 
 Command& add_matrix(CLI::App& root, Globals&, std::vector<Command*>& all) {
   static Matrix m;  // lives as long as the program
-  m.cmd.app = root.add_subcommand("matrix", "transfer matrices: elementary, Euler sequences, named frames, DCM");
-  CLI::App* app = m.cmd.app;
+  Command& c = new_command(root, all, "matrix", "transfer matrices: elementary, Euler sequences, named frames, DCM");
+  CLI::App* app = c.app;
   app->footer(
       "Examples:\n"
       "  aeroframe matrix x 30                              Tx(30 deg)\n"
       "  aeroframe matrix zyx 30 10 20                      Tx(20) Ty(10) Tz(30)\n"
       "  aeroframe matrix b/0 --psi 30 --theta 10 --phi 20  T_b0\n"
       "  aeroframe matrix --dcm \"1 0 0 0 0 1 0 -1 0\" --as euler:zyx");
-  app->add_option("what", m.what, "x|y|z, a sequence (zyx, zxz, ...), or frames TO/FROM of 0 b a i")->group("Inputs");
+  CLI::Option* what =
+      app->add_option("what", m.what, "x|y|z, a sequence (zyx, zxz, ...), or frames TO/FROM of 0 b a i")->group("Inputs");
+  std::vector<std::string> forms = {"x", "y", "z"};
+  forms.insert(forms.end(), sequence_names.begin(), sequence_names.end());
+  for (const char* pair : {"b/0", "0/b", "a/0", "0/a", "b/a", "a/b", "i/a", "a/i", "b/i", "i/b", "i/0", "0/i"})
+    forms.emplace_back(pair);
+  add_completion_choices(what, forms);
   app->add_option("angles", m.positional, "the angle (axis) or the three angles (sequence), first rotation first")
       ->group("Inputs");
-  for (const char* n : {"psi", "theta", "phi"}) add_value(m.cmd, n, std::string("attitude angle ") + n + " [angle]");
-  for (const char* n : {"chi", "gamma", "mu"}) add_value(m.cmd, n, std::string("path angle ") + n + " [angle]");
-  add_value(m.cmd, "alpha", "angle of attack [angle]");
-  add_value(m.cmd, "beta", "sideslip, > 0 with wind from the right [angle]");
+  for (const char* n : {"psi", "theta", "phi"}) add_value(c, n, std::string("attitude angle ") + n + " [angle]");
+  for (const char* n : {"chi", "gamma", "mu"}) add_value(c, n, std::string("path angle ") + n + " [angle]");
+  add_value(c, "alpha", "angle of attack [angle]");
+  add_value(c, "beta", "sideslip, > 0 with wind from the right [angle]");
   app->add_option("--dcm", m.dcm, "a matrix to check and convert: \"m11 m12 m13 m21 ... m33\" (row by row)")
       ->group("Inputs");
-  app->add_option("--as", m.as, "matrix|quat|euler:SEQ, or several: quat,euler:zyx (default matrix)")
-      ->group("Output");
-  m.cmd.extra_values = [] {
+  CLI::Option* as =
+      app->add_option("--as", m.as, "matrix|quat|euler:SEQ, or several: quat,euler:zyx (default matrix)")->group("Output");
+  std::vector<std::string> reps = {"matrix", "quat"};
+  for (auto n : sequence_names) reps.push_back("euler:" + std::string(n));
+  add_completion_choices(as, reps);
+  c.extra_values = [] {
     std::vector<std::pair<std::string, std::string>> v;
     if (!m.dcm.empty()) {
       const auto parts = split_list(m.dcm);
@@ -190,9 +198,8 @@ Command& add_matrix(CLI::App& root, Globals&, std::vector<Command*>& all) {
       v.emplace_back(axis ? std::string("angle") : fmt::format("a{}", k + 1), m.positional[k]);
     return v;
   };
-  m.cmd.planner = [](const Globals& g) { return m.planner(g); };
-  all.push_back(&m.cmd);
-  return m.cmd;
+  c.planner = [](const Globals& g) { return m.planner(g); };
+  return c;
 }
 
 }  // namespace aeroframe::cli

@@ -118,9 +118,13 @@ Command& add_resolve(CLI::App& root, Globals&, std::vector<Command*>& all) {
       "Examples:\n"
       "  aeroframe resolve --from wind --to body --alpha 5 --beta 2 --cd 0.03 --cy-a 0.1 --cl 0.5\n"
       "  aeroframe resolve --from 0 --to b --psi 0 --theta 10 --phi 20 --x 0 --y 0 --z 1");
-  app->add_option("--from", r.from, "the frame of the given components: 0|b|a|i (implied by named coefficients)")
-      ->group("Inputs");
-  app->add_option("--to", r.to, "the frame wanted: 0|b|a|i")->required()->group("Inputs");
+  const std::vector<std::string> frames = {"0", "earth", "ned", "b", "body", "a", "aero", "wind", "i", "stability"};
+  add_completion_choices(
+      app->add_option("--from", r.from, "the frame of the given components: 0|b|a|i (implied by named coefficients)")
+          ->group("Inputs"),
+      frames);
+  add_completion_choices(app->add_option("--to", r.to, "the frame wanted: 0|b|a|i")->required()->group("Inputs"),
+                         frames);
   for (const char* n : {"x", "y", "z"}) add_value(c, n, std::string("vector component along ") + n + " of --from");
   add_value(c, "cd", "drag coefficient, along -x_a");
   add_value(c, "cy-a", "lateral coefficient, along y_a");
