@@ -226,6 +226,9 @@ int run(int argc, const char* const* argv) {
                 "aeroframe"};
   root.set_version_flag("--version", std::string("aeroframe ") + version);
   root.require_subcommand(1);
+  root.footer(
+      "Example:\n  aeroframe angles --to path --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2\n"
+      "'aeroframe COMMAND --help' for a command's inputs; man aeroframe for everything.");
   const std::string out_g = "Output", batch_g = "Batch", conv_g = "Conventions";
   root.add_option("-f,--format", g.format, "table|csv|tsv|json|ndjson (default: table, or the input's family)")
       ->check(CLI::IsMember({"auto", "table", "csv", "tsv", "json", "ndjson"}))
