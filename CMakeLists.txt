@@ -59,7 +59,8 @@ add_library(aeroframe_io STATIC
   src/aeroframe/io/source.cpp
   src/aeroframe/io/sink.cpp
   src/aeroframe/io/engine.cpp)
-target_link_libraries(aeroframe_io PUBLIC aeroframe fmt::fmt simdjson::simdjson)
+find_package(Threads REQUIRED)
+target_link_libraries(aeroframe_io PUBLIC aeroframe fmt::fmt simdjson::simdjson Threads::Threads)
 aeroframe_warnings(aeroframe_io)
 
 # The command-line tool: one file per command over the two libraries.

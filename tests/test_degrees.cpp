@@ -76,3 +76,21 @@ TEST_CASE("wrap180 gives (-180, 180] and wrap360 [0, 360), exactly") {
   CHECK(wrap360(180) == 180);
   CHECK(wrap360(-180) == 180);
 }
+
+TEST_CASE("the reduction is exact: whole turns change no bit, huge arguments fall back to remquo") {
+  const double x = GENERATE(take(100, random(-180.0, 180.0)));
+  const double k = GENERATE(1.0, -1.0, 7.0, -1000.0, 123456.0);
+  double s0, c0, s1, c1;
+  sincosd(x, s0, c0);
+  sincosd(x + 360 * k, s1, c1);
+  if (x + 360 * k - 360 * k == x) {  // x + 360k itself was exact
+    CHECK(s1 == s0);
+    CHECK(c1 == c0);
+  }
+  CHECK(sind(1e15 + 90) == sind(1e15 + 90 - 360));  // past 1e12: remquo
+  CHECK(sind(3.6e14) == 0);
+  long double s, c;
+  sincosd(135.0L, s, c);
+  CHECK(s == std::sqrt(0.5L));
+  CHECK(c == -std::sqrt(0.5L));
+}

@@ -133,8 +133,9 @@ TEST_CASE("no lost rows: each --on-error mode in each input format keeps exactly
   const std::string fmt_name = GENERATE("csv", "tsv", "ws", "ndjson", "json");
   const OnError mode = GENERATE(OnError::record, OnError::skip, OnError::abort);
   const unsigned seed = GENERATE(take(6, random(1u, 1000000u)));
+  const int threads = GENERATE(1, 2);  // the read-ahead thread changes nothing
   std::mt19937 rng(seed);
-  const int n = 40;
+  const int n = seed % 2 ? 40 : 9000;  // 9000: across batches of the read-ahead
   std::vector<int> kind(n);  // 0 good, 1 not a number, 2 missing field, 3 kernel error
   std::vector<double> xs(n), ys(n);
   std::ostringstream in;
@@ -164,6 +165,7 @@ TEST_CASE("no lost rows: each --on-error mode in each input format keeps exactly
   RunOptions opt;
   opt.on_error = mode;
   opt.format = OutputFormat::ndjson;
+  opt.threads = threads;
   const Result r = run_toy(in.str(), opt);
   std::vector<std::string> lines;
   std::istringstream o(r.out);

@@ -33,19 +33,31 @@ namespace {
 
 // Near its singularity (gamma or theta at ±90) an angle read from a matrix
 // loses bits as 1/cos: at 89.9 degrees one ulp of an element is 4e-12
-// degrees.  Beyond this the matrices are computed again in long double
-// (64-bit mantissa), which keeps the angles to 1e-14 degrees.
-constexpr double precise_beyond = 80;
+// degrees, at 87 degrees 2.4e-13.  Beyond 87 the matrices are computed
+// again in long double (64-bit mantissa), which keeps the angles to 1e-14.
+constexpr double precise_beyond = 87;
 
 template <class T>
 detail::Mat3T<T> euler_T(const Attitude& a) {  // Tx(phi) Ty(theta) Tz(psi)
-  using detail::axis_matrix;
-  return axis_matrix<T>(Axis::x, a.phi) * axis_matrix<T>(Axis::y, a.theta) * axis_matrix<T>(Axis::z, a.psi);
+  return detail::zyx_matrix<T>(a.psi, a.theta, a.phi);
 }
 
 template <class T>
-detail::Mat3T<T> incidence_T(const Incidence& i) {  // T_ba = Ty(alpha) Tz(-beta)
-  return detail::axis_matrix<T>(Axis::y, i.alpha) * detail::axis_matrix<T>(Axis::z, -T(i.beta));
+detail::Mat3T<T> incidence_T(const Incidence& i) {  // T_ba = Ty(alpha) Tz(-beta), written out
+  T sa, ca, sb, cb;
+  sincosd<T>(i.alpha, sa, ca);
+  sincosd<T>(i.beta, sb, cb);
+  detail::Mat3T<T> M;
+  M(0, 0) = ca * cb;
+  M(0, 1) = -(ca * sb);
+  M(0, 2) = -sa;
+  M(1, 0) = sb;
+  M(1, 1) = cb;
+  M(1, 2) = 0;
+  M(2, 0) = sa * cb;
+  M(2, 1) = -(sa * sb);
+  M(2, 2) = ca;
+  return M;
 }
 
 template <class A, class T>

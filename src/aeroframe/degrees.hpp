@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <concepts>
+#include <limits>
 #include <numbers>
 #include <utility>
 
@@ -24,10 +25,25 @@ inline constexpr double to_radians(double deg) { return deg * degree; }
 /// sin and cos of x degrees, exact at every multiple of 30 and 45 degrees.
 /// Never returns -0.  T is double, or long double where the conversions
 /// need the extra bits near a singularity.
+/// x = d + 90 q with |d| <= 45 (a hair more when x / 90 rounds up), exactly:
+/// 90 q is exact for |q| < 2^40, and x - 90 q is exact by Sterbenz's lemma
+/// (x and 90 q are within a factor 2 of each other once q != 0).  Cheaper
+/// than remquo, which stays the path for huge |x|.
+template <std::floating_point T>
+inline T reduce90(T x, int& q) {
+  if (!(std::fabs(x) < T(1e12))) return std::remquo(x, T(90), &q);
+  // round to nearest (even) by adding 1.5 * 2^52 (2^63 for long double),
+  // whose ulp is 1; strict IEEE arithmetic keeps (a + m) - m as it is
+  constexpr T magic = T(1.5) / std::numeric_limits<T>::epsilon();
+  const T n = (x * (T(1) / 90) + magic) - magic;
+  q = static_cast<int>(static_cast<long long>(n) & 3);
+  return x - 90 * n;
+}
+
 template <std::floating_point T>
 inline void sincosd(T x, T& s, T& c) {
   int q = 0;
-  const T d = std::remquo(x, T(90), &q);  // |d| <= 45, x = d + 90 q exactly
+  const T d = reduce90(x, q);  // x = d + 90 q exactly
   const T r = d * (std::numbers::pi_v<T> / 180);
   T sr = std::sin(r), cr = std::cos(r);
   if (2 * std::fabs(d) == 90) {
@@ -71,9 +87,14 @@ inline double atan2d(double y, double x) { return atan2d<double>(y, x); }
 /// asin in degrees, for |x| <= 1; computed through atan2d for accuracy near ±1.
 inline double asind(double x) { return atan2d(x, std::sqrt((1 - x) * (1 + x))); }
 
-/// x reduced to (-180, 180].
+/// x reduced to (-180, 180].  One exact step of 360 covers what the
+/// conversions produce (|x| <= 540: x - 360 is exact by Sterbenz's lemma);
+/// remainder, also exact, covers the rest.
 inline double wrap180(double x) {
-  const double y = std::remainder(x, 360.0);  // exact, in [-180, 180]
+  double y = x;
+  if (y > 180 && y <= 540) y -= 360;
+  else if (y <= -180 && y >= -540) y += 360;
+  else if (!(y > -180 && y <= 180)) y = std::remainder(x, 360.0);  // in [-180, 180]
   return (y == -180 ? 180.0 : y) + 0.0;
 }
 

@@ -26,8 +26,8 @@ std::string_view symbol(Frame f) {
   return s[static_cast<int>(f)];
 }
 
-Mat3 T_b0(const Attitude& att) { return Tx(att.phi) * Ty(att.theta) * Tz(att.psi); }
-Mat3 T_a0(const Path& path) { return Tx(path.mu) * Ty(path.gamma) * Tz(path.chi); }
+Mat3 T_b0(const Attitude& att) { return detail::zyx_matrix(att.psi, att.theta, att.phi); }
+Mat3 T_a0(const Path& path) { return detail::zyx_matrix(path.chi, path.gamma, path.mu); }
 Mat3 T_ba(const Incidence& inc) { return Ty(inc.alpha) * Tz(-inc.beta); }
 Mat3 T_ia(double beta) { return Tz(-beta); }
 Mat3 T_bi(double alpha) { return Ty(alpha); }

@@ -19,17 +19,44 @@ template <class T>
 Mat3T<T> axis_matrix(Axis axis, T angle) {
   T s, c;
   sincosd(angle, s, c);
+  Mat3T<T> M = Mat3T<T>::Zero();
+  const int i = static_cast<int>(axis), j = (i + 1) % 3, k = (i + 2) % 3;
+  // the frame turned about axis i: rows j, k are (c s) and (-s c) in the
+  // cyclic order (x: y z, y: z x, z: x y)
+  M(i, i) = 1;
+  M(j, j) = c;
+  M(j, k) = s;
+  M(k, j) = -s;
+  M(k, k) = c;
+  return M;
+}
+
+template <class T>
+Mat3T<T> zyx_matrix(T a1, T a2, T a3) {
+  T s1, c1, s2, c2, s3, c3;
+  sincosd(a1, s1, c1);
+  sincosd(a2, s2, c2);
+  sincosd(a3, s3, c3);
+  // Tx(a3) Ty(a2) Tz(a1) written out, each element associated as the
+  // product computes it, so that both give the same bits.
+  const T s2c1 = s2 * c1, s2s1 = s2 * s1;
   Mat3T<T> M;
-  switch (axis) {
-    case Axis::x: M << 1, 0, 0, 0, c, s, 0, -s, c; break;
-    case Axis::y: M << c, 0, -s, 0, 1, 0, s, 0, c; break;
-    default: M << c, s, 0, -s, c, 0, 0, 0, 1; break;
-  }
+  M(0, 0) = c2 * c1;
+  M(0, 1) = c2 * s1;
+  M(0, 2) = -s2;
+  M(1, 0) = s3 * s2c1 - c3 * s1;
+  M(1, 1) = s3 * s2s1 + c3 * c1;
+  M(1, 2) = s3 * c2;
+  M(2, 0) = c3 * s2c1 + s3 * s1;
+  M(2, 1) = c3 * s2s1 - s3 * c1;
+  M(2, 2) = c3 * c2;
   return M;
 }
 
 template Mat3T<double> axis_matrix(Axis, double);
 template Mat3T<long double> axis_matrix(Axis, long double);
+template Mat3T<double> zyx_matrix(double, double, double);
+template Mat3T<long double> zyx_matrix(long double, long double, long double);
 
 }  // namespace detail
 
@@ -59,6 +86,8 @@ std::string Sequence::name() const {
 }
 
 Mat3 euler_matrix(Sequence seq, double angle1, double angle2, double angle3) {
+  if (seq.axes[0] == Axis::z && seq.axes[1] == Axis::y && seq.axes[2] == Axis::x)
+    return detail::zyx_matrix(angle1, angle2, angle3);
   return T_axis(seq.axes[2], angle3) * T_axis(seq.axes[1], angle2) * T_axis(seq.axes[0], angle1);
 }
 
@@ -86,12 +115,12 @@ std::array<T, 4> euler_angles(const Mat3T<T>& T_, Sequence seq, GimbalPolicy pol
   T lock_measure;  // cos a2 (Tait-Bryan) or sin a2 (proper), >= 0
   if (!seq.proper()) {
     const int k = m;
-    lock_measure = std::hypot(R(i, i), R(i, j));
+    lock_measure = std::sqrt(R(i, i) * R(i, i) + R(i, j) * R(i, j));  // elements <= 1: no overflow
     a2 = atan2d(s * R(i, k), lock_measure);
     a1 = atan2d(-s * R(j, k), R(k, k));
     a3 = atan2d(-s * R(i, j), R(i, i));
   } else {
-    lock_measure = std::hypot(R(i, j), R(i, m));
+    lock_measure = std::sqrt(R(i, j) * R(i, j) + R(i, m) * R(i, m));
     a2 = atan2d(lock_measure, R(i, i));
     a1 = atan2d(R(j, i), -s * R(m, i));
     a3 = atan2d(R(i, j), s * R(i, m));

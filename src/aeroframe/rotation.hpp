@@ -101,12 +101,17 @@ template <class T>
 using Mat3T = Eigen::Matrix<T, 3, 3>;
 template <class T>
 Mat3T<T> axis_matrix(Axis axis, T angle);
+/// Tx(a3) Ty(a2) Tz(a1), written out (T_b0 and T_a0 are of this form).
+template <class T>
+Mat3T<T> zyx_matrix(T a1, T a2, T a3);
 /// {angle1, angle2, angle3, lock measure}, angles not yet wrapped
 template <class T>
 std::array<T, 4> euler_angles(const Mat3T<T>& T_, Sequence seq, GimbalPolicy policy, double tol);
 
 extern template Mat3T<double> axis_matrix(Axis, double);
 extern template Mat3T<long double> axis_matrix(Axis, long double);
+extern template Mat3T<double> zyx_matrix(double, double, double);
+extern template Mat3T<long double> zyx_matrix(long double, long double, long double);
 extern template std::array<double, 4> euler_angles(const Mat3T<double>&, Sequence, GimbalPolicy, double);
 extern template std::array<long double, 4> euler_angles(const Mat3T<long double>&, Sequence, GimbalPolicy, double);
 

@@ -5,6 +5,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <thread>
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
@@ -246,6 +247,9 @@ int run(int argc, const char* const* argv) {
       ->check(CLI::IsMember({"auto", "csv", "tsv", "ws", "ndjson", "json"}))
       ->group(batch_g);
   root.add_option("--columns", g.columns, "names of the columns of a headerless input: a,b,c")->group(batch_g);
+  root.add_option("--threads", g.threads, "1: one thread; 2: parse batch input in a second thread (default: 2 on 2+ cores)")
+      ->check(CLI::Range(1, 2))
+      ->group(batch_g);
   root.add_option("--on-error", g.on_error, "record|skip|abort: what a bad row does (default record)")
       ->check(CLI::IsMember({"record", "skip", "abort"}))
       ->group(batch_g);
@@ -311,6 +315,7 @@ int run(int argc, const char* const* argv) {
       opt.input_format = io::parse_input_format(g.input_format);
       for (const auto& col : split_list(g.columns)) opt.columns.push_back(io::normalise_name(col));
       opt.stdin_is_terminal = ::isatty(0) != 0;
+      opt.threads = g.threads > 0 ? g.threads : std::thread::hardware_concurrency() >= 2 ? 2 : 1;
       return io::run(c->planner(g), values, opt);
     } catch (const io::UsageError& e) {
       std::fprintf(stderr, "aeroframe: %s\n", e.what());

@@ -30,6 +30,7 @@ struct Globals {
   bool no_header = false;
   double tol = 1e-9;
   std::string gimbal = "zero-last";
+  int threads = 0;  ///< 0: automatic
 };
 
 /// One subcommand: its numeric options and how it makes its spec.

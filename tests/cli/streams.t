@@ -43,3 +43,10 @@ $ aeroframe matrix x --input .
 $ aeroframe matrix x
 2> aeroframe: missing input angle (and standard input has no rows)
 [2]
+
+# One thread or two: the same bytes on stdout and on stderr (32400 rows, bad ones among them).
+$ aeroframe matrix b/0 --psi 0:359:1 --theta -89:89:2 --phi 0 -f csv --fields psi,theta,phi | sed 's/^7,/x,/' > /tmp/aeroframe-t.csv; for t in 1 2; do aeroframe matrix b/0 --as quat --input /tmp/aeroframe-t.csv --threads $t > /tmp/aeroframe-t$t.out 2> /tmp/aeroframe-t$t.err; echo "status $?"; done; cmp /tmp/aeroframe-t1.out /tmp/aeroframe-t2.out && cmp /tmp/aeroframe-t1.err /tmp/aeroframe-t2.err && wc -l < /tmp/aeroframe-t2.out && wc -l < /tmp/aeroframe-t2.err; rm -f /tmp/aeroframe-t*
+status 1
+status 1
+32401
+90

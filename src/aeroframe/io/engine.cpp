@@ -65,6 +65,91 @@ Spec plan_checked(const Planner& plan, const std::vector<std::string>& known) {
   return spec;
 }
 
+// Turns input rows into finished records: binds columns and constants to
+// the spec's inputs, converts units, checks ranges, runs the kernel, checks
+// and wraps the outputs.  Its row is the record, inputs then outputs; a
+// failed row has its error set and its outputs absent.  It is a RowSource
+// so that the read-ahead thread can run it (parse and compute there,
+// format and write in the caller's thread).
+class ComputeSource final : public RowSource {
+ public:
+  ComputeSource(std::unique_ptr<RowSource> inner, const Spec& spec, std::vector<int> col_of, std::vector<double> base,
+                const RunOptions& opt)
+      : inner_(std::move(inner)), spec_(spec), col_of_(std::move(col_of)), base_(std::move(base)),
+        nin_(spec.inputs.size()), nout_(spec.outputs.size()), radians_(opt.radians) {
+    for (const auto& f : spec.inputs) columns_.push_back(f.name);
+    for (const auto& f : spec.outputs) columns_.push_back(f.name);
+    const std::size_t ncol = inner_->columns().size();
+    colv_.assign(ncol + 1, 0.0);
+    colp_.reset(new bool[ncol + 1]);
+    in_.assign(nin_, 0.0);
+    outv_.assign(nout_, 0.0);
+    // what each slot needs, decided once: the row loop only moves doubles
+    for (const auto& f : spec.inputs) {
+      in_rad_.push_back(opt.radians && (f.unit == Unit::angle || f.unit == Unit::rate));
+      in_limit_.push_back(f.limit > 0 ? f.limit + 1e-9 : HUGE_VAL);  // 1e-9: pi/2 rad is 90.00000000000001 degrees
+    }
+    for (const auto& f : spec.outputs) {
+      out_wrap_.push_back(f.wrap == Wrap::pm180 || (f.wrap == Wrap::heading && !opt.heading360) ? 1
+                          : f.wrap == Wrap::heading                                              ? 2
+                                                                                                 : 0);
+      out_scale_.push_back(opt.radians && (f.unit == Unit::angle || f.unit == Unit::rate) ? degree : 1.0);
+    }
+  }
+
+  bool next(double* rec, bool* present, RowStatus& st) override {
+    if (!inner_->next(colv_.data(), colp_.get(), st)) return false;
+    for (std::size_t s = 0; s < nin_; ++s) {
+      const int c = col_of_[s];
+      rec[s] = c < 0 ? base_[s] : colv_[static_cast<std::size_t>(c)];
+      present[s] = c < 0 || colp_[static_cast<std::size_t>(c)];
+    }
+    std::string& err = st.error;
+    if (err.empty()) {
+      for (std::size_t s = 0; s < nin_; ++s) {
+        in_[s] = in_rad_[s] ? to_degrees(rec[s]) : rec[s];
+        if (!(std::fabs(in_[s]) <= in_limit_[s])) {
+          const Field& f = spec_.inputs[s];
+          err = fmt::format("{}: {} is out of range: |{}| must be at most {}", f.name, rec[s], f.name,
+                            radians_ ? "pi/2 rad" : fmt::format("{} degrees", f.limit));
+          break;
+        }
+      }
+    }
+    if (err.empty()) {
+      try {
+        spec_.kernel(in_.data(), outv_.data());
+        for (std::size_t k = 0; k < nout_; ++k) {
+          double v = outv_[k];
+          if (!std::isfinite(v) && !(spec_.outputs[k].optional && std::isnan(v)))
+            throw Error(spec_.outputs[k].name + ": the result is not finite");
+          if (out_wrap_[k] == 1) v = wrap180(v);
+          else if (out_wrap_[k] == 2) v = wrap360(v);
+          rec[nin_ + k] = v * out_scale_[k];
+        }
+      } catch (const Error& e) {
+        err = e.what();
+      }
+    }
+    for (std::size_t k = 0; k < nout_; ++k) present[nin_ + k] = err.empty();
+    return true;
+  }
+
+  std::string_view unit() const override { return inner_->unit(); }
+  InputFormat format() const override { return inner_->format(); }
+  void on_refill(std::function<void()> hook) override { inner_->on_refill(std::move(hook)); }
+
+ private:
+  std::unique_ptr<RowSource> inner_;
+  const Spec& spec_;
+  std::vector<int> col_of_;
+  std::vector<double> base_, colv_, in_, outv_, in_limit_, out_scale_;
+  std::unique_ptr<bool[]> colp_;
+  std::vector<char> in_rad_, out_wrap_;
+  std::size_t nin_, nout_;
+  bool radians_;
+};
+
 }  // namespace
 
 int run(const Planner& plan, const std::vector<std::pair<std::string, std::string>>& values,
@@ -216,72 +301,44 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
   if (!batch && opt.fields.empty())  // constants of a sweep: shown once by the table
     for (std::size_t k : sel) sink_options.constant.push_back(k < nin && col_of[k] < 0);
 
+  const bool one_liner = !batch && sweeps.empty();
+  const std::string_view unit = src->unit();
+  std::unique_ptr<RowSource> records = std::make_unique<ComputeSource>(std::move(src), spec, col_of, base, opt);
+  if (batch && opt.threads > 1) records = read_ahead(std::move(records));
+  std::vector<char> out_warn(nout);
+  bool any_warning = false;
+  for (std::size_t k = 0; k < nout; ++k) {
+    out_warn[k] = spec.outputs[k].unit == Unit::flag && !spec.outputs[k].warning.empty();
+    any_warning = any_warning || out_warn[k];
+  }
+
   Writer out(opt.out_fd);
   int status = 0;
   try {
     auto sink = make_sink(format, chosen, out, sink_options);
-    src->on_refill([&out] { out.flush(); });  // results reach a pipe before the input ends
-    const std::size_t ncol = cols.size();
-    std::vector<double> colv(ncol, 0.0), rec(nin + nout, 0.0), in(nin, 0.0), outv(nout, 0.0), selv(sel.size());
-    std::unique_ptr<bool[]> colp(new bool[ncol + 1]), recp(new bool[nin + nout]), selp(new bool[sel.size() + 1]);
-    const double to_user = opt.radians ? degree : 1.0;  // degrees -> user unit
-    const bool one_liner = !batch && sweeps.empty();
+    records->on_refill([&out] { out.flush(); });  // results reach a pipe before the input ends
+    std::vector<double> rec(nin + nout, 0.0), selv(sel.size());
+    std::unique_ptr<bool[]> recp(new bool[nin + nout]), selp(new bool[sel.size() + 1]);
     RowStatus st;
     try {
-    while (src->next(colv.data(), colp.get(), st)) {
-      for (std::size_t s = 0; s < nin; ++s) {
-        const int c = col_of[s];
-        rec[s] = c < 0 ? base[s] : colv[static_cast<std::size_t>(c)];
-        recp[s] = c < 0 || colp[static_cast<std::size_t>(c)];
-      }
-      std::fill(recp.get() + nin, recp.get() + nin + nout, false);
-      std::string& err = st.error;
-      if (err.empty()) {
-        for (std::size_t s = 0; s < nin; ++s) {
-          const Field& f = spec.inputs[s];
-          in[s] = (f.unit == Unit::angle || f.unit == Unit::rate) && opt.radians ? to_degrees(rec[s]) : rec[s];
-          if (f.limit > 0 && !(std::fabs(in[s]) <= f.limit + 1e-9)) {
-            err = fmt::format("{}: {} is out of range: |{}| must be at most {}", f.name, rec[s], f.name,
-                              opt.radians ? "pi/2 rad" : fmt::format("{} degrees", f.limit));
-            break;
-          }
-        }
-      }
-      if (err.empty()) {
-        try {
-          spec.kernel(in.data(), outv.data());
-          for (std::size_t k = 0; k < nout; ++k)
-            if (!std::isfinite(outv[k]) && !(spec.outputs[k].optional && std::isnan(outv[k])))
-              throw Error(spec.outputs[k].name + ": the result is not finite");
-        } catch (const Error& e) {
-          err = e.what();
-        }
-      }
-      const std::string where = one_liner ? std::string() : fmt::format("{} {}: ", src->unit(), st.line);
-      if (err.empty()) {
-        for (std::size_t k = 0; k < nout; ++k) {
-          const Field& f = spec.outputs[k];
-          double v = outv[k];
-          if (f.wrap == Wrap::pm180 || (f.wrap == Wrap::heading && !opt.heading360)) v = wrap180(v);
-          else if (f.wrap == Wrap::heading) v = wrap360(v);
-          if (f.unit == Unit::angle || f.unit == Unit::rate) v *= to_user;
-          rec[nin + k] = v;
-          if (f.unit == Unit::flag && v != 0 && !f.warning.empty()) diag(opt.err_fd, where + "warning: " + f.warning);
-        }
+      while (records->next(rec.data(), recp.get(), st)) {
+        // "line N: ", made only for a diagnostic (not on every good row)
+        auto where = [&] { return one_liner ? std::string() : fmt::format("{} {}: ", unit, st.line); };
         for (std::size_t k = 0; k < sel.size(); ++k) selv[k] = rec[sel[k]];
-        sink->record(selv.data());
-        continue;
+        if (st.error.empty()) {
+          if (any_warning)
+            for (std::size_t k = 0; k < nout; ++k)
+              if (out_warn[k] && rec[nin + k] != 0) diag(opt.err_fd, where() + "warning: " + spec.outputs[k].warning);
+          sink->record(selv.data());
+          continue;
+        }
+        status = 1;
+        diag(opt.err_fd, where() + st.error);
+        if (opt.on_error == OnError::abort) break;
+        if (opt.on_error == OnError::skip) continue;
+        for (std::size_t k = 0; k < sel.size(); ++k) selp[k] = recp[sel[k]];
+        sink->error_record(selv.data(), selp.get(), unit, st.line, st.error);
       }
-      status = 1;
-      diag(opt.err_fd, where + err);
-      if (opt.on_error == OnError::abort) break;
-      if (opt.on_error == OnError::skip) continue;
-      for (std::size_t k = 0; k < sel.size(); ++k) {
-        selv[k] = rec[sel[k]];
-        selp[k] = recp[sel[k]];
-      }
-      sink->error_record(selv.data(), selp.get(), src->unit(), st.line, err);
-    }
     } catch (const WriteError&) {
       throw;
     } catch (const Error& e) {  // the input cannot go on: keep what was written well-formed

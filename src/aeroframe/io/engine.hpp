@@ -92,6 +92,8 @@ struct RunOptions {
   std::vector<std::string> columns;  ///< --columns
   int in_fd = 0, out_fd = 1, err_fd = 2;
   bool stdin_is_terminal = true;
+  /// Batch input is parsed in a thread of its own when > 1 (--threads).
+  int threads = 1;
 };
 
 /// Runs a command.  `values` are the (name, text) pairs of the command line

@@ -13,7 +13,7 @@ namespace {
 bool blank(char c) { return c == ' ' || c == '\t'; }
 }  // namespace
 
-NumStatus parse_number(std::string_view t, double& out) {
+NumStatus parse_number_careful(std::string_view t, double& out) {
   while (!t.empty() && blank(t.front())) t.remove_prefix(1);
   while (!t.empty() && blank(t.back())) t.remove_suffix(1);
   if (t.empty()) return NumStatus::empty;

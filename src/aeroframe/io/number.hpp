@@ -8,15 +8,33 @@
 // accepted as they are.
 #pragma once
 
+#include <charconv>
 #include <string>
 #include <string_view>
+#include <system_error>
 
 namespace aeroframe::io {
 
 enum class NumStatus { ok, empty, not_number, out_of_range, not_finite };
 
 /// Parses `text` into `out`; on failure `out` is unchanged.
-NumStatus parse_number(std::string_view text, double& out);
+NumStatus parse_number_careful(std::string_view text, double& out);
+
+/// The same; the common case (no blanks, no '+', a finite number) inline.
+inline NumStatus parse_number(std::string_view text, double& out) {
+  if (!text.empty()) {
+    const char c = text.front(), e = text.back();
+    if (((c >= '0' && c <= '9') || c == '-' || c == '.') && e >= '0' && e <= '9') {
+      double v;
+      const auto r = std::from_chars(text.data(), text.data() + text.size(), v, std::chars_format::general);
+      if (r.ec == std::errc() && r.ptr == text.data() + text.size()) {  // digits last: never nan or inf
+        out = v;
+        return NumStatus::ok;
+      }
+    }
+  }
+  return parse_number_careful(text, out);
+}
 
 /// "not a number: \"abc\"" and so on; the text is quoted, cut at 40 bytes.
 std::string describe(NumStatus status, std::string_view text);

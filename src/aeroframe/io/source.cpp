@@ -5,7 +5,11 @@
 
 #include <cctype>
 #include <cerrno>
+#include <condition_variable>
 #include <cstring>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <unordered_set>
 
 #include "aeroframe/error.hpp"
@@ -242,8 +246,9 @@ class DelimitedSource final : public RowSource {
     } while (skippable(line));
     st.line = reader_->line_number();
     st.error.clear();
-    const auto& fields = split_.split(line);
     const std::size_t n = columns_.size();
+    if (fmt_ != InputFormat::whitespace && fast_delimited(line, values, present, st)) return true;
+    const auto& fields = split_.split(line);
     for (std::size_t c = 0; c < n; ++c) {
       present[c] = false;
       if (c >= fields.size()) continue;
@@ -263,6 +268,37 @@ class DelimitedSource final : public RowSource {
   }
 
   InputFormat format() const override { return fmt_; }
+
+  // The common case, field by field in place.  False, having done nothing
+  // that matters, when a CSV field is quoted: the splitter then undoes quotes.
+  bool fast_delimited(std::string_view line, double* values, bool* present, RowStatus& st) {
+    const char delim = fmt_ == InputFormat::csv ? ',' : '\t';
+    const std::size_t n = columns_.size();
+    const char* p = line.data();
+    const char* const end = p + line.size();
+    std::size_t count = 0;
+    for (;; ++count) {
+      if (p != end && *p == '"' && fmt_ == InputFormat::csv) {
+        st.error.clear();
+        return false;
+      }
+      const char* e = p;
+      while (e != end && *e != delim) ++e;
+      if (count < n) {
+        const std::string_view f(p, static_cast<std::size_t>(e - p));
+        const NumStatus s = parse_number(f, values[count]);
+        present[count] = s == NumStatus::ok;
+        if (s != NumStatus::ok && st.error.empty()) st.error = columns_[count] + ": " + describe(s, f);
+      }
+      if (e == end) break;
+      p = e + 1;
+    }
+    ++count;
+    for (std::size_t c = count; c < n; ++c) present[c] = false;
+    if (count != n) st.error = fmt::format("expected {} fields ({}), got {}", n, fmt::join(columns_, ","), count);
+    return true;
+  }
+
   void on_refill(std::function<void()> hook) override { reader_->on_refill(std::move(hook)); }
 
  private:
@@ -571,7 +607,162 @@ class SweepSource final : public RowSource {
   bool done_ = false;
 };
 
+// ------------------------------------------------------------- read-ahead
+
+// The state shared by the reading thread and the caller; the thread owns a
+// reference, so that a run that stops early (abort, a closed pipe) can
+// leave it blocked in read(2) and exit.
+struct ReadAheadState {
+  static constexpr std::size_t rows_per_batch = 4096, nslots = 4;
+
+  struct Batch {
+    std::vector<double> values;
+    std::vector<char> present;
+    std::vector<std::uint64_t> lines;
+    std::vector<std::string> errors;
+    std::size_t count = 0;
+  };
+
+  std::unique_ptr<RowSource> inner;
+  std::size_t ncol = 0;
+  Batch slots[nslots];
+  // slots[fill % nslots] is being filled; slots[take % nslots] is being
+  // read; fill - take batches are published and not yet read.
+  std::size_t fill = 0, take = 0;
+  bool stop = false, done = false;
+  std::exception_ptr failure;
+  std::mutex m;
+  std::condition_variable cv;
+
+  explicit ReadAheadState(std::unique_ptr<RowSource> in) : inner(std::move(in)), ncol(inner->columns().size()) {
+    for (auto& b : slots) {
+      b.values.resize(rows_per_batch * ncol);
+      b.present.resize(rows_per_batch * ncol);
+      b.lines.resize(rows_per_batch);
+      b.errors.resize(rows_per_batch);
+    }
+  }
+
+  // Makes the batch being filled visible, if it has rows (reading thread).
+  // With every slot published there is no batch being filled: the slot at
+  // fill % nslots is then the one being read.
+  void publish() {
+    std::lock_guard<std::mutex> lock(m);
+    if (fill - take == nslots || slots[fill % nslots].count == 0) return;
+    ++fill;
+    cv.notify_all();
+  }
+
+  void produce() {
+    std::unique_ptr<bool[]> p(new bool[ncol + 1]);
+    std::vector<double> v(ncol + 1);
+    RowStatus st;
+    try {
+      while (inner->next(v.data(), p.get(), st)) {
+        {  // a free slot to put the row in
+          std::unique_lock<std::mutex> lock(m);
+          cv.wait(lock, [this] { return stop || fill - take < nslots; });
+          if (stop) return;
+        }
+        Batch& b = slots[fill % nslots];
+        const std::size_t r = b.count;
+        std::copy_n(v.data(), ncol, b.values.data() + r * ncol);
+        for (std::size_t c = 0; c < ncol; ++c) b.present[r * ncol + c] = p[c];
+        b.lines[r] = st.line;
+        b.errors[r] = st.error;
+        b.count = r + 1;
+        if (b.count == rows_per_batch) publish();
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(m);
+      failure = std::current_exception();
+    }
+    publish();
+    std::lock_guard<std::mutex> lock(m);
+    done = true;
+    cv.notify_all();
+  }
+};
+
+class ReadAhead final : public RowSource {
+ public:
+  explicit ReadAhead(std::unique_ptr<RowSource> inner)
+      : s_(std::make_shared<ReadAheadState>(std::move(inner))) {
+    columns_ = s_->inner->columns();
+    // a read that may wait: hand over what is parsed so far first
+    s_->inner->on_refill([s = s_.get()] { s->publish(); });
+    thread_ = std::thread([s = s_] { s->produce(); });
+  }
+
+  ~ReadAhead() override {
+    bool finished;
+    {
+      std::lock_guard<std::mutex> lock(s_->m);
+      s_->stop = true;
+      finished = s_->done;
+    }
+    s_->cv.notify_all();
+    // A reader still inside read(2) may never come back (a terminal, a
+    // slow pipe): it keeps its state alive, and the process may exit.
+    if (finished) thread_.join();
+    else thread_.detach();
+  }
+
+  bool next(double* values, bool* present, RowStatus& st) override {
+    if (!cur_ || pos_ == cur_->count) {
+      if (cur_) release();
+      if (!acquire()) return false;
+    }
+    const std::size_t n = s_->ncol, r = pos_++;
+    std::copy_n(cur_->values.data() + r * n, n, values);
+    for (std::size_t c = 0; c < n; ++c) present[c] = cur_->present[r * n + c] != 0;
+    st.line = cur_->lines[r];
+    st.error = cur_->errors[r];
+    return true;
+  }
+
+  std::string_view unit() const override { return s_->inner->unit(); }
+  InputFormat format() const override { return s_->inner->format(); }
+  void on_refill(std::function<void()> hook) override { before_wait_ = std::move(hook); }
+
+ private:
+  bool acquire() {
+    std::unique_lock<std::mutex> lock(s_->m);
+    if (s_->take == s_->fill && !s_->done && before_wait_) {
+      lock.unlock();
+      before_wait_();  // about to wait: flush what was written so far
+      lock.lock();
+    }
+    s_->cv.wait(lock, [this] { return s_->take < s_->fill || s_->done; });
+    if (s_->take == s_->fill) {
+      if (s_->failure) std::rethrow_exception(std::exchange(s_->failure, nullptr));
+      return false;
+    }
+    cur_ = &s_->slots[s_->take % ReadAheadState::nslots];
+    pos_ = 0;
+    return true;
+  }
+
+  void release() {
+    std::lock_guard<std::mutex> lock(s_->m);
+    cur_->count = 0;
+    cur_ = nullptr;
+    ++s_->take;
+    s_->cv.notify_all();
+  }
+
+  std::shared_ptr<ReadAheadState> s_;
+  ReadAheadState::Batch* cur_ = nullptr;
+  std::size_t pos_ = 0;
+  std::function<void()> before_wait_;
+  std::thread thread_;
+};
+
 }  // namespace
+
+std::unique_ptr<RowSource> read_ahead(std::unique_ptr<RowSource> inner) {
+  return std::make_unique<ReadAhead>(std::move(inner));
+}
 
 std::unique_ptr<RowSource> open_batch(int fd, InputFormat format, const std::vector<std::string>& columns) {
   auto reader = std::make_unique<LineReader>(fd);

@@ -96,6 +96,13 @@ class RowSource {
 /// header, or --columns with JSON input.
 std::unique_ptr<RowSource> open_batch(int fd, InputFormat format, const std::vector<std::string>& columns);
 
+/// Reads `inner` in a thread of its own, a batch of rows ahead: parsing runs
+/// beside the computing and formatting of the caller's thread.  Rows, line
+/// numbers and errors come out exactly as from `inner`, in order.  Before
+/// the caller waits for a batch, the refill hook runs (the output is flushed);
+/// the reader hands over a partial batch before it waits for input.
+std::unique_ptr<RowSource> read_ahead(std::unique_ptr<RowSource> inner);
+
 /// The rows of the command line: the product of the sweeps, the last one
 /// varying fastest; a single row when there is no sweep.
 std::unique_ptr<RowSource> open_sweeps(std::vector<std::string> names, std::vector<Sweep> sweeps);
