@@ -101,8 +101,8 @@ TEST_CASE("units: radians in and out; kernels see degrees") {
 
 TEST_CASE("usage errors: a value twice, a bad number, a column also given as option, sweeps with batch") {
   RunOptions opt;
-  CHECK_THROWS_WITH(run_toy("", opt, {{"x", "1"}, {"x", "2"}}), Equals("--x is given twice"));
-  CHECK_THROWS_WITH(run_toy("", opt, {{"x", "1q"}, {"y", "2"}}), Equals("--x: not a number: \"1q\""));
+  CHECK_THROWS_WITH(run_toy("", opt, {{"x", "1"}, {"x", "2"}}), Equals("x is given twice"));
+  CHECK_THROWS_WITH(run_toy("", opt, {{"x", "1q"}, {"y", "2"}}), Equals("x: not a number: \"1q\""));
   CHECK_THROWS_WITH(run_toy("x,y\n1,2\n", opt, {{"x", "1"}}), Contains("x is given both as a column and as --x"));
   CHECK_THROWS_WITH(run_toy("x\n1\n", opt, {{"y", "0:1:1"}}), Contains("cannot be combined with batch"));
   CHECK_THROWS_WITH(run_toy("x,y,z\n1,2,3\n", opt), Contains("unknown column z (this command takes x, y)"));

@@ -193,8 +193,10 @@ std::vector<std::string> rearrange(CLI::App& root, const std::vector<std::string
     if (t.size() > 1 && t[0] == '-' && !looks_negative(t)) {
       out.push_back(t);
       const bool long_opt = t.rfind("--", 0) == 0;
-      if (t.find('=') == std::string::npos && (long_opt || t.size() == 2) && takes_value(t) && k + 1 < args.size())
+      if (t.find('=') == std::string::npos && (long_opt || t.size() == 2) && takes_value(t)) {
+        if (k + 1 == args.size()) throw CLI::ArgumentMismatch(t + " needs a value");
         out.push_back(args[++k]);
+      }
       continue;
     }
     if (!sub) {
@@ -279,9 +281,9 @@ int run(int argc, const char* const* argv) {
   completion->footer("Example:\n  aeroframe completion bash > ~/.local/share/bash-completion/completions/aeroframe");
 
   std::vector<std::string> args(argv + 1, argv + argc);
-  args = rearrange(root, args);
-  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed
   try {
+    args = rearrange(root, args);
+    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed
     root.parse(reversed);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return root.exit(e);  // --help, --version

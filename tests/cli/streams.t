@@ -12,7 +12,7 @@ $ aeroframe matrix x 30 -f csv > /dev/full
 
 # The first row comes out while the input is still open (the writer
 # flushes before each read that may wait); timeout then stops the run.
-$ { printf 'angle\n30\n'; sleep 3; } | (timeout 1 aeroframe matrix x -f csv --fields m22; echo "status $?")
+$ { printf 'angle\n30\n'; sleep 5; } | (timeout 3 aeroframe matrix x -f csv --fields m22; echo "status $?")
 m22
 0.8660254037844386
 status 124

@@ -162,7 +162,7 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
   std::vector<Sweep> sweeps;
   double total_rows = 1;
   for (const auto& [name, text] : values) {
-    if (has(cli_names, name)) throw UsageError(fmt::format("--{} is given twice", name));
+    if (has(cli_names, name)) throw UsageError(fmt::format("{} is given twice", name));
     cli_names.push_back(name);
     try {
       if (is_sweep(text)) {
@@ -178,7 +178,7 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
     } catch (const UsageError&) {
       throw;
     } catch (const Error& e) {
-      throw UsageError(fmt::format("--{}: {}", name, e.what()));
+      throw UsageError(fmt::format("{}: {}", name, e.what()));
     }
   }
   if (total_rows > static_cast<double>(max_sweep_rows))

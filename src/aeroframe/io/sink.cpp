@@ -33,10 +33,21 @@ void Writer::put(std::string_view s) {
 }
 
 void Writer::make_room(std::size_t n) {
-  flush();
-  if (buf_.size() < n) {
-    buf_.resize(n);
-    pos_ = buf_.data();
+  // Write out the complete lines only and keep the partial last one, so
+  // that whatever stops the process (SIGINT, a kill) leaves whole rows.
+  const std::size_t used = static_cast<std::size_t>(pos_ - buf_.data());
+  const char* nl = static_cast<const char*>(memrchr(buf_.data(), '\n', used));
+  const std::size_t whole = nl ? static_cast<std::size_t>(nl - buf_.data()) + 1 : 0;
+  const std::size_t rest = used - whole;
+  if (whole > 0) {
+    pos_ = buf_.data() + whole;
+    flush();
+    std::memmove(buf_.data(), buf_.data() + whole, rest);
+    pos_ = buf_.data() + rest;
+  }
+  if (buf_.size() - rest < n) {  // a line longer than the buffer: grow it
+    buf_.resize(std::max(2 * buf_.size(), rest + n));
+    pos_ = buf_.data() + rest;
   }
 }
 
