@@ -73,23 +73,23 @@ Spec plan_checked(const Planner& plan, const std::vector<std::string>& known) {
 // format and write in the caller's thread).
 class ComputeSource final : public RowSource {
  public:
-  ComputeSource(std::unique_ptr<RowSource> inner, const Spec& spec, std::vector<int> col_of, std::vector<double> base,
+  ComputeSource(std::unique_ptr<RowSource> inner, Spec spec, std::vector<int> col_of, std::vector<double> base,
                 const RunOptions& opt)
-      : inner_(std::move(inner)), spec_(spec), col_of_(std::move(col_of)), base_(std::move(base)),
-        nin_(spec.inputs.size()), nout_(spec.outputs.size()), radians_(opt.radians) {
-    for (const auto& f : spec.inputs) columns_.push_back(f.name);
-    for (const auto& f : spec.outputs) columns_.push_back(f.name);
+      : inner_(std::move(inner)), spec_(std::move(spec)), col_of_(std::move(col_of)), base_(std::move(base)),
+        nin_(spec_.inputs.size()), nout_(spec_.outputs.size()), radians_(opt.radians) {
+    for (const auto& f : spec_.inputs) columns_.push_back(f.name);
+    for (const auto& f : spec_.outputs) columns_.push_back(f.name);
     const std::size_t ncol = inner_->columns().size();
     colv_.assign(ncol + 1, 0.0);
     colp_.reset(new bool[ncol + 1]);
     in_.assign(nin_, 0.0);
     outv_.assign(nout_, 0.0);
     // what each slot needs, decided once: the row loop only moves doubles
-    for (const auto& f : spec.inputs) {
+    for (const auto& f : spec_.inputs) {
       in_rad_.push_back(opt.radians && (f.unit == Unit::angle || f.unit == Unit::rate));
       in_limit_.push_back(f.limit > 0 ? f.limit + 1e-9 : HUGE_VAL);  // 1e-9: pi/2 rad is 90.00000000000001 degrees
     }
-    for (const auto& f : spec.outputs) {
+    for (const auto& f : spec_.outputs) {
       out_wrap_.push_back(f.wrap == Wrap::pm180 || (f.wrap == Wrap::heading && !opt.heading360) ? 1
                           : f.wrap == Wrap::heading                                              ? 2
                                                                                                  : 0);
@@ -141,7 +141,7 @@ class ComputeSource final : public RowSource {
 
  private:
   std::unique_ptr<RowSource> inner_;
-  const Spec& spec_;
+  Spec spec_;  // owned: a read-ahead thread may outlive the caller's copy
   std::vector<int> col_of_;
   std::vector<double> base_, colv_, in_, outv_, in_limit_, out_scale_;
   std::unique_ptr<bool[]> colp_;
@@ -304,7 +304,15 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
   const bool one_liner = !batch && sweeps.empty();
   const std::string_view unit = src->unit();
   std::unique_ptr<RowSource> records = std::make_unique<ComputeSource>(std::move(src), spec, col_of, base, opt);
-  if (batch && opt.threads > 1) records = read_ahead(std::move(records));
+  if (batch && opt.threads > 1) {
+    // A file is read to its end in bounded time, so the reader is joined
+    // when the run stops early; a pipe or a terminal may never answer, so
+    // there the reader is left behind, and its descriptor open under it.
+    struct stat st {};
+    const bool may_block = ::fstat(file.fd, &st) != 0 || !S_ISREG(st.st_mode);
+    if (may_block) file.owned = false;
+    records = read_ahead(std::move(records), may_block);
+  }
   std::vector<char> out_warn(nout);
   bool any_warning = false;
   for (std::size_t k = 0; k < nout; ++k) {

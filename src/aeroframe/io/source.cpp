@@ -686,8 +686,8 @@ struct ReadAheadState {
 
 class ReadAhead final : public RowSource {
  public:
-  explicit ReadAhead(std::unique_ptr<RowSource> inner)
-      : s_(std::make_shared<ReadAheadState>(std::move(inner))) {
+  ReadAhead(std::unique_ptr<RowSource> inner, bool may_block)
+      : s_(std::make_shared<ReadAheadState>(std::move(inner))), may_block_(may_block) {
     columns_ = s_->inner->columns();
     // a read that may wait: hand over what is parsed so far first
     s_->inner->on_refill([s = s_.get()] { s->publish(); });
@@ -702,9 +702,10 @@ class ReadAhead final : public RowSource {
       finished = s_->done;
     }
     s_->cv.notify_all();
-    // A reader still inside read(2) may never come back (a terminal, a
-    // slow pipe): it keeps its state alive, and the process may exit.
-    if (finished) thread_.join();
+    // It stops at its next row; only a read(2) of a terminal or a slow pipe
+    // may never come back: such a reader keeps its state alive and is left
+    // to the process's exit.
+    if (finished || !may_block_) thread_.join();
     else thread_.detach();
   }
 
@@ -752,6 +753,7 @@ class ReadAhead final : public RowSource {
   }
 
   std::shared_ptr<ReadAheadState> s_;
+  bool may_block_;
   ReadAheadState::Batch* cur_ = nullptr;
   std::size_t pos_ = 0;
   std::function<void()> before_wait_;
@@ -760,8 +762,8 @@ class ReadAhead final : public RowSource {
 
 }  // namespace
 
-std::unique_ptr<RowSource> read_ahead(std::unique_ptr<RowSource> inner) {
-  return std::make_unique<ReadAhead>(std::move(inner));
+std::unique_ptr<RowSource> read_ahead(std::unique_ptr<RowSource> inner, bool may_block) {
+  return std::make_unique<ReadAhead>(std::move(inner), may_block);
 }
 
 std::unique_ptr<RowSource> open_batch(int fd, InputFormat format, const std::vector<std::string>& columns) {

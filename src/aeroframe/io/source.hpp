@@ -100,8 +100,11 @@ std::unique_ptr<RowSource> open_batch(int fd, InputFormat format, const std::vec
 /// beside the computing and formatting of the caller's thread.  Rows, line
 /// numbers and errors come out exactly as from `inner`, in order.  Before
 /// the caller waits for a batch, the refill hook runs (the output is flushed);
-/// the reader hands over a partial batch before it waits for input.
-std::unique_ptr<RowSource> read_ahead(std::unique_ptr<RowSource> inner);
+/// the reader hands over a partial batch before it waits for input.  When
+/// the caller stops early, the reader is stopped and joined, unless
+/// `may_block` (a pipe or a terminal, which may never answer): then it is
+/// left to the process's exit.
+std::unique_ptr<RowSource> read_ahead(std::unique_ptr<RowSource> inner, bool may_block);
 
 /// The rows of the command line: the product of the sweeps, the last one
 /// varying fastest; a single row when there is no sweep.
