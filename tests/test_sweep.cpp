@@ -21,6 +21,11 @@ TEST_CASE("a sweep is inclusive and does not drift") {
   CHECK(n.at(3) == 0.3 * 3);
   CHECK_FALSE(n.lands);
   CHECK(parse_sweep("5:5:1").count == 1);
+  CHECK(parse_sweep("5:5:1").at(0) == 5);
+  // found by fuzz_sweep: a step so large that STOP is "0 steps" away
+  const Sweep huge = parse_sweep("0:30:4e79");
+  REQUIRE(huge.count == 1);
+  CHECK(huge.at(0) == 0);
   CHECK(parse_sweep("-20:20:0.5").count == 81);
 }
 

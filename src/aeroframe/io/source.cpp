@@ -766,8 +766,9 @@ std::unique_ptr<RowSource> read_ahead(std::unique_ptr<RowSource> inner, bool may
   return std::make_unique<ReadAhead>(std::move(inner), may_block);
 }
 
-std::unique_ptr<RowSource> open_batch(int fd, InputFormat format, const std::vector<std::string>& columns) {
-  auto reader = std::make_unique<LineReader>(fd);
+std::unique_ptr<RowSource> open_batch(int fd, InputFormat format, const std::vector<std::string>& columns,
+                                      std::size_t chunk) {
+  auto reader = std::make_unique<LineReader>(fd, chunk);
   if (format == InputFormat::automatic) {
     std::string_view line;
     while (reader->next(line) && skippable(line)) {

@@ -93,8 +93,10 @@ class RowSource {
 
 /// Opens a batch input.  `columns`, when not empty, names the columns of a
 /// headerless delimited input.  Throws Error for an empty input, a bad
-/// header, or --columns with JSON input.
-std::unique_ptr<RowSource> open_batch(int fd, InputFormat format, const std::vector<std::string>& columns);
+/// header, or --columns with JSON input.  `chunk` is the read size (the
+/// buffer grows for a longer line).
+std::unique_ptr<RowSource> open_batch(int fd, InputFormat format, const std::vector<std::string>& columns,
+                                      std::size_t chunk = std::size_t{1} << 20);
 
 /// Reads `inner` in a thread of its own, a batch of rows ahead: parsing runs
 /// beside the computing and formatting of the caller's thread.  Rows, line

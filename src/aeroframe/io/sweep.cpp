@@ -49,7 +49,9 @@ Sweep parse_sweep(std::string_view text) {
   if (n + 1 > static_cast<double>(max_sweep_rows))
     throw Error(fmt::format("sweep {} has {:.0f} values, more than the limit of {}", text, n + 1, max_sweep_rows));
   s.count = static_cast<std::uint64_t>(n) + 1;
-  s.lands = std::fabs(q - n) <= 1e-9;
+  // STOP is the last value when it is reached to within 1e-9 steps; with
+  // no step taken, only if it is START (0:30:1e80 is the single value 0)
+  s.lands = std::fabs(q - n) <= 1e-9 && (n >= 1 || s.stop == s.start);
   return s;
 }
 

@@ -1,0 +1,46 @@
+// Fuzzes --dcm: nine numbers from the bytes (as the CLI splits them) are
+// checked as a rotation; an accepted one must give finite Euler angles for
+// every sequence that rebuild it, and a unit quaternion with q0 >= 0.
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "aeroframe/error.hpp"
+#include "aeroframe/io/number.hpp"
+#include "aeroframe/rotation.hpp"
+
+using namespace aeroframe;
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  std::vector<std::string> parts(1);
+  for (size_t i = 0; i < size; ++i) {
+    const char c = static_cast<char>(data[i]);
+    if (c == ' ' || c == ',') parts.emplace_back();
+    else parts.back() += c;
+  }
+  if (parts.size() != 9) return 0;
+  Mat3 T;
+  for (int k = 0; k < 9; ++k) {
+    double v;
+    if (io::parse_number(parts[k], v) != io::NumStatus::ok) return 0;
+    T(k / 3, k % 3) = v;
+  }
+  try {
+    check_rotation(T, 1e-6);
+  } catch (const Error&) {
+    return 0;
+  }
+  for (auto name : sequence_names) {
+    const Sequence seq = Sequence::parse(name);
+    for (auto policy : {GimbalPolicy::zero_last, GimbalPolicy::zero_first}) {
+      const EulerAngles e = euler_angles(T, seq, policy, 1e-9);
+      if (!std::isfinite(e.angle1) || !std::isfinite(e.angle2) || !std::isfinite(e.angle3)) std::abort();
+      if ((euler_matrix(seq, e.angle1, e.angle2, e.angle3) - T).cwiseAbs().maxCoeff() > 1e-4) std::abort();
+    }
+  }
+  const Quaternion q = quaternion(T);
+  if (!(q.q0 >= 0) || std::fabs(q.q0 * q.q0 + q.q1 * q.q1 + q.q2 * q.q2 + q.q3 * q.q3 - 1) > 1e-12) std::abort();
+  return 0;
+}
