@@ -50,3 +50,16 @@ status 1
 status 1
 32401
 90
+
+# SIGINT mid-run leaves whole rows only: the writer hands write(2) complete
+# lines.  (timeout -s INT: a background job of a script ignores SIGINT.)
+$ timeout -s INT 1 aeroframe matrix b/0 --psi 0:359:0.001 --theta -89:89:1 --phi 0 -f csv > /tmp/aeroframe-int.csv; echo "status $?"; tail -c 1 /tmp/aeroframe-int.csv | od -An -c; awk -F, 'NF != 12' /tmp/aeroframe-int.csv | wc -l; [ $(wc -l < /tmp/aeroframe-int.csv) -gt 1000 ] && echo "rows written"; rm -f /tmp/aeroframe-int.csv
+status 124
+  \n
+0
+rows written
+
+# A closed standard output is an error (not a reader that went away).
+$ aeroframe matrix x 30 -f csv >&-
+2> aeroframe: write error: Bad file descriptor
+[1]
