@@ -128,13 +128,14 @@ _aeroframe() {
     --input-format) COMPREPLY=($(compgen -W "auto csv tsv ws ndjson json" -- "$cur")); return ;;
     --columns) COMPREPLY=(); return ;;
     --threads) COMPREPLY=(); return ;;
+    --line-offset) COMPREPLY=(); return ;;
     --on-error) COMPREPLY=($(compgen -W "record skip abort" -- "$cur")); return ;;
     --units) COMPREPLY=($(compgen -W "deg rad" -- "$cur")); return ;;
     --tol) COMPREPLY=(); return ;;
     --gimbal) COMPREPLY=($(compgen -W "zero-last zero-first" -- "$cur")); return ;;
   esac
   if [[ "$cur" == -* ]]; then
-    COMPREPLY=($(compgen -W "$opts -h --help --version -f --format --precision --fields --no-header --heading -i --input --input-format --columns --threads --on-error --units --tol --gimbal" -- "$cur"))
+    COMPREPLY=($(compgen -W "$opts -h --help --version -f --format --precision --fields --no-header --heading -i --input --input-format --columns --threads --line-offset --on-error --units --tol --gimbal" -- "$cur"))
   elif [[ -z "$sub" ]]; then
     COMPREPLY=($(compgen -W "matrix angles rates resolve fin completion" -- "$cur"))
   else

@@ -42,3 +42,6 @@ endforeach()
 # The installed package, used by a small project of its own ({fmt}'s find-package test).
 add_test(NAME install.consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run ${PROJECT_BINARY_DIR})
+
+# Scale-out: GNU parallel --pipe over chunks gives the bytes of one run.
+add_test(NAME scaleout.parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scaleout.sh $<TARGET_FILE:aeroframe_cli>)

@@ -252,6 +252,8 @@ int run(int argc, const char* const* argv) {
   root.add_option("--threads", g.threads, "1: one thread; 2: parse batch input in a second thread (default: 2 on 2+ cores)")
       ->check(CLI::Range(1, 2))
       ->group(batch_g);
+  root.add_option("--line-offset", g.line_offset, "add N to the line numbers of messages (a chunk's place in its file)")
+      ->group(batch_g);
   root.add_option("--on-error", g.on_error, "record|skip|abort: what a bad row does (default record)")
       ->check(CLI::IsMember({"record", "skip", "abort"}))
       ->group(batch_g);
@@ -317,6 +319,7 @@ int run(int argc, const char* const* argv) {
       opt.input_format = io::parse_input_format(g.input_format);
       for (const auto& col : split_list(g.columns)) opt.columns.push_back(io::normalise_name(col));
       opt.stdin_is_terminal = ::isatty(0) != 0;
+      opt.line_offset = g.line_offset;
       opt.threads = g.threads > 0 ? g.threads : std::thread::hardware_concurrency() >= 2 ? 2 : 1;
       return io::run(c->planner(g), values, opt);
     } catch (const io::UsageError& e) {

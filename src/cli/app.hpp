@@ -31,6 +31,7 @@ struct Globals {
   double tol = 1e-9;
   std::string gimbal = "zero-last";
   int threads = 0;  ///< 0: automatic
+  std::uint64_t line_offset = 0;
 };
 
 /// One subcommand: its numeric options and how it makes its spec.

@@ -330,6 +330,7 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
     RowStatus st;
     try {
       while (records->next(rec.data(), recp.get(), st)) {
+        if (batch) st.line += opt.line_offset;
         // "line N: ", made only for a diagnostic (not on every good row)
         auto where = [&] { return one_liner ? std::string() : fmt::format("{} {}: ", unit, st.line); };
         for (std::size_t k = 0; k < sel.size(); ++k) selv[k] = rec[sel[k]];

@@ -9,6 +9,7 @@
 // between fixed arrays.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <utility>
@@ -94,6 +95,9 @@ struct RunOptions {
   bool stdin_is_terminal = true;
   /// Batch input is parsed in a thread of its own when > 1 (--threads).
   int threads = 1;
+  /// Added to batch line numbers in messages and error records
+  /// (--line-offset: the place of a chunk in the whole file).
+  std::uint64_t line_offset = 0;
 };
 
 /// Runs a command.  `values` are the (name, text) pairs of the command line
