@@ -56,7 +56,6 @@ bool wind_given(const Names& known) {
 Vec3 ned(const double* in) { return {in[0], in[1], in[2]}; }
 
 struct Angles {
-  Command* cmd = nullptr;
   std::string to;
   bool approx = false, compare = false;
 
@@ -192,7 +191,6 @@ struct Angles {
 Command& add_angles(CLI::App& root, Globals&, std::vector<Command*>& all) {
   static Angles a;
   Command& c = new_command(root, all, "angles", "convert between angle sets: attitude, incidence, path, velocities");
-  a.cmd = &c;
   CLI::App* app = c.app;
   app->footer(
       "--to path:      --psi --theta --phi --alpha --beta -> chi gamma mu;  --vn --ve --vd [wind] -> V chi gamma\n"

@@ -128,6 +128,14 @@ bool skippable(std::string_view line) {
   return i == line.size() || line[i] == '#';
 }
 
+// The next line that is neither blank nor a # comment; false at the end.
+bool next_data_line(LineReader& reader, std::string_view& line) {
+  do {
+    if (!reader.next(line)) return false;
+  } while (skippable(line));
+  return true;
+}
+
 // ------------------------------------------------------------ delimited text
 
 // Splits a line into fields.  CSV fields may be quoted ("a,b", "" for ");
@@ -222,9 +230,7 @@ class DelimitedSource final : public RowSource {
       columns_ = columns;
     } else {
       std::string_view line;
-      while (reader_->next(line) && skippable(line)) {
-      }
-      if (reader_->line_number() == 0 || skippable(line)) throw Error("the input has no header row");
+      if (!next_data_line(*reader_, line)) throw Error("the input has no header row");
       for (std::string_view f : split_.split(line)) columns_.push_back(normalise_name(f));
       std::unordered_set<std::string> seen;
       for (const auto& c : columns_) {
@@ -241,9 +247,7 @@ class DelimitedSource final : public RowSource {
 
   bool next(double* values, bool* present, RowStatus& st) override {
     std::string_view line;
-    do {
-      if (!reader_->next(line)) return false;
-    } while (skippable(line));
+    if (!next_data_line(*reader_, line)) return false;
     st.line = reader_->line_number();
     st.error.clear();
     const std::size_t n = columns_.size();
@@ -419,9 +423,7 @@ class NdjsonSource final : public RowSource {
  public:
   explicit NdjsonSource(std::unique_ptr<LineReader> reader) : reader_(std::move(reader)) {
     std::string_view line;
-    while (reader_->next(line) && skippable(line)) {
-    }
-    if (reader_->line_number() == 0 || skippable(line)) throw Error("the input has no rows");
+    if (!next_data_line(*reader_, line)) throw Error("the input has no rows");
     std::string error;
     objects_.read(line.data(), line.size(), reader_->capacity_from(line.data()), columns_, true, nullptr, nullptr,
                   error);
@@ -431,9 +433,7 @@ class NdjsonSource final : public RowSource {
 
   bool next(double* values, bool* present, RowStatus& st) override {
     std::string_view line;
-    do {
-      if (!reader_->next(line)) return false;
-    } while (skippable(line));
+    if (!next_data_line(*reader_, line)) return false;
     st.line = reader_->line_number();
     st.error.clear();
     objects_.read(line.data(), line.size(), reader_->capacity_from(line.data()), columns_, false, values, present,
@@ -771,9 +771,7 @@ std::unique_ptr<RowSource> open_batch(int fd, InputFormat format, const std::vec
   auto reader = std::make_unique<LineReader>(fd, chunk);
   if (format == InputFormat::automatic) {
     std::string_view line;
-    while (reader->next(line) && skippable(line)) {
-    }
-    if (reader->line_number() == 0 || skippable(line)) throw EmptyInput("the input is empty");
+    if (!next_data_line(*reader, line)) throw EmptyInput("the input is empty");
     const std::size_t i = line.find_first_not_of(" \t");
     if (line[i] == '{') format = InputFormat::ndjson;
     else if (line[i] == '[') format = InputFormat::json;
