@@ -75,6 +75,15 @@ def zsh_check():
     r = run(["zsh", "-f", "-c", f"fpath=({d} $fpath); autoload -U compinit; compinit -u -D; "
              "print -r -- $_comps[aeroframe]; autoload +X _aeroframe && print loaded"])
     expect(r.stdout.split() == ["_aeroframe", "loaded"] and not r.stderr, f"zsh: {r.stdout!r} {r.stderr!r}")
+    # one real completion, in an interactive zsh on a pseudo-terminal:
+    # 'aeroframe ma<TAB>' must become 'aeroframe matrix'
+    script = (
+        "zmodload zsh/zpty; zpty z zsh -f -i; "
+        f"zpty -w z \"PS1='> '; fpath=({d} \\$fpath); autoload -U compinit; compinit -u -D\"; "
+        "zpty -w z $'aeroframe ma\\t'; sleep 1; "
+        "zpty -r z out '*matrix*' && print -r -- completed; zpty -d z")
+    r = run(["timeout", "30", "zsh", "-f", "-c", script])
+    expect("completed" in r.stdout, f"zsh: 'aeroframe ma<TAB>' did not complete to matrix: {r.stdout!r} {r.stderr!r}")
 
 
 def fish_check():
