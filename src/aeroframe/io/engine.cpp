@@ -157,7 +157,6 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
   // --- the command line: constants and sweeps
   std::vector<std::string> cli_names;
   std::vector<double> constants;  // per cli name, when not a sweep
-  std::vector<int> sweep_of;      // per cli name: index into sweeps or -1
   std::vector<std::string> sweep_names;
   std::vector<Sweep> sweeps;
   double total_rows = 1;
@@ -168,12 +167,10 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
       if (is_sweep(text)) {
         sweeps.push_back(parse_sweep(text));
         sweep_names.push_back(name);
-        sweep_of.push_back(static_cast<int>(sweeps.size()) - 1);
         constants.push_back(0);
         total_rows *= static_cast<double>(sweeps.back().count);
       } else {
         constants.push_back(parse_constant(text));
-        sweep_of.push_back(-1);
       }
     } catch (const UsageError&) {
       throw;
