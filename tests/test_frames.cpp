@@ -5,22 +5,16 @@
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
+#include "matrices.hpp"
 
 using namespace aeroframe;
+using aeroframe::test::max_diff;
+using aeroframe::test::rows;
 using Catch::Matchers::Contains;
 using Catch::Matchers::Equals;
 
 namespace {
 
-double max_diff(const Mat3& a, const Mat3& b) { return (a - b).cwiseAbs().maxCoeff(); }
-
-Mat3 rows(std::initializer_list<double> v) {
-  Mat3 m;
-  auto it = v.begin();
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m(i, j) = *it++;
-  return m;
-}
 
 // A consistent set of all the angles: path from attitude and incidence
 // through T_a0 = T_ab T_b0, extracted as the zyx sequence.

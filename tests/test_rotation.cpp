@@ -8,8 +8,11 @@
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
+#include "matrices.hpp"
 
 using namespace aeroframe;
+using aeroframe::test::max_diff;
+using aeroframe::test::rows;
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
 
@@ -17,15 +20,6 @@ namespace {
 
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
-double max_diff(const Mat3& a, const Mat3& b) { return (a - b).cwiseAbs().maxCoeff(); }
-
-Mat3 rows(std::initializer_list<double> v) {
-  Mat3 m;
-  auto it = v.begin();
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m(i, j) = *it++;
-  return m;
-}
 
 }  // namespace
 

@@ -215,27 +215,11 @@ class TableSink final : public Sink {
     for (std::size_t k = 0; k < fields_.size(); ++k) width_[k] = fields_[k].name.size();
   }
 
-  void record(const double* v) override {
-    std::vector<std::string> cells(fields_.size());
-    for (std::size_t k = 0; k < fields_.size(); ++k) {
-      char buf[max_number_chars];
-      if (std::isnan(v[k])) cells[k] = "-";
-      else if (fields_[k].flag) cells[k] = v[k] != 0 ? "true" : "false";
-      else cells[k].assign(buf, format_number(buf, v[k], opt_.precision));
-    }
-    add(std::move(cells));
-  }
+  void record(const double* v) override { cells(v, nullptr); }
 
   void error_record(const double* v, const bool* present, std::string_view, std::uint64_t,
                     std::string_view) override {
-    std::vector<std::string> cells(fields_.size());
-    for (std::size_t k = 0; k < fields_.size(); ++k) {
-      char buf[max_number_chars];
-      if (!present[k]) cells[k] = "-";
-      else if (fields_[k].flag) cells[k] = v[k] != 0 ? "true" : "false";
-      else cells[k].assign(buf, format_number(buf, v[k], opt_.precision));
-    }
-    add(std::move(cells));
+    cells(v, present);
   }
 
   void finish() override {
@@ -252,6 +236,18 @@ class TableSink final : public Sink {
 
  private:
   static constexpr std::size_t buffered = 256;
+
+  // One row of cells; an absent value (NaN, or not present) is "-".
+  void cells(const double* v, const bool* present) {
+    std::vector<std::string> c(fields_.size());
+    for (std::size_t k = 0; k < fields_.size(); ++k) {
+      char buf[max_number_chars];
+      if ((present && !present[k]) || std::isnan(v[k])) c[k] = "-";
+      else if (fields_[k].flag) c[k] = v[k] != 0 ? "true" : "false";
+      else c[k].assign(buf, format_number(buf, v[k], opt_.precision));
+    }
+    add(std::move(c));
+  }
 
   bool hidden(std::size_t k) const { return k < opt_.constant.size() && opt_.constant[k]; }
 
