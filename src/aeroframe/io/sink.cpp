@@ -1,7 +1,10 @@
 #include "aeroframe/io/sink.hpp"
 
 #include <fmt/format.h>
+#include <pthread.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <algorithm>
 #include <cerrno>
@@ -52,18 +55,30 @@ void Writer::make_room(std::size_t n) {
 }
 
 void Writer::flush() {
+  // Linux cuts a large write(2) short when a fatal signal arrives during it;
+  // with the usual stop signals held until the buffer is out, SIGINT or
+  // SIGTERM kills the process between writes, which end on whole lines.
+  sigset_t stop, old;
+  sigemptyset(&stop);
+  sigaddset(&stop, SIGINT);
+  sigaddset(&stop, SIGTERM);
+  sigaddset(&stop, SIGHUP);
+  pthread_sigmask(SIG_BLOCK, &stop, &old);
   const char* p = buf_.data();
+  int error = 0;
   while (p < pos_) {
     const ssize_t w = ::write(fd_, p, static_cast<std::size_t>(pos_ - p));
     if (w < 0) {
       if (errno == EINTR) continue;
-      pos_ = buf_.data();
-      if (errno == EPIPE) throw BrokenPipe{};
-      throw WriteError(std::string("write error: ") + std::strerror(errno));
+      error = errno;
+      break;
     }
     p += w;
   }
   pos_ = buf_.data();
+  pthread_sigmask(SIG_SETMASK, &old, nullptr);  // a held signal is delivered here
+  if (error == EPIPE) throw BrokenPipe{};
+  if (error) throw WriteError(std::string("write error: ") + std::strerror(error));
 }
 
 // ---------------------------------------------------------------- helpers
