@@ -28,7 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     T(k / 3, k % 3) = v;
   }
   try {
-    check_rotation(T, 1e-6);
+    check_rotation(T, 1e-9);  // the CLI default: a defect d moves angles near lock by ~sqrt(d)
   } catch (const Error&) {
     return 0;
   }
