@@ -38,6 +38,7 @@ configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/aerofram
 # The library: the mathematics, no text, no streams.
 add_library(aeroframe
   src/aeroframe/rotation.cpp
+  src/aeroframe/representations.cpp
   src/aeroframe/frames.cpp
   src/aeroframe/conversions.cpp
   src/aeroframe/rates.cpp
@@ -99,6 +100,7 @@ install(FILES
   src/aeroframe/frames.hpp
   src/aeroframe/rates.hpp
   src/aeroframe/rotation.hpp
+  src/aeroframe/representations.hpp
   ${CMAKE_CURRENT_BINARY_DIR}/include/aeroframe/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aeroframe)
 set(AEROFRAME_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/aeroframe)

@@ -7,6 +7,7 @@ add_executable(unit_tests
   main.cpp
   test_degrees.cpp
   test_rotation.cpp
+  test_representations.cpp
   test_frames.cpp
   test_number.cpp
   test_sweep.cpp

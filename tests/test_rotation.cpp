@@ -181,31 +181,3 @@ TEST_CASE("check_rotation accepts rotations and says by how much others fail") {
   CHECK_THROWS_WITH(check_rotation(N, 1e-9), Contains("non-finite"));
 }
 
-TEST_CASE("quaternions: MATLAB angle2quat value, q0 >= 0, round trip through Shepperd") {
-  const Quaternion q = quaternion(euler_matrix(Sequence::parse("zyx"), to_degrees(0.7854), to_degrees(0.1), 0));
-  CHECK_THAT(q.q0, WithinAbs(0.9227, 5e-5));
-  CHECK_THAT(q.q1, WithinAbs(-0.0191, 5e-5));
-  CHECK_THAT(q.q2, WithinAbs(0.0462, 5e-5));
-  CHECK_THAT(q.q3, WithinAbs(0.3822, 5e-5));
-
-  const auto [a, b, c] = angle_triples();
-  const std::string_view name = GENERATE(from_range(sequence_names.begin(), sequence_names.end()));
-  const Mat3 T = euler_matrix(Sequence::parse(name), a, b, c);
-  const Quaternion p = quaternion(T);
-  CHECK(p.q0 >= 0);
-  CHECK_THAT(p.q0 * p.q0 + p.q1 * p.q1 + p.q2 * p.q2 + p.q3 * p.q3, WithinAbs(1, 4 * eps));
-  CHECK(max_diff(matrix(p), T) <= 1e-15);
-}
-
-TEST_CASE("quaternion of a half turn about each axis and a diagonal") {
-  const double r = std::sqrt(0.5);
-  const Quaternion qx = quaternion(Tx(180)), qy = quaternion(Ty(180)), qz = quaternion(Tz(180));
-  CHECK((qx.q0 == 0 && qx.q1 == 1 && qx.q2 == 0 && qx.q3 == 0));
-  CHECK((qy.q0 == 0 && qy.q1 == 0 && qy.q2 == 1 && qy.q3 == 0));
-  CHECK((qz.q0 == 0 && qz.q1 == 0 && qz.q2 == 0 && qz.q3 == 1));
-  const Quaternion qd{0, r, r, 0};  // 180 degrees about (1,1,0)/sqrt 2
-  const Quaternion back = quaternion(matrix(qd));
-  CHECK(std::fabs(std::fabs(back.q1) - r) <= 2 * eps);
-  CHECK(std::fabs(std::fabs(back.q2) - r) <= 2 * eps);
-  CHECK(max_diff(matrix(back), matrix(qd)) <= 4 * eps);
-}

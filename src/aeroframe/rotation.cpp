@@ -175,39 +175,4 @@ void check_rotation(const Mat3& T, double tol) {
   }
 }
 
-Quaternion quaternion(const Mat3& T) {
-  // Shepperd: choose the largest of 4 q0^2, 4 q1^2, 4 q2^2, 4 q3^2 (from the
-  // trace and the diagonal) and divide by it, so no division is by a small
-  // number.  T = quat2dcm(q) gives T(1,2) - T(2,1) = 4 q0 q3 and so on.
-  const double t = T.trace();
-  const double d[4] = {t, T(0, 0), T(1, 1), T(2, 2)};
-  const int best = static_cast<int>(std::max_element(d, d + 4) - d);
-  Quaternion q{};
-  if (best == 0) {
-    const double r = std::sqrt(1 + t) * 2;  // 4 q0
-    q = {r / 4, (T(1, 2) - T(2, 1)) / r, (T(2, 0) - T(0, 2)) / r, (T(0, 1) - T(1, 0)) / r};
-  } else if (best == 1) {
-    const double r = std::sqrt(1 + 2 * T(0, 0) - t) * 2;  // 4 |q1|
-    q = {(T(1, 2) - T(2, 1)) / r, r / 4, (T(0, 1) + T(1, 0)) / r, (T(0, 2) + T(2, 0)) / r};
-  } else if (best == 2) {
-    const double r = std::sqrt(1 + 2 * T(1, 1) - t) * 2;
-    q = {(T(2, 0) - T(0, 2)) / r, (T(0, 1) + T(1, 0)) / r, r / 4, (T(1, 2) + T(2, 1)) / r};
-  } else {
-    const double r = std::sqrt(1 + 2 * T(2, 2) - t) * 2;
-    q = {(T(0, 1) - T(1, 0)) / r, (T(0, 2) + T(2, 0)) / r, (T(1, 2) + T(2, 1)) / r, r / 4};
-  }
-  if (q.q0 < 0) q = {-q.q0, -q.q1, -q.q2, -q.q3};
-  const double n = std::sqrt(q.q0 * q.q0 + q.q1 * q.q1 + q.q2 * q.q2 + q.q3 * q.q3);
-  return {q.q0 / n + 0.0, q.q1 / n + 0.0, q.q2 / n + 0.0, q.q3 / n + 0.0};
-}
-
-Mat3 matrix(const Quaternion& q) {
-  const double a = q.q0, b = q.q1, c = q.q2, d = q.q3;
-  Mat3 T;
-  T << a * a + b * b - c * c - d * d, 2 * (b * c + a * d), 2 * (b * d - a * c),
-       2 * (b * c - a * d), a * a - b * b + c * c - d * d, 2 * (c * d + a * b),
-       2 * (b * d + a * c), 2 * (c * d - a * b), a * a - b * b - c * c + d * d;
-  return T;
-}
-
 }  // namespace aeroframe

@@ -1,6 +1,6 @@
 // Transfer matrices (reference §2): elementary rotations, the twelve Euler
-// sequences, angle extraction with a gimbal-lock policy, DCM validation and
-// quaternions.
+// sequences, angle extraction with a gimbal-lock policy, DCM validation.
+// Quaternions, axis-angle and rotation vectors: representations.hpp.
 //
 // Convention: every matrix here is *passive*.  T_{2/1} takes the coordinates
 // of a vector in frame 1 to its coordinates in frame 2, T_{2/1}[i][j] =
@@ -80,18 +80,6 @@ RotationDefect rotation_defect(const Mat3& T);
 /// Throws Error unless T is orthonormal with det +1 within tol; the message
 /// says by how much it fails.
 void check_rotation(const Mat3& T, double tol);
-
-/// Unit quaternion, scalar first, MATLAB's angle2quat/quat2dcm convention:
-/// T = quat2dcm(q), so zyx (45°, 5.73°, 0) gives (0.9227, -0.0191, 0.0462, 0.3822).
-struct Quaternion {
-  double q0, q1, q2, q3;
-};
-
-/// Quaternion of a rotation matrix by Shepperd's method (largest of the four
-/// squared components first), sign fixed so that q0 >= 0.
-Quaternion quaternion(const Mat3& T);
-/// The transfer matrix of a unit quaternion.
-Mat3 matrix(const Quaternion& q);
 
 namespace detail {
 

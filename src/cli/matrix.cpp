@@ -7,7 +7,7 @@
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/frames.hpp"
-#include "aeroframe/rotation.hpp"
+#include "aeroframe/representations.hpp"
 #include "app.hpp"
 
 namespace aeroframe::cli {

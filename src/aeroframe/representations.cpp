@@ -1,0 +1,112 @@
+#include "aeroframe/representations.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "aeroframe/degrees.hpp"
+#include "aeroframe/error.hpp"
+
+namespace aeroframe {
+
+Quaternion canonical(const Quaternion& q) {
+  bool flip = q.q0 < 0;
+  if (q.q0 == 0) {  // a half turn: q and -q both have q0 = 0
+    const double v[3] = {q.q1, q.q2, q.q3};
+    int big = 0;
+    for (int k = 1; k < 3; ++k)
+      if (std::fabs(v[k]) > std::fabs(v[big])) big = k;
+    flip = v[big] < 0;
+  }
+  // + 0.0 turns -0 into 0, so that the output never shows "-0"
+  if (flip) return {-q.q0 + 0.0, -q.q1 + 0.0, -q.q2 + 0.0, -q.q3 + 0.0};
+  return {q.q0 + 0.0, q.q1 + 0.0, q.q2 + 0.0, q.q3 + 0.0};
+}
+
+Quaternion quaternion(const Mat3& T) {
+  // T = quat2dcm(q) gives T(1,2) - T(2,1) = 4 q0 q3, T(0,1) + T(1,0) = 4 q1 q2
+  // and so on: with the largest component r/4 known, each other one is a
+  // sum or difference of two elements divided by r.
+  const double t = T.trace();
+  const double d[4] = {t, T(0, 0), T(1, 1), T(2, 2)};
+  const int best = static_cast<int>(std::max_element(d, d + 4) - d);
+  Quaternion q{};
+  if (best == 0) {
+    const double r = std::sqrt(1 + t) * 2;  // 4 q0
+    q = {r / 4, (T(1, 2) - T(2, 1)) / r, (T(2, 0) - T(0, 2)) / r, (T(0, 1) - T(1, 0)) / r};
+  } else if (best == 1) {
+    const double r = std::sqrt(1 + 2 * T(0, 0) - t) * 2;  // 4 |q1|
+    q = {(T(1, 2) - T(2, 1)) / r, r / 4, (T(0, 1) + T(1, 0)) / r, (T(0, 2) + T(2, 0)) / r};
+  } else if (best == 2) {
+    const double r = std::sqrt(1 + 2 * T(1, 1) - t) * 2;
+    q = {(T(2, 0) - T(0, 2)) / r, (T(0, 1) + T(1, 0)) / r, r / 4, (T(1, 2) + T(2, 1)) / r};
+  } else {
+    const double r = std::sqrt(1 + 2 * T(2, 2) - t) * 2;
+    q = {(T(0, 1) - T(1, 0)) / r, (T(0, 2) + T(2, 0)) / r, (T(1, 2) + T(2, 1)) / r, r / 4};
+  }
+  const double n = std::sqrt(q.q0 * q.q0 + q.q1 * q.q1 + q.q2 * q.q2 + q.q3 * q.q3);
+  return canonical({q.q0 / n, q.q1 / n, q.q2 / n, q.q3 / n});
+}
+
+Mat3 matrix(const Quaternion& q) {
+  const double a = q.q0, b = q.q1, c = q.q2, d = q.q3;
+  Mat3 T;
+  T << a * a + b * b - c * c - d * d, 2 * (b * c + a * d), 2 * (b * d - a * c),
+       2 * (b * c - a * d), a * a - b * b + c * c - d * d, 2 * (c * d + a * b),
+       2 * (b * d + a * c), 2 * (c * d - a * b), a * a - b * b - c * c + d * d;
+  return T;
+}
+
+Quaternion normalised(const Quaternion& q, double tol) {
+  const double n = std::sqrt(q.q0 * q.q0 + q.q1 * q.q1 + q.q2 * q.q2 + q.q3 * q.q3);
+  if (!std::isfinite(n)) throw Error("quaternion has a non-finite component");
+  if (!(std::fabs(n - 1) <= tol)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "quaternion is not a unit quaternion: |q| = %.10g, off by %.3g, more than --tol %.3g",
+                  n, n - 1, tol);
+    throw Error(buf);
+  }
+  return canonical({q.q0 / n, q.q1 / n, q.q2 / n, q.q3 / n});
+}
+
+namespace {
+
+// (cos(a/2), sin(a/2) n) for a unit axis n, in exact degree trigonometry
+// (so a half turn has q0 = 0 exactly).
+Quaternion about(const Vec3& n, double angle) {
+  double s, c;
+  sincosd(angle / 2, s, c);
+  return canonical({c, s * n.x(), s * n.y(), s * n.z()});
+}
+
+}  // namespace
+
+Quaternion quaternion(const AxisAngle& aa) {
+  if (!aa.axis.allFinite() || !std::isfinite(aa.angle)) throw Error("axis-angle has a non-finite component");
+  const double n = aa.axis.norm();
+  if (n == 0) throw Error("axis-angle: the axis (0, 0, 0) has no direction");
+  return about(aa.axis / n, aa.angle);
+}
+
+AxisAngle axis_angle(const Quaternion& q) {
+  const Quaternion c = canonical(q);
+  const Vec3 v(c.q1, c.q2, c.q3);
+  const double s = v.norm();  // sin(a/2)
+  if (s == 0) return {Vec3(1, 0, 0), 0};
+  return {v / s, 2 * atan2d(s, c.q0)};
+}
+
+Quaternion quaternion(const RotationVector& rv) {
+  if (!rv.r.allFinite()) throw Error("rotation vector has a non-finite component");
+  const double a = rv.r.norm();
+  if (a == 0) return {1, 0, 0, 0};
+  return about(rv.r / a, a);
+}
+
+RotationVector rotation_vector(const Quaternion& q) {
+  const AxisAngle aa = axis_angle(q);
+  if (aa.angle == 0) return {Vec3::Zero()};
+  return {aa.axis * aa.angle};
+}
+
+}  // namespace aeroframe

@@ -1,0 +1,69 @@
+// Other representations of a rotation than the transfer matrix: unit
+// quaternions, axis-angle and rotation vectors.
+//
+// All describe the same passive transfer T_{2/1} as rotation.hpp: frame 2 is
+// frame 1 turned by `angle` degrees about the unit axis n (components in
+// either frame: the axis is the one direction both share).  So
+//   Tx(a) = matrix(AxisAngle{(1, 0, 0), a}),
+//   q     = (cos(a/2), sin(a/2) n)           (scalar first, MATLAB's angle2quat),
+//   r     = a n                              (a rotation vector, degrees).
+//
+// Canonical forms, so that every rotation has one output:
+// - a quaternion has q0 >= 0; at q0 = 0 (a half turn) its largest |q_i| is
+//   made positive (exact ties: the first of them; a tie that rounding breaks
+//   may come out either way, both being the same rotation);
+// - an axis-angle has angle in [0, 180] and a unit axis; at 0 the axis is
+//   undefined and given as (1, 0, 0); at 180 it follows the quaternion rule;
+// - a rotation vector has |r| in [0, 180], (0, 0, 0) for the identity.
+#pragma once
+
+#include "aeroframe/rotation.hpp"
+
+namespace aeroframe {
+
+/// Scalar first: q0 = cos(a/2), (q1, q2, q3) = sin(a/2) n.  T = quat2dcm(q),
+/// so zyx (45°, 5.73°, 0) gives (0.9227, -0.0191, 0.0462, 0.3822).
+struct Quaternion {
+  double q0, q1, q2, q3;
+};
+
+/// An axis (unit length in outputs; any non-zero length in inputs) and an
+/// angle in degrees.
+struct AxisAngle {
+  Vec3 axis;
+  double angle;
+};
+
+/// The axis scaled by the angle, in degrees: |r| is the angle.
+struct RotationVector {
+  Vec3 r;
+};
+
+/// The quaternion of a rotation matrix by Shepperd's method: the largest of
+/// 4 q0², 4 q1², 4 q2², 4 q3² is taken from the trace and the diagonal and
+/// the others divided by it, so no division is by a small number (the trace
+/// formula alone loses all precision near 180°).  Canonical, unit norm.
+Quaternion quaternion(const Mat3& T);
+/// The transfer matrix of a unit quaternion.
+Mat3 matrix(const Quaternion& q);
+
+/// q unchanged in direction, scaled to unit norm, made canonical.  Throws
+/// Error when | |q| - 1 | > tol (the message gives |q|): an input that is not
+/// a unit quaternion is a mistake, not something to repair silently.
+Quaternion normalised(const Quaternion& q, double tol);
+/// q or -q, whichever is canonical (the same rotation).
+Quaternion canonical(const Quaternion& q);
+
+/// Throws Error when the axis is zero or not finite, or the angle is not
+/// finite.  Any angle is accepted (270 about n is 90 about -n).
+Quaternion quaternion(const AxisAngle& aa);
+/// Canonical axis-angle of a unit quaternion: angle = 2 atan2(|v|, q0),
+/// accurate at 0 and at 180 alike.
+AxisAngle axis_angle(const Quaternion& q);
+
+/// Throws Error for a non-finite component.  |r| may exceed 180.
+Quaternion quaternion(const RotationVector& rv);
+/// Canonical rotation vector of a unit quaternion.
+RotationVector rotation_vector(const Quaternion& q);
+
+}  // namespace aeroframe
