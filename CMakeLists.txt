@@ -68,6 +68,7 @@ aeroframe_warnings(aeroframe_io)
 add_executable(aeroframe_cli
   src/cli/main.cpp
   src/cli/app.cpp
+  src/cli/representations.cpp
   src/cli/matrix.cpp
   src/cli/angles.cpp
   src/cli/rates.cpp

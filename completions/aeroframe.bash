@@ -18,10 +18,13 @@ _aeroframe() {
         --mu) COMPREPLY=(); return ;;
         --alpha) COMPREPLY=(); return ;;
         --beta) COMPREPLY=(); return ;;
+        --quat) COMPREPLY=(); return ;;
         --dcm) COMPREPLY=(); return ;;
-        --as) COMPREPLY=($(compgen -W "matrix quat euler:xyz euler:xzy euler:yxz euler:yzx euler:zxy euler:zyx euler:xyx euler:xzx euler:yxy euler:yzy euler:zxz euler:zyz" -- "$cur")); return ;;
+        --axis-angle) COMPREPLY=(); return ;;
+        --rotvec) COMPREPLY=(); return ;;
+        --as) COMPREPLY=($(compgen -W "matrix quat axis-angle rotvec euler:xyz euler:xzy euler:yxz euler:yzx euler:zxy euler:zyx euler:xyx euler:xzx euler:yxy euler:yzy euler:zxz euler:zyz" -- "$cur")); return ;;
       esac
-      opts="-h --help --psi --theta --phi --chi --gamma --mu --alpha --beta --dcm --as"
+      opts="-h --help --psi --theta --phi --chi --gamma --mu --alpha --beta --quat --dcm --axis-angle --rotvec --as"
       pos="x y z xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz b/0 0/b a/0 0/a b/a a/b i/a a/i b/i i/b i/0 0/i"
       ;;
     angles)
@@ -30,6 +33,10 @@ _aeroframe() {
         --psi) COMPREPLY=(); return ;;
         --theta) COMPREPLY=(); return ;;
         --phi) COMPREPLY=(); return ;;
+        --quat) COMPREPLY=(); return ;;
+        --dcm) COMPREPLY=(); return ;;
+        --axis-angle) COMPREPLY=(); return ;;
+        --rotvec) COMPREPLY=(); return ;;
         --chi) COMPREPLY=(); return ;;
         --gamma) COMPREPLY=(); return ;;
         --mu) COMPREPLY=(); return ;;
@@ -45,13 +52,17 @@ _aeroframe() {
         --we) COMPREPLY=(); return ;;
         --wd) COMPREPLY=(); return ;;
       esac
-      opts="-h --help --to --psi --theta --phi --chi --gamma --mu --alpha --beta --u --v --w --vn --ve --vd --wn --we --wd --approx --compare"
+      opts="-h --help --to --psi --theta --phi --quat --dcm --axis-angle --rotvec --chi --gamma --mu --alpha --beta --u --v --w --vn --ve --vd --wn --we --wd --approx --compare"
       ;;
     rates)
       case "$prev" in
         --to) COMPREPLY=($(compgen -W "body euler aero path" -- "$cur")); return ;;
         --phi) COMPREPLY=(); return ;;
         --theta) COMPREPLY=(); return ;;
+        --quat) COMPREPLY=(); return ;;
+        --dcm) COMPREPLY=(); return ;;
+        --axis-angle) COMPREPLY=(); return ;;
+        --rotvec) COMPREPLY=(); return ;;
         --mu) COMPREPLY=(); return ;;
         --gamma) COMPREPLY=(); return ;;
         --alpha) COMPREPLY=(); return ;;
@@ -71,7 +82,7 @@ _aeroframe() {
         --qa) COMPREPLY=(); return ;;
         --ra) COMPREPLY=(); return ;;
       esac
-      opts="-h --help --to --phi --theta --mu --gamma --alpha --beta --phidot --thetadot --psidot --mudot --gammadot --chidot --alphadot --betadot --p --q --r --pa --qa --ra --approx --compare"
+      opts="-h --help --to --phi --theta --quat --dcm --axis-angle --rotvec --mu --gamma --alpha --beta --phidot --thetadot --psidot --mudot --gammadot --chidot --alphadot --betadot --p --q --r --pa --qa --ra --approx --compare"
       ;;
     resolve)
       case "$prev" in
@@ -94,13 +105,17 @@ _aeroframe() {
         --psi) COMPREPLY=(); return ;;
         --theta) COMPREPLY=(); return ;;
         --phi) COMPREPLY=(); return ;;
+        --quat) COMPREPLY=(); return ;;
+        --dcm) COMPREPLY=(); return ;;
+        --axis-angle) COMPREPLY=(); return ;;
+        --rotvec) COMPREPLY=(); return ;;
         --chi) COMPREPLY=(); return ;;
         --gamma) COMPREPLY=(); return ;;
         --mu) COMPREPLY=(); return ;;
         --alpha) COMPREPLY=(); return ;;
         --beta) COMPREPLY=(); return ;;
       esac
-      opts="-h --help --from --to --x --y --z --cd --cy-a --cl --cx --cy --cz --ca --cn --cx-i --cy-i --cz-i --psi --theta --phi --chi --gamma --mu --alpha --beta"
+      opts="-h --help --from --to --x --y --z --cd --cy-a --cl --cx --cy --cz --ca --cn --cx-i --cy-i --cz-i --psi --theta --phi --quat --dcm --axis-angle --rotvec --chi --gamma --mu --alpha --beta"
       ;;
     fin)
       case "$prev" in

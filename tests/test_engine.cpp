@@ -1,6 +1,7 @@
 #include "aeroframe/io/engine.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <sstream>
@@ -195,4 +196,27 @@ TEST_CASE("no lost rows: each --on-error mode in each input format keeps exactly
   }
   CHECK(k == lines.size());
   CHECK(r.status == (failed ? 1 : 0));
+}
+
+TEST_CASE("a result named as an input replaces it: once in the record, the input in an error record") {
+  // y out = |y in| (a canonical form), failing for y > 10
+  const Planner plan = [](const std::vector<std::string>&) {
+    Spec s;
+    s.inputs = {plain("x"), plain("y")};
+    s.outputs = {plain("z"), plain("y")};
+    s.kernel = [](const double* in, double* out) {
+      if (in[1] > 10) throw aeroframe::Error("y too big");
+      out[0] = in[0] * 2;
+      out[1] = std::abs(in[1]);
+    };
+    return s;
+  };
+  TempFile in, out, err;
+  in.write("x,y\n1,-3\n2,11\n");
+  RunOptions opt;
+  opt.input = "-";
+  opt.in_fd = in.fd(), opt.out_fd = out.fd(), opt.err_fd = err.fd();
+  CHECK(run(plan, {}, opt) == 1);
+  CHECK(out.read() == "x,z,y\n1,2,3\n2,,11\n");
+  CHECK(err.read() == "aeroframe: line 3: y too big\n");
 }

@@ -97,6 +97,13 @@ TEST_CASE("axis-angle about x, y, z is Tx, Ty, Tz: the frame turned by +angle") 
   CHECK(max_diff(matrix(quaternion(RotationVector{Vec3(0, 0, a)})), Tz(a)) <= 2 * eps);
 }
 
+TEST_CASE("quarter and half turns come out exact, though sqrt 0.5 is rounded in q") {
+  const double a = GENERATE(-180.0, -90.0, 0.0, 90.0, 180.0, 270.0);
+  CHECK(matrix(quaternion(AxisAngle{Vec3(1, 0, 0), a})) == Tx(a));
+  CHECK(matrix(quaternion(AxisAngle{Vec3(0, 1, 0), a})) == Ty(a));
+  CHECK(matrix(quaternion(RotationVector{Vec3(0, 0, a)})) == Tz(a));
+}
+
 TEST_CASE("half turns: q0 = 0 exactly, the largest component made positive, axis likewise") {
   const double r = std::sqrt(0.5);
   const Quaternion qx = quaternion(Tx(180)), qy = quaternion(Ty(180)), qz = quaternion(Tz(180));

@@ -49,12 +49,16 @@ Quaternion quaternion(const Mat3& T) {
 }
 
 Mat3 matrix(const Quaternion& q) {
+  // quat2dcm of q / |q|: the division by |q|^2 takes out the rounding of a
+  // unit quaternion's components, so that (sqrt 0.5, sqrt 0.5, 0, 0) -- each
+  // rounded up -- still gives 1 and 0, not 1.0000000000000002
   const double a = q.q0, b = q.q1, c = q.q2, d = q.q3;
+  const double k = 1 / (a * a + b * b + c * c + d * d);
   Mat3 T;
   T << a * a + b * b - c * c - d * d, 2 * (b * c + a * d), 2 * (b * d - a * c),
        2 * (b * c - a * d), a * a - b * b + c * c - d * d, 2 * (c * d + a * b),
        2 * (b * d + a * c), 2 * (c * d - a * b), a * a - b * b - c * c + d * d;
-  return T;
+  return T * k;
 }
 
 Quaternion normalised(const Quaternion& q, double tol) {

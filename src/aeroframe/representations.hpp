@@ -44,7 +44,8 @@ struct RotationVector {
 /// the others divided by it, so no division is by a small number (the trace
 /// formula alone loses all precision near 180°).  Canonical, unit norm.
 Quaternion quaternion(const Mat3& T);
-/// The transfer matrix of a unit quaternion.
+/// The transfer matrix of a unit quaternion (divided by |q|², which for a
+/// unit quaternion removes the rounding of its components).
 Mat3 matrix(const Quaternion& q);
 
 /// q unchanged in direction, scaled to unit norm, made canonical.  Throws

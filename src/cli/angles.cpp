@@ -5,6 +5,7 @@
 #include "aeroframe/conversions.hpp"
 #include "aeroframe/frames.hpp"
 #include "app.hpp"
+#include "representations.hpp"
 
 namespace aeroframe::cli {
 
@@ -204,6 +205,7 @@ Command& add_angles(CLI::App& root, Globals&, std::vector<Command*>& all) {
       ->check(CLI::IsMember({"path", "attitude", "incidence", "all"}))
       ->group("Inputs");
   for (const char* n : {"psi", "theta", "phi"}) add_value(c, n, std::string("attitude angle ") + n + " [angle]");
+  add_rotation_options(c, "the attitude T_b0");
   for (const char* n : {"chi", "gamma", "mu"}) add_value(c, n, std::string("path angle ") + n + " [angle]");
   add_value(c, "alpha", "angle of attack [angle]");
   add_value(c, "beta", "sideslip, > 0 with wind from the right [angle]");
@@ -217,7 +219,7 @@ Command& add_angles(CLI::App& root, Globals&, std::vector<Command*>& all) {
   app->add_flag("--approx", a.approx, "the slides' small-angle formulas instead of the exact ones")->group("Output");
   app->add_flag("--compare", a.compare, "exact, approximate and their difference (NAME, NAME_approx, NAME_diff)")
       ->group("Output");
-  c.planner = [](const Globals& g) { return a.planner(g); };
+  c.planner = [](const Globals& g) { return with_attitude_forms(a.planner(g), g); };
   return c;
 }
 

@@ -39,6 +39,19 @@ CLI::Option* add_value(Command& cmd, const std::string& option, const std::strin
   return o;
 }
 
+GimbalPolicy gimbal_policy(const Globals& g) {
+  return g.gimbal == "zero-first" ? GimbalPolicy::zero_first : GimbalPolicy::zero_last;
+}
+
+CLI::Option* add_vector(Command& cmd, const std::string& option, std::vector<std::string> names,
+                        const std::string& help) {
+  cmd.vectors.push_back({option, std::move(names), {}});
+  Command::Vector& v = cmd.vectors.back();
+  CLI::Option* o = cmd.app->add_option("--" + option, v.text, help)->group("Inputs");
+  o->type_name(fmt::format("\"{}\"", fmt::join(v.names, ",")));
+  return o;
+}
+
 io::Field angle_in(const std::string& name) {
   if (name == "theta" || name == "gamma" || name == "beta") return io::limited_angle(name, 90);
   return io::angle(name);
@@ -302,6 +315,14 @@ int run(int argc, const char* const* argv) {
     try {
       std::vector<std::pair<std::string, std::string>> values;
       if (c->extra_values) values = c->extra_values();
+      for (const auto& v : c->vectors) {
+        if (v.text.empty()) continue;
+        const auto parts = split_list(v.text);
+        if (parts.size() != v.names.size())
+          throw io::UsageError(fmt::format("--{} takes {} numbers ({}), got {}", v.option, v.names.size(),
+                                           fmt::join(v.names, " "), parts.size()));
+        for (std::size_t k = 0; k < parts.size(); ++k) values.emplace_back(v.names[k], parts[k]);
+      }
       for (const CLI::Option* o : c->app->parse_order()) {
         const auto it = c->value_names.find(o);
         if (it != c->value_names.end()) values.emplace_back(it->second, c->storage[it->second]);

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <list>
 #include <map>
 #include <memory>
 #include <string>
@@ -34,11 +35,21 @@ struct Globals {
   std::uint64_t line_offset = 0;
 };
 
+/// --gimbal as the library's policy.
+GimbalPolicy gimbal_policy(const Globals& g);
+
 /// One subcommand: its numeric options and how it makes its spec.
 struct Command {
   CLI::App* app = nullptr;
   std::map<const CLI::Option*, std::string> value_names;  ///< option -> input name
   std::map<std::string, std::string> storage;             ///< input name -> text
+  /// Options that give several inputs at once: --quat "q0,q1,q2,q3".
+  struct Vector {
+    std::string option;
+    std::vector<std::string> names;
+    std::string text;
+  };
+  std::list<Vector> vectors;  // a list: CLI11 keeps pointers to the texts
   /// Values that do not come from --NAME options (matrix's positional angles).
   std::function<std::vector<std::pair<std::string, std::string>>()> extra_values;
   /// Builds the planner once the command line is parsed.
@@ -48,6 +59,11 @@ struct Command {
 /// Adds --NAME (a number, or START:STOP:STEP) to the "Inputs" group.  The
 /// input is called NAME with '-' turned into '_'.
 CLI::Option* add_value(Command& cmd, const std::string& option, const std::string& help);
+
+/// Adds --OPTION "a,b,c" (numbers or sweeps, commas or blanks) giving the
+/// inputs `names` in order.
+CLI::Option* add_vector(Command& cmd, const std::string& option, std::vector<std::string> names,
+                        const std::string& help);
 
 /// Registers each command; defined in the command's own file.
 Command& add_matrix(CLI::App& root, Globals& g, std::vector<Command*>& all);

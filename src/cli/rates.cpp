@@ -4,6 +4,7 @@
 
 #include "aeroframe/rates.hpp"
 #include "app.hpp"
+#include "representations.hpp"
 
 namespace aeroframe::cli {
 
@@ -119,6 +120,7 @@ Command& add_rates(CLI::App& root, Globals&, std::vector<Command*>& all) {
       ->group("Inputs");
   add_value(c, "phi", "roll angle [angle]");
   add_value(c, "theta", "pitch angle [angle]");
+  add_rotation_options(c, "the attitude T_b0");
   add_value(c, "mu", "bank angle about the air velocity [angle]");
   add_value(c, "gamma", "flight-path angle [angle]");
   add_value(c, "alpha", "angle of attack [angle]");
@@ -130,7 +132,7 @@ Command& add_rates(CLI::App& root, Globals&, std::vector<Command*>& all) {
   app->add_flag("--approx", r.approx, "small-angle forms: pa ~ p + r alpha, qa ~ q - alphadot, ra ~ r - p alpha + betadot")
       ->group("Output");
   app->add_flag("--compare", r.compare, "exact, approximate and their difference")->group("Output");
-  c.planner = [](const Globals& g) { return r.planner(g); };
+  c.planner = [](const Globals& g) { return with_attitude_forms(r.planner(g), g); };
   return c;
 }
 

@@ -4,6 +4,7 @@
 
 #include "aeroframe/forces.hpp"
 #include "app.hpp"
+#include "representations.hpp"
 
 namespace aeroframe::cli {
 
@@ -136,10 +137,11 @@ Command& add_resolve(CLI::App& root, Globals&, std::vector<Command*>& all) {
   add_value(c, "cn", "normal force coefficient, -cz");
   for (const char* n : {"cx-i", "cy-i", "cz-i"}) add_value(c, n, "stability-axis force coefficient");
   for (const char* n : {"psi", "theta", "phi"}) add_value(c, n, std::string("attitude angle ") + n + " [angle]");
+  add_rotation_options(c, "the attitude T_b0");
   for (const char* n : {"chi", "gamma", "mu"}) add_value(c, n, std::string("path angle ") + n + " [angle]");
   add_value(c, "alpha", "angle of attack [angle]");
   add_value(c, "beta", "sideslip, > 0 with wind from the right [angle]");
-  c.planner = [](const Globals& g) { return r.planner(g); };
+  c.planner = [](const Globals& g) { return with_attitude_forms(r.planner(g), g); };
   return c;
 }
 

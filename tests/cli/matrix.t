@@ -104,7 +104,7 @@ m11,m12,m13,m21,m22,m23,m31,m32,m33,q0,q1,q2,q3
 1,0,0,0,1,0,0,0,1.001,1,0,0,0
 
 $ aeroframe matrix --dcm "1 0 0 0 1 0 0 0" --as quat
-2> aeroframe: --dcm takes 9 numbers (row by row), got 8
+2> aeroframe: --dcm takes 9 numbers (m11 m12 m13 m21 m22 m23 m31 m32 m33), got 8
 [2]
 
 # Gimbal lock: flagged, warned, the free angle set by --gimbal.

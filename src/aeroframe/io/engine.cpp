@@ -257,10 +257,28 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
     }
   }
 
-  // --- the record: inputs then outputs, selected by --fields
+  // --- the record: inputs then outputs, selected by --fields.  A result
+  // named as an input (a quaternion in, --as quat out) replaces it: a record
+  // has each name once, and a good row holds the canonical form; an error
+  // record shows the input as it came.
   std::vector<OutField> all;
-  for (const auto& f : spec.inputs) all.push_back({f.name, f.unit == Unit::flag});
-  for (const auto& f : spec.outputs) all.push_back({f.name, f.unit == Unit::flag});
+  std::vector<std::size_t> slot_of, err_slot_of;  // field of the record -> slot in rec (inputs, then outputs)
+  for (std::size_t k = 0; k < nin; ++k) {
+    bool replaced = false;
+    for (const auto& o : spec.outputs) replaced = replaced || o.name == spec.inputs[k].name;
+    if (replaced) continue;
+    all.push_back({spec.inputs[k].name, spec.inputs[k].unit == Unit::flag});
+    slot_of.push_back(k);
+    err_slot_of.push_back(k);
+  }
+  for (std::size_t o = 0; o < nout; ++o) {
+    all.push_back({spec.outputs[o].name, spec.outputs[o].unit == Unit::flag});
+    slot_of.push_back(nin + o);
+    std::size_t e = nin + o;
+    for (std::size_t k = 0; k < nin; ++k)
+      if (spec.inputs[k].name == spec.outputs[o].name) e = k;
+    err_slot_of.push_back(e);
+  }
   std::vector<std::size_t> sel;
   if (opt.fields.empty()) {
     for (std::size_t k = 0; k < all.size(); ++k) sel.push_back(k);
@@ -280,7 +298,12 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
     }
   }
   std::vector<OutField> chosen;
-  for (std::size_t k : sel) chosen.push_back(all[k]);
+  std::vector<std::size_t> err_sel;  // the slots of an error record
+  for (std::size_t& k : sel) {
+    chosen.push_back(all[k]);
+    err_sel.push_back(err_slot_of[k]);
+    k = slot_of[k];  // from here on: a slot of the record
+  }
 
   OutputFormat format = opt.format;
   if (format == OutputFormat::automatic) {
@@ -342,7 +365,7 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
         diag(opt.err_fd, where() + st.error);
         if (opt.on_error == OnError::abort) break;
         if (opt.on_error == OnError::skip) continue;
-        for (std::size_t k = 0; k < sel.size(); ++k) selp[k] = recp[sel[k]];
+        for (std::size_t k = 0; k < sel.size(); ++k) selv[k] = rec[err_sel[k]], selp[k] = recp[err_sel[k]];
         sink->error_record(selv.data(), selp.get(), unit, st.line, st.error);
       }
     } catch (const WriteError&) {

@@ -1,0 +1,253 @@
+#include "representations.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <optional>
+
+#include "aeroframe/degrees.hpp"
+
+namespace aeroframe::cli {
+
+namespace {
+
+constexpr std::array<RotationForm, 4> all_forms = {RotationForm::quat, RotationForm::dcm, RotationForm::axis_angle,
+                                                   RotationForm::rotvec};
+
+const char* describe(RotationForm f) {
+  switch (f) {
+    case RotationForm::quat: return "a quaternion";
+    case RotationForm::dcm: return "a matrix";
+    case RotationForm::axis_angle: return "an axis and angle";
+    default: return "a rotation vector";
+  }
+}
+
+}  // namespace
+
+const char* rotation_option(RotationForm f) {
+  switch (f) {
+    case RotationForm::quat: return "quat";
+    case RotationForm::dcm: return "dcm";
+    case RotationForm::axis_angle: return "axis-angle";
+    default: return "rotvec";
+  }
+}
+
+const std::vector<std::string>& rotation_names(RotationForm form) {
+  static const std::vector<std::string> quat = {"q0", "q1", "q2", "q3"},
+                                        dcm = {"m11", "m12", "m13", "m21", "m22", "m23", "m31", "m32", "m33"},
+                                        aa = {"ax", "ay", "az", "angle"}, rv = {"rx", "ry", "rz"};
+  switch (form) {
+    case RotationForm::quat: return quat;
+    case RotationForm::dcm: return dcm;
+    case RotationForm::axis_angle: return aa;
+    default: return rv;
+  }
+}
+
+Rotation RotationInput::read(const double* in, double tol) const {
+  Quaternion q;
+  switch (form) {
+    case RotationForm::quat: q = normalised({in[0], in[1], in[2], in[3]}, tol); break;
+    case RotationForm::dcm: {
+      Mat3 T;
+      for (int k = 0; k < 9; ++k) T(k / 3, k % 3) = in[k];
+      check_rotation(T, tol);
+      return {T, std::nullopt};
+    }
+    case RotationForm::axis_angle: q = quaternion(AxisAngle{Vec3(in[0], in[1], in[2]), in[3]}); break;
+    default: q = quaternion(RotationVector{Vec3(in[0], in[1], in[2])});
+  }
+  return {matrix(q), q};
+}
+
+std::optional<RotationInput> plan_rotation(const std::vector<std::string>& known) {
+  std::optional<RotationInput> found;
+  for (RotationForm f : all_forms) {
+    const auto& names = rotation_names(f);
+    bool any = false;
+    for (const auto& n : names) any = any || io::has(known, n);
+    // "angle" alone is matrix x's input, not a partial axis-angle
+    if (f == RotationForm::axis_angle) any = any && (io::has(known, "ax") || io::has(known, "ay") || io::has(known, "az"));
+    if (!any) continue;
+    if (!all_known(names, known)) {
+      std::vector<std::string> missing;
+      for (const auto& n : names)
+        if (!io::has(known, n)) missing.push_back(n);
+      throw io::MissingInputs(fmt::format("{} (--{}, or the columns {}) lacks {}", describe(f), rotation_option(f),
+                                          fmt::join(names, " "), fmt::join(missing, " ")));
+    }
+    if (found)
+      throw io::UsageError(fmt::format("the rotation is given twice: as {} ({}) and as {} ({})", describe(found->form),
+                                       fmt::join(rotation_names(found->form), " "), describe(f),
+                                       fmt::join(names, " ")));
+    RotationInput r{f, {}};
+    for (const auto& n : names)
+      r.fields.push_back(f == RotationForm::rotvec || n == "angle" ? io::angle(n) : io::plain(n));
+    found = r;
+  }
+  return found;
+}
+
+void add_rotation_options(Command& c, const std::string& subject) {
+  add_vector(c, "quat", rotation_names(RotationForm::quat), subject + " as a unit quaternion, scalar first");
+  add_vector(c, "dcm", rotation_names(RotationForm::dcm), subject + " as a matrix, row by row");
+  add_vector(c, "axis-angle", rotation_names(RotationForm::axis_angle),
+             subject + " as an axis (any length) and an angle [angle]");
+  add_vector(c, "rotvec", rotation_names(RotationForm::rotvec), subject + " as a rotation vector, angle x axis [angle]");
+}
+
+io::Spec with_attitude_forms(const std::vector<std::string>& known, const io::Planner& inner, double tol,
+                             GimbalPolicy policy) {
+  const auto rot = plan_rotation(known);
+  if (!rot) return inner(known);
+  const std::array<std::string, 3> attitude = {"psi", "theta", "phi"};
+  for (const auto& n : attitude)
+    if (io::has(known, n))
+      throw io::UsageError(fmt::format("the attitude is given twice: as {} and as {}", n, describe(rot->form)));
+  std::vector<std::string> known2;
+  for (const auto& n : known)
+    if (!io::has(rotation_names(rot->form), n)) known2.push_back(n);
+  known2.insert(known2.end(), attitude.begin(), attitude.end());
+  io::Spec spec = inner(known2);
+
+  // the inner inputs: each either an attitude angle (0 1 2) or a slot of the new inputs
+  std::vector<io::Field> inputs;
+  std::vector<int> angle_of, slot_of;
+  bool placed = false;
+  for (const auto& f : spec.inputs) {
+    const auto a = std::find(attitude.begin(), attitude.end(), f.name);
+    if (a == attitude.end()) {
+      angle_of.push_back(-1);
+      slot_of.push_back(static_cast<int>(inputs.size()));
+      inputs.push_back(f);
+      continue;
+    }
+    if (!placed) inputs.insert(inputs.end(), rot->fields.begin(), rot->fields.end());
+    angle_of.push_back(static_cast<int>(a - attitude.begin()));
+    slot_of.push_back(-1);
+    placed = true;
+  }
+  if (!placed)
+    throw io::UsageError(
+        fmt::format("{} stands for the attitude (psi theta phi), and this needs none", describe(rot->form)));
+  int first = 0;  // where the rotation's fields start among the new inputs
+  while (inputs[static_cast<std::size_t>(first)].name != rot->fields[0].name) ++first;
+  const std::size_t n = spec.inputs.size();
+  if (n > 32) throw Error("internal: too many inputs");
+  auto kernel = std::move(spec.kernel);
+  const RotationInput r = *rot;
+  spec.inputs = std::move(inputs);
+  spec.kernel = [=](const double* in, double* out) {
+    static const Sequence zyx = Sequence::parse("zyx");
+    const EulerAngles e = euler_angles(r.read(in + first, tol).T, zyx, policy, tol);
+    const double att[3] = {e.angle1, e.angle2, e.angle3};
+    double buf[32];
+    for (std::size_t k = 0; k < n; ++k) buf[k] = angle_of[k] >= 0 ? att[angle_of[k]] : in[slot_of[k]];
+    kernel(buf, out);
+  };
+  return spec;
+}
+
+io::Planner with_attitude_forms(io::Planner inner, const Globals& g) {
+  const double tol = g.tol;
+  const GimbalPolicy policy = gimbal_policy(g);
+  return [=](const std::vector<std::string>& known) { return with_attitude_forms(known, inner, tol, policy); };
+}
+
+std::vector<Representation> parse_representations(const std::string& text) {
+  std::vector<Representation> reps;
+  for (const auto& item : split_list(text)) {
+    Representation r;
+    if (item == "matrix") r.kind = Representation::matrix;
+    else if (item == "quat") r.kind = Representation::quat;
+    else if (item == "axis-angle") r.kind = Representation::axis_angle;
+    else if (item == "rotvec") r.kind = Representation::rotvec;
+    else if (item.rfind("euler:", 0) == 0) {
+      r.kind = Representation::euler;
+      r.seq = Sequence::parse(item.substr(6));
+    } else {
+      throw io::UsageError("--as: unknown representation \"" + item + "\" (matrix, quat, axis-angle, rotvec, euler:SEQ)");
+    }
+    for (const auto& e : reps)
+      if (e.kind == r.kind)
+        throw io::UsageError(r.kind == Representation::euler
+                                 ? "--as: one euler:SEQ at a time (each names its fields angle1 angle2 angle3)"
+                                 : "--as: " + item + " is asked twice");
+    reps.push_back(r);
+  }
+  if (reps.empty()) reps.push_back(Representation{});
+  return reps;
+}
+
+std::vector<std::string> representation_names() {
+  std::vector<std::string> v = {"matrix", "quat", "axis-angle", "rotvec"};
+  for (auto n : sequence_names) v.push_back("euler:" + std::string(n));
+  return v;
+}
+
+std::vector<io::Field> representation_fields(const std::vector<Representation>& reps, GimbalPolicy policy) {
+  std::vector<io::Field> out;
+  for (const auto& r : reps) {
+    switch (r.kind) {
+      case Representation::matrix:
+        for (const auto& m : rotation_names(RotationForm::dcm)) out.push_back(io::plain(m));
+        break;
+      case Representation::quat:
+        for (const auto& q : rotation_names(RotationForm::quat)) out.push_back(io::plain(q));
+        break;
+      case Representation::axis_angle:
+        for (const char* n : {"ax", "ay", "az"}) out.push_back(io::plain(n));
+        out.push_back(io::angle("angle"));
+        break;
+      case Representation::rotvec:
+        for (const auto& n : rotation_names(RotationForm::rotvec)) out.push_back(io::angle(n));
+        break;
+      case Representation::euler:
+        for (const char* n : {"angle1", "angle2", "angle3"}) out.push_back(io::angle(n));
+        out.push_back(io::flag(
+            "gimbal_lock", fmt::format("gimbal lock in {}: only the sum or difference of angle1 and angle3 is "
+                                       "defined; {} set to 0 (--gimbal {})",
+                                       r.seq.name(), policy == GimbalPolicy::zero_last ? "angle3" : "angle1",
+                                       policy == GimbalPolicy::zero_last ? "zero-last" : "zero-first")));
+    }
+  }
+  return out;
+}
+
+double* write_representations(const std::vector<Representation>& reps, const Rotation& rot, GimbalPolicy policy,
+                              double tol, double* o) {
+  const Mat3& T = rot.T;
+  auto quat = [&] { return rot.q ? *rot.q : quaternion(T); };
+  for (const auto& r : reps) {
+    switch (r.kind) {
+      case Representation::matrix:
+        for (int k = 0; k < 9; ++k) *o++ = T(k / 3, k % 3);
+        break;
+      case Representation::quat: {
+        const Quaternion q = quat();
+        *o++ = q.q0, *o++ = q.q1, *o++ = q.q2, *o++ = q.q3;
+        break;
+      }
+      case Representation::axis_angle: {
+        const AxisAngle a = axis_angle(quat());
+        *o++ = a.axis.x(), *o++ = a.axis.y(), *o++ = a.axis.z(), *o++ = a.angle;
+        break;
+      }
+      case Representation::rotvec: {
+        const RotationVector v = rotation_vector(quat());
+        *o++ = v.r.x(), *o++ = v.r.y(), *o++ = v.r.z();
+        break;
+      }
+      case Representation::euler: {
+        const EulerAngles e = euler_angles(T, r.seq, policy, tol);
+        *o++ = e.angle1, *o++ = e.angle2, *o++ = e.angle3, *o++ = e.gimbal_lock ? 1 : 0;
+      }
+    }
+  }
+  return o;
+}
+
+}  // namespace aeroframe::cli

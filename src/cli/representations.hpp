@@ -1,0 +1,78 @@
+// A rotation given as something else than Euler angles -- a quaternion, a
+// matrix, an axis and angle, a rotation vector -- and shown that way (--as).
+// Shared by `matrix` (the rotation itself) and the commands that take an
+// attitude (where the rotation is T_b0, in place of psi theta phi).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aeroframe/representations.hpp"
+#include "aeroframe/io/engine.hpp"
+#include "app.hpp"
+
+namespace aeroframe::cli {
+
+/// The forms a rotation can be given in, with their input names:
+/// q0 q1 q2 q3 (--quat), m11 ... m33 (--dcm), ax ay az angle (--axis-angle),
+/// rx ry rz (--rotvec).
+enum class RotationForm { quat, dcm, axis_angle, rotvec };
+
+/// A rotation as a matrix, and as the quaternion it was given as (if so):
+/// quaternion outputs then come from it, not through the matrix, and keep
+/// their last digits (axis-angle 90 about z gives q0 = q3 = sqrt 0.5 exactly).
+struct Rotation {
+  Mat3 T;
+  std::optional<Quaternion> q;
+};
+
+struct RotationInput {
+  RotationForm form;
+  std::vector<io::Field> fields;
+  /// The rotation of the row; throws Error for a quaternion off unit norm
+  /// by more than tol, a matrix that is no rotation within tol, a zero axis.
+  Rotation read(const double* in, double tol) const;
+};
+
+/// The names of a form, and the option that gives them.
+const std::vector<std::string>& rotation_names(RotationForm form);
+
+/// "quat", "dcm", "axis-angle", "rotvec": the option without its dashes.
+const char* rotation_option(RotationForm form);
+
+/// The form whose names are known, if any.  Throws MissingInputs for a form
+/// partly known, UsageError for two forms.
+std::optional<RotationInput> plan_rotation(const std::vector<std::string>& known);
+
+/// Registers --quat, --dcm, --axis-angle and --rotvec on a command; each
+/// help line starts with `subject`.
+void add_rotation_options(Command& c, const std::string& subject);
+
+/// Plans `inner` with the attitude given as any rotation form instead of
+/// psi theta phi: T_b0 of the row is read as its zyx angles (at theta = ±90
+/// the free angle follows `policy`), which `inner`'s kernel then sees as
+/// psi, theta and phi.  Without a rotation form, inner(known) as it is.
+io::Spec with_attitude_forms(const std::vector<std::string>& known, const io::Planner& inner, double tol,
+                             GimbalPolicy policy);
+
+/// A planner that takes any rotation form for the attitude (above), with
+/// --tol and --gimbal from the command line.
+io::Planner with_attitude_forms(io::Planner inner, const Globals& g);
+
+/// One output representation of --as: matrix, quat, axis-angle, rotvec, euler:SEQ.
+struct Representation {
+  enum Kind { matrix, quat, axis_angle, rotvec, euler } kind = matrix;
+  Sequence seq{};
+};
+/// Parses "quat,euler:zyx"; throws UsageError.  Empty text: matrix.
+std::vector<Representation> parse_representations(const std::string& text);
+/// The names --as completes to.
+std::vector<std::string> representation_names();
+/// The output fields of each representation, in order.
+std::vector<io::Field> representation_fields(const std::vector<Representation>& reps, GimbalPolicy policy);
+/// Writes the outputs of representation_fields for r; returns the end of out.
+double* write_representations(const std::vector<Representation>& reps, const Rotation& r, GimbalPolicy policy,
+                              double tol, double* out);
+
+}  // namespace aeroframe::cli
