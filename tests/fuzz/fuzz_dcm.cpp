@@ -1,6 +1,7 @@
 // Fuzzes --dcm: nine numbers from the bytes (as the CLI splits them) are
 // checked as a rotation; an accepted one must give finite Euler angles for
-// every sequence that rebuild it, and a unit quaternion with q0 >= 0.
+// every sequence that rebuild it, a unit quaternion with q0 >= 0, and an
+// axis-angle and rotation vector that rebuild it.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -9,7 +10,7 @@
 
 #include "aeroframe/error.hpp"
 #include "aeroframe/io/number.hpp"
-#include "aeroframe/rotation.hpp"
+#include "aeroframe/representations.hpp"
 
 using namespace aeroframe;
 
@@ -42,5 +43,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   const Quaternion q = quaternion(T);
   if (!(q.q0 >= 0) || std::fabs(q.q0 * q.q0 + q.q1 * q.q1 + q.q2 * q.q2 + q.q3 * q.q3 - 1) > 1e-12) std::abort();
+  // within 1e-9 of orthonormal, the rebuilt matrices are within ~1e-9 too
+  const AxisAngle aa = axis_angle(q);
+  if (!(aa.angle >= 0 && aa.angle <= 180) || std::fabs(aa.axis.norm() - 1) > 1e-12) std::abort();
+  if ((matrix(quaternion(aa)) - T).cwiseAbs().maxCoeff() > 1e-8) std::abort();
+  if ((matrix(quaternion(rotation_vector(q))) - T).cwiseAbs().maxCoeff() > 1e-8) std::abort();
   return 0;
 }
