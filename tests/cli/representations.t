@@ -175,3 +175,25 @@ $ aeroframe matrix --as euler:zyx,euler:xyz --quat 1,0,0,0
 $ aeroframe matrix --as quaternion --quat 1,0,0,0
 2> aeroframe: --as: unknown representation "quaternion" (matrix, quat, axis-angle, rotvec, euler:SEQ)
 [2]
+
+# JSON and NDJSON nest m11 ... m33 as "matrix" (rows), as the CLI contract says; --fields that split them stay flat.
+$ aeroframe matrix z 90 -f ndjson
+{"angle":90,"matrix":[[0,1,0],[-1,0,0],[0,0,1]]}
+
+$ aeroframe matrix z 90 -f json --fields m11,m12
+[
+{"m11":0,"m12":1}
+]
+
+# ... and read back: Tz(90) is 90 degrees about z.
+$ aeroframe matrix z 90 -f ndjson --fields m11,m12,m13,m21,m22,m23,m31,m32,m33 | aeroframe matrix --as axis-angle
+{"matrix":[[0,1,0],[-1,0,0],[0,0,1]],"ax":0,"ay":0,"az":1,"angle":90}
+
+$ printf '{"matrix":[[1,0,0],[0,1,0]]}\n{"matrix":[[1,0,0],[0,1,0],[0,0,1]],"m11":1}\n{"matrix":[[1,0,0],[0,1,0],[0,0,"x"]]}\n' | aeroframe matrix --as quat
+{"line":1,"error":"matrix: expected [[m11,m12,m13],[m21,m22,m23],[m31,m32,m33]]"}
+{"line":2,"error":"key \"m11\" appears twice"}
+{"line":3,"error":"matrix: expected [[m11,m12,m13],[m21,m22,m23],[m31,m32,m33]]"}
+2> aeroframe: line 1: matrix: expected [[m11,m12,m13],[m21,m22,m23],[m31,m32,m33]]
+2> aeroframe: line 2: key "m11" appears twice
+2> aeroframe: line 3: matrix: expected [[m11,m12,m13],[m21,m22,m23],[m31,m32,m33]]
+[1]

@@ -177,8 +177,15 @@ class JsonSink final : public Sink {
  public:
   JsonSink(bool array, std::vector<OutField> f, Writer& out, const SinkOptions& o)
       : array_(array), fields_(std::move(f)), out_(out), precision_(o.precision) {
+    // m11 ... m33 in a row, in order, are one field: "matrix": [[m11, m12, m13], [...], [...]]
+    static const char* const m[9] = {"m11", "m12", "m13", "m21", "m22", "m23", "m31", "m32", "m33"};
+    for (std::size_t k = 0; k + 9 <= fields_.size() && matrix_at_ == npos; ++k) {
+      bool run = true;
+      for (std::size_t e = 0; e < 9; ++e) run = run && fields_[k + e].name == m[e];
+      if (run) matrix_at_ = k;
+    }
     for (std::size_t k = 0; k < fields_.size(); ++k)
-      keys_.push_back((k ? "," : "{") + json_string(fields_[k].name) + ":");
+      keys_.push_back((k ? "," : "{") + json_string(k == matrix_at_ ? "matrix" : fields_[k].name) + ":");
     if (array_) out_.put('[');
   }
 
@@ -186,6 +193,15 @@ class JsonSink final : public Sink {
     begin();
     for (std::size_t k = 0; k < fields_.size(); ++k) {
       out_.put(keys_[k]);
+      if (k == matrix_at_) {
+        for (std::size_t e = 0; e < 9; ++e) {
+          out_.put(e == 0 ? "[[" : e % 3 == 0 ? "],[" : ",");
+          put_value(out_, v[k + e], false, true, precision_);
+        }
+        out_.put("]]");
+        k += 8;
+        continue;
+      }
       put_value(out_, v[k], fields_[k].flag, true, precision_);
     }
     if (fields_.empty()) out_.put('{');
@@ -212,7 +228,9 @@ class JsonSink final : public Sink {
   void end() {
     if (!array_) out_.put('\n');
   }
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
   bool array_;
+  std::size_t matrix_at_ = npos;  // where m11 ... m33 start, when they are together
   std::vector<OutField> fields_;
   std::vector<std::string> keys_;
   Writer& out_;

@@ -361,6 +361,10 @@ class ObjectReader {
         return;
       }
       const std::string k = normalise_name(key);
+      if (k == "matrix") {  // the JSON output's "matrix": [[m11, m12, m13], [...], [...]]
+        if (!read_matrix(field, columns, learn, values, present, seen, fail)) return;
+        continue;
+      }
       std::size_t c = 0;
       while (c < columns.size() && columns[c] != k) ++c;
       if (c == columns.size()) {
@@ -416,6 +420,69 @@ class ObjectReader {
   }
 
  private:
+  // "matrix" as the nine columns m11 ... m33.  False when the JSON is broken
+  // (the object cannot be read on).
+  template <class Field, class Fail>
+  bool read_matrix(Field& field, std::vector<std::string>& columns, bool learn, double* values, bool* present,
+                   std::size_t& seen, Fail& fail) {
+    static const char* const m[9] = {"m11", "m12", "m13", "m21", "m22", "m23", "m31", "m32", "m33"};
+    std::size_t at[9];
+    for (std::size_t e = 0; e < 9; ++e) {
+      at[e] = 0;
+      while (at[e] < columns.size() && columns[at[e]] != m[e]) ++at[e];
+      if (learn) {
+        if (at[e] < columns.size()) {
+          fail(fmt::format("key {} appears twice (as itself and in \"matrix\")", m[e]));
+          return true;
+        }
+        columns.push_back(m[e]);
+      } else if (at[e] == columns.size()) {
+        fail(fmt::format("unknown key \"matrix\" (the first object has {})", fmt::join(columns, ",")));
+        return true;
+      } else if (present[at[e]]) {
+        fail(fmt::format("key {} appears twice (as itself and in \"matrix\")", m[e]));
+        return true;
+      }
+    }
+    if (learn) return true;
+    const char* shape = "matrix: expected [[m11,m12,m13],[m21,m22,m23],[m31,m32,m33]]";
+    simdjson::ondemand::array rows;
+    if (field.value().get_array().get(rows)) {
+      fail(shape);
+      return false;
+    }
+    std::size_t e = 0;
+    for (auto row : rows) {
+      simdjson::ondemand::array r;
+      if (row.get_array().get(r)) {
+        fail(shape);
+        return false;
+      }
+      std::size_t j = 0;
+      for (auto x : r) {
+        double d;
+        if (e >= 9 || j >= 3 || x.get_double().get(d)) {
+          fail(shape);
+          return false;
+        }
+        if (!std::isfinite(d)) {
+          fail(fmt::format("{}: not a finite number", m[e]));
+          return false;
+        }
+        values[at[e]] = d;
+        present[at[e]] = true;
+        ++e, ++j;
+        ++seen;
+      }
+      if (j != 3) {
+        fail(shape);
+        return false;
+      }
+    }
+    if (e != 9) fail(shape);
+    return e == 9;
+  }
+
   simdjson::ondemand::parser parser_;
 };
 
