@@ -139,6 +139,9 @@ _aeroframe() {
     --precision) COMPREPLY=(); return ;;
     --fields) COMPREPLY=(); return ;;
     --heading) COMPREPLY=($(compgen -W "180 360" -- "$cur")); return ;;
+    --plot) COMPREPLY=(); return ;;
+    --plot-x) COMPREPLY=(); return ;;
+    --plot-output) COMPREPLY=(); return ;;
     -i|--input) COMPREPLY=($(compgen -f -- "$cur")); return ;;
     --input-format) COMPREPLY=($(compgen -W "auto csv tsv ws ndjson json" -- "$cur")); return ;;
     --columns) COMPREPLY=(); return ;;
@@ -150,7 +153,7 @@ _aeroframe() {
     --gimbal) COMPREPLY=($(compgen -W "zero-last zero-first" -- "$cur")); return ;;
   esac
   if [[ "$cur" == -* ]]; then
-    COMPREPLY=($(compgen -W "$opts -h --help --version -f --format --precision --fields --no-header --heading -i --input --input-format --columns --threads --line-offset --on-error --units --tol --gimbal" -- "$cur"))
+    COMPREPLY=($(compgen -W "$opts -h --help --version -f --format --precision --fields --no-header --heading --plot --plot-x --plot-output -i --input --input-format --columns --threads --line-offset --on-error --units --tol --gimbal" -- "$cur"))
   elif [[ -z "$sub" ]]; then
     COMPREPLY=($(compgen -W "matrix angles rates resolve fin completion" -- "$cur"))
   else

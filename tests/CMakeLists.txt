@@ -46,3 +46,11 @@ add_test(NAME install.consumer
 
 # Scale-out: GNU parallel --pipe over chunks gives the bytes of one run.
 add_test(NAME scaleout.parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scaleout.sh $<TARGET_FILE:aeroframe_cli>)
+
+# --plot through gnuplot (skipped where gnuplot is not installed, except the
+# check that its absence is a clear error).
+foreach(check svg png text missing readme)
+  add_test(NAME plot.${check}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py $<TARGET_FILE:aeroframe_cli> ${check})
+  set_tests_properties(plot.${check} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()

@@ -11,6 +11,7 @@
 #include "aeroframe/error.hpp"
 #include "aeroframe/io/number.hpp"
 #include "aeroframe/version.hpp"
+#include "plot.hpp"
 
 namespace aeroframe::cli {
 
@@ -257,6 +258,10 @@ int run(int argc, const char* const* argv) {
   root.add_option("--heading", g.heading, "180: psi, chi in (-180,180]; 360: in [0,360)")
       ->check(CLI::IsMember({"180", "360"}))
       ->group(out_g);
+  root.add_option("--plot", g.plot, "draw FIELDS against the swept input with gnuplot: cy_a,cx")->group(out_g);
+  root.add_option("--plot-x", g.plot_x, "the x axis of --plot (default: the one swept input)")->group(out_g);
+  root.add_option("--plot-output", g.plot_output, "--plot to FILE.svg or FILE.png (default: text on stdout)")
+      ->group(out_g);
   root.add_option("-i,--input", g.input, "read rows from FILE (- for standard input)")->group(batch_g);
   root.add_option("--input-format", g.input_format, "auto|csv|tsv|ws|ndjson|json")
       ->check(CLI::IsMember({"auto", "csv", "tsv", "ws", "ndjson", "json"}))
@@ -296,6 +301,16 @@ int run(int argc, const char* const* argv) {
   completion->footer("Example:\n  aeroframe completion bash > ~/.local/share/bash-completion/completions/aeroframe");
 
   std::vector<std::string> args(argv + 1, argv + argc);
+  std::string command_line;  // the title of a plot: what made it, without the --plot options
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    if (a == "--plot" || a == "--plot-x" || a == "--plot-output") {
+      ++k;
+      continue;
+    }
+    if (a.rfind("--plot", 0) == 0 && a.find('=') != std::string::npos) continue;
+    command_line += (command_line.empty() ? "" : " ") + a;
+  }
   try {
     args = rearrange(root, args);
     std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed
@@ -342,6 +357,10 @@ int run(int argc, const char* const* argv) {
       opt.stdin_is_terminal = ::isatty(0) != 0;
       opt.line_offset = g.line_offset;
       opt.threads = g.threads > 0 ? g.threads : std::thread::hardware_concurrency() >= 2 ? 2 : 1;
+      if (!g.plot.empty() || !g.plot_x.empty() || !g.plot_output.empty()) {
+        if (g.plot.empty()) throw io::UsageError("--plot-x and --plot-output go with --plot FIELDS");
+        return run_plot(c->planner(g), values, opt, g, "aeroframe " + command_line);
+      }
       return io::run(c->planner(g), values, opt);
     } catch (const io::UsageError& e) {
       std::fprintf(stderr, "aeroframe: %s\n", e.what());

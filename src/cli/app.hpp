@@ -33,6 +33,7 @@ struct Globals {
   std::string gimbal = "zero-last";
   int threads = 0;  ///< 0: automatic
   std::uint64_t line_offset = 0;
+  std::string plot, plot_x, plot_output;
 };
 
 /// --gimbal as the library's policy.

@@ -299,8 +299,11 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
   }
   std::vector<OutField> chosen;
   std::vector<std::size_t> err_sel;  // the slots of an error record
+  std::vector<std::pair<std::string, Unit>> described;
   for (std::size_t& k : sel) {
     chosen.push_back(all[k]);
+    const std::size_t s = slot_of[k];
+    described.emplace_back(all[k].name, s < nin ? spec.inputs[s].unit : spec.outputs[s - nin].unit);
     err_sel.push_back(err_slot_of[k]);
     k = slot_of[k];  // from here on: a slot of the record
   }
@@ -343,6 +346,7 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
   Writer out(opt.out_fd);
   int status = 0;
   try {
+    if (opt.on_fields) opt.on_fields(described);
     auto sink = make_sink(format, chosen, out, sink_options);
     records->on_refill([&out] { out.flush(); });  // results reach a pipe before the input ends
     std::vector<double> rec(nin + nout, 0.0), selv(sel.size());

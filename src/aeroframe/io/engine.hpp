@@ -98,6 +98,9 @@ struct RunOptions {
   /// Added to batch line numbers in messages and error records
   /// (--line-offset: the place of a chunk in the whole file).
   std::uint64_t line_offset = 0;
+  /// Called once the record's fields are known, before anything is written
+  /// to out_fd: their names and units, in order (the plotter labels its axes).
+  std::function<void(const std::vector<std::pair<std::string, Unit>>&)> on_fields;
 };
 
 /// Runs a command.  `values` are the (name, text) pairs of the command line
