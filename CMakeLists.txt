@@ -42,7 +42,8 @@ add_library(aeroframe
   src/aeroframe/frames.cpp
   src/aeroframe/conversions.cpp
   src/aeroframe/rates.cpp
-  src/aeroframe/forces.cpp)
+  src/aeroframe/forces.cpp
+  src/aeroframe/symbolic.cpp)
 add_library(aeroframe::aeroframe ALIAS aeroframe)
 target_include_directories(aeroframe PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
@@ -103,6 +104,7 @@ install(FILES
   src/aeroframe/rates.hpp
   src/aeroframe/rotation.hpp
   src/aeroframe/representations.hpp
+  src/aeroframe/symbolic.hpp
   ${CMAKE_CURRENT_BINARY_DIR}/include/aeroframe/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aeroframe)
 set(AEROFRAME_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/aeroframe)

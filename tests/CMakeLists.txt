@@ -8,6 +8,7 @@ add_executable(unit_tests
   test_degrees.cpp
   test_rotation.cpp
   test_representations.cpp
+  test_symbolic.cpp
   test_frames.cpp
   test_number.cpp
   test_sweep.cpp

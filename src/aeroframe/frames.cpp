@@ -1,5 +1,6 @@
 #include "aeroframe/frames.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cstdio>
@@ -97,6 +98,46 @@ std::vector<std::vector<std::string_view>> transfer_needs(Frame to, Frame from) 
   Walk fw = walk(f, t, +1), bw = walk(f, t, -1);
   if (bw.names < fw.names) std::swap(fw, bw);
   return {needs_of(fw), needs_of(bw)};
+}
+
+std::vector<ElementaryRotation> transfer_chain(Frame to, Frame from, std::optional<Frame> via) {
+  // each edge's forward matrix, leftmost factor first (see edge_forward)
+  static const std::array<std::vector<ElementaryRotation>, 4> edges = {{
+      {{Axis::x, "phi", 1}, {Axis::y, "theta", 1}, {Axis::z, "psi", 1}},  // T_b0
+      {{Axis::y, "alpha", -1}},                                           // T_ib = Ty(-alpha)
+      {{Axis::z, "beta", 1}},                                             // T_ai = Tz(beta)
+      {{Axis::z, "chi", -1}, {Axis::y, "gamma", -1}, {Axis::x, "mu", -1}},  // T_0a = T_a0^T
+  }};
+  const int f = static_cast<int>(from), t = static_cast<int>(to);
+  if (via && (*via == to || *via == from))
+    throw Error("--via " + std::string(symbol(*via)) + ": the way between two frames is through another one");
+  if (f == t) return {};
+  Walk ways[2] = {walk(f, t, +1), walk(f, t, -1)};
+  int dirs[2] = {+1, -1};
+  if (ways[1].names < ways[0].names) {
+    std::swap(ways[0], ways[1]);
+    std::swap(dirs[0], dirs[1]);
+  }
+  int k = 0;
+  if (via) {  // the way whose nodes include via
+    auto passes = [&](int d) {
+      for (int n = (f + d + 4) % 4; n != t; n = (n + d + 4) % 4)
+        if (n == static_cast<int>(*via)) return true;
+      return false;
+    };
+    k = passes(dirs[0]) ? 0 : 1;
+  }
+  const Walk& w = ways[k];
+  std::vector<ElementaryRotation> chain;  // built right to left: the first edge walked is rightmost
+  for (int i = 0; i < w.count; ++i) {
+    std::vector<ElementaryRotation> e = edges[static_cast<std::size_t>(w.edge[i])];
+    if (dirs[k] < 0) {  // backwards: the transpose, factors reversed and angles negated
+      std::reverse(e.begin(), e.end());
+      for (auto& r : e) r.sign = -r.sign;
+    }
+    chain.insert(chain.begin(), e.begin(), e.end());
+  }
+  return chain;
 }
 
 Mat3 transfer(Frame to, Frame from, const FrameAngles& known, double tol) {

@@ -54,6 +54,20 @@ struct FrameAngles {
 /// {psi theta phi alpha beta}.
 std::vector<std::vector<std::string_view>> transfer_needs(Frame to, Frame from);
 
+/// One elementary rotation of a chain: T_axis(sign * angle).
+struct ElementaryRotation {
+  Axis axis;
+  std::string_view angle;  ///< psi theta phi chi gamma mu alpha beta
+  int sign;                ///< +1 or -1
+};
+
+/// T_{to/from} as the product of elementary rotations along one way round
+/// the cycle, leftmost factor first: b/0 is Tx(phi) Ty(theta) Tz(psi), b/a
+/// is Ty(alpha) Tz(-beta), 0/b is Tz(-psi) Ty(-theta) Tx(-phi).  The way is
+/// the one with fewer angles, or the one through `via`; empty when
+/// to == from.  Throws Error when via is to or from.
+std::vector<ElementaryRotation> transfer_chain(Frame to, Frame from, std::optional<Frame> via = std::nullopt);
+
 /// T_{to/from}.  Throws Error naming the missing angles when neither way is
 /// known, or giving the disagreement when both are known and the loop
 /// T_0a T_ai T_ib T_b0 differs from the identity by more than tol.
