@@ -76,6 +76,7 @@ add_executable(aeroframe_cli
   src/cli/resolve.cpp
   src/cli/fin.cpp
   src/cli/plot.cpp
+  src/cli/symbolic.cpp
   src/cli/completion.cpp)
 set_target_properties(aeroframe_cli PROPERTIES OUTPUT_NAME aeroframe)
 target_link_libraries(aeroframe_cli PRIVATE aeroframe_io CLI11::CLI11)

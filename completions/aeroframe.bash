@@ -23,8 +23,10 @@ _aeroframe() {
         --axis-angle) COMPREPLY=(); return ;;
         --rotvec) COMPREPLY=(); return ;;
         --as) COMPREPLY=($(compgen -W "matrix quat axis-angle rotvec euler:xyz euler:xzy euler:yxz euler:yzx euler:zxy euler:zyx euler:xyx euler:xzx euler:yxy euler:yzy euler:zxz euler:zyz" -- "$cur")); return ;;
+        --notation) COMPREPLY=($(compgen -W "short full ascii" -- "$cur")); return ;;
+        --via) COMPREPLY=($(compgen -W "0 b a i" -- "$cur")); return ;;
       esac
-      opts="-h --help --psi --theta --phi --chi --gamma --mu --alpha --beta --quat --dcm --axis-angle --rotvec --as"
+      opts="-h --help --psi --theta --phi --chi --gamma --mu --alpha --beta --quat --dcm --axis-angle --rotvec --as --symbolic --notation --via"
       pos="x y z xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz b/0 0/b a/0 0/a b/a a/b i/a a/i b/i i/b i/0 0/i"
       ;;
     angles)
@@ -135,7 +137,7 @@ _aeroframe() {
       ;;
   esac
   case "$prev" in
-    -f|--format) COMPREPLY=($(compgen -W "auto table csv tsv json ndjson" -- "$cur")); return ;;
+    -f|--format) COMPREPLY=($(compgen -W "auto table csv tsv json ndjson latex" -- "$cur")); return ;;
     --precision) COMPREPLY=(); return ;;
     --fields) COMPREPLY=(); return ;;
     --heading) COMPREPLY=($(compgen -W "180 360" -- "$cur")); return ;;

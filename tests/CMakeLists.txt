@@ -55,3 +55,7 @@ foreach(check svg png text missing readme)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py $<TARGET_FILE:aeroframe_cli> ${check})
   set_tests_properties(plot.${check} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+
+# The LaTeX of matrix --symbolic compiles (skipped without pdflatex).
+add_test(NAME symbolic.latex COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/symbolic_latex.sh $<TARGET_FILE:aeroframe_cli>)
+set_tests_properties(symbolic.latex PROPERTIES SKIP_RETURN_CODE 77)

@@ -247,8 +247,8 @@ int run(int argc, const char* const* argv) {
       "Example:\n  aeroframe angles --to path --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2\n"
       "'aeroframe COMMAND --help' for a command's inputs; man aeroframe for everything.");
   const std::string out_g = "Output", batch_g = "Batch", conv_g = "Conventions";
-  root.add_option("-f,--format", g.format, "table|csv|tsv|json|ndjson (default: table, or the input's family)")
-      ->check(CLI::IsMember({"auto", "table", "csv", "tsv", "json", "ndjson"}))
+  root.add_option("-f,--format", g.format, "table|csv|tsv|json|ndjson, latex for matrix --symbolic (default: table, or the input's family)")
+      ->check(CLI::IsMember({"auto", "table", "csv", "tsv", "json", "ndjson", "latex"}))
       ->group(out_g);
   root.add_option("--precision", g.precision, "significant digits (default: shortest round-trip)")
       ->check(CLI::Range(1, 17))
@@ -329,7 +329,6 @@ int run(int argc, const char* const* argv) {
     if (!c->app->parsed()) continue;
     try {
       std::vector<std::pair<std::string, std::string>> values;
-      if (c->extra_values) values = c->extra_values();
       for (const auto& v : c->vectors) {
         if (v.text.empty()) continue;
         const auto parts = split_list(v.text);
@@ -341,6 +340,13 @@ int run(int argc, const char* const* argv) {
       for (const CLI::Option* o : c->app->parse_order()) {
         const auto it = c->value_names.find(o);
         if (it != c->value_names.end()) values.emplace_back(it->second, c->storage[it->second]);
+      }
+      if (c->run_instead)
+        if (const auto status = c->run_instead(g, values)) return *status;
+      if (g.format == "latex") throw io::UsageError("-f latex is for matrix --symbolic");
+      if (c->extra_values) {
+        auto extra = c->extra_values();
+        values.insert(values.begin(), extra.begin(), extra.end());
       }
       io::RunOptions opt;
       opt.format = g.format == "auto" ? io::OutputFormat::automatic : io::parse_output_format(g.format);

@@ -8,6 +8,7 @@
 #include <list>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,6 +54,11 @@ struct Command {
   std::list<Vector> vectors;  // a list: CLI11 keeps pointers to the texts
   /// Values that do not come from --NAME options (matrix's positional angles).
   std::function<std::vector<std::pair<std::string, std::string>>()> extra_values;
+  /// A run that does not go through the row engine (matrix --symbolic):
+  /// given the globals and the --NAME values, an exit status, or nothing to
+  /// run as usual.
+  std::function<std::optional<int>(const Globals&, const std::vector<std::pair<std::string, std::string>>&)>
+      run_instead;
   /// Builds the planner once the command line is parsed.
   std::function<io::Planner(const Globals&)> planner;
 };

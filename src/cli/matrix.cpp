@@ -10,6 +10,7 @@
 #include "aeroframe/representations.hpp"
 #include "app.hpp"
 #include "representations.hpp"
+#include "symbolic.hpp"
 
 namespace aeroframe::cli {
 
@@ -22,6 +23,8 @@ struct Matrix {
   std::string what;
   std::vector<std::string> positional;
   std::string as = "matrix";
+  bool symbolic = false;
+  std::string notation, via;
 
   io::Planner planner(const Globals& g) const {
     const auto reps = parse_representations(as);
@@ -103,7 +106,8 @@ Command& add_matrix(CLI::App& root, Globals&, std::vector<Command*>& all) {
       "  aeroframe matrix zyx 30 10 20                      Tx(20) Ty(10) Tz(30)\n"
       "  aeroframe matrix b/0 --psi 30 --theta 10 --phi 20  T_b0\n"
       "  aeroframe matrix --dcm \"1 0 0 0 0 1 0 -1 0\" --as euler:zyx\n"
-      "  aeroframe matrix --quat 0.5,0.5,0.5,0.5 --as axis-angle,rotvec");
+      "  aeroframe matrix --quat 0.5,0.5,0.5,0.5 --as axis-angle,rotvec\n"
+      "  aeroframe matrix b/0 --symbolic                    T_b0 as formulas");
   CLI::Option* what =
       app->add_option("what", m.what, "x|y|z, a sequence (zyx, zxz, ...), or frames TO/FROM of 0 b a i")->group("Inputs");
   std::vector<std::string> forms = {"x", "y", "z"};
@@ -122,6 +126,23 @@ Command& add_matrix(CLI::App& root, Globals&, std::vector<Command*>& all) {
                                     "matrix|quat|axis-angle|rotvec|euler:SEQ, or several: quat,euler:zyx (default matrix)")
                         ->group("Output");
   add_completion_choices(as, representation_names());
+  app->add_flag("--symbolic", m.symbolic,
+                "the matrix as formulas; angle names positionally (zyx psi theta phi), frames as the reference")
+      ->group("Output");
+  app->add_option("--notation", m.notation, "short|full|ascii: cθ sψ, cos θ sin ψ, cos(theta)*sin(psi) (--symbolic)")
+      ->check(CLI::IsMember({"short", "full", "ascii"}))
+      ->group("Output");
+  CLI::Option* via = app->add_option("--via", m.via, "--symbolic a/0 --via b: the way round the frames through b")
+                         ->group("Output");
+  add_completion_choices(via, {"0", "b", "a", "i"});
+  c.run_instead = [](const Globals& g, const std::vector<std::pair<std::string, std::string>>& values)
+      -> std::optional<int> {
+    if (!m.symbolic) {
+      if (!m.notation.empty() || !m.via.empty()) throw io::UsageError("--notation and --via go with --symbolic");
+      return std::nullopt;
+    }
+    return run_symbolic({m.what, m.positional, m.via, m.notation, m.as}, g, values);
+  };
   c.extra_values = [] {
     std::vector<std::pair<std::string, std::string>> v;
     const bool axis = m.what.size() == 1;

@@ -394,7 +394,7 @@ $ aeroframe matrix x 30 --bogus
 [2]
 
 $ aeroframe matrix x 30 --format xml
-2> aeroframe: --format: xml not in {auto,table,csv,tsv,json,ndjson}
+2> aeroframe: --format: xml not in {auto,table,csv,tsv,json,ndjson,latex}
 2> Run 'aeroframe --help' or 'aeroframe COMMAND --help' for more.
 [2]
 
