@@ -1,6 +1,10 @@
 #include "aeroframe/io/number.hpp"
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <cstring>
 #include <cmath>
 #include <random>
 #include <string>
@@ -75,4 +79,41 @@ TEST_CASE("format_number is shortest round-trip and never prints -0") {
     REQUIRE(parse_number(fmt_num(x), y) == NumStatus::ok);
     CHECK(y == x);
   }
+}
+
+TEST_CASE("format_shortest writes what fmt's {} writes, byte for byte") {
+  // the batch output's hot path lays out fmt's own digits; this pins the layout
+  std::size_t compared = 0;
+  auto same = [&](double v) {
+    if (!std::isfinite(v)) return;
+    ++compared;
+    char buf[64];
+    const std::string ours(buf, aeroframe::io::format_shortest(buf, v));
+    const std::string theirs = v == 0 ? "0" : fmt::format("{}", v);  // -0 is written 0
+    if (ours != theirs) FAIL_CHECK(fmt::format("{:a}: ours {} fmt {}", v, ours, theirs));
+  };
+  std::mt19937_64 gen(12345);
+  for (int k = 0; k < 1'000'000; ++k) {  // any finite double, by its bits
+    const std::uint64_t bits = gen();
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    if (std::isfinite(v)) same(v);
+  }
+  std::uniform_real_distribution<double> angle(-360, 360);
+  for (int k = 0; k < 200'000; ++k) {  // data-like values, and rounded ones
+    const double v = angle(gen);
+    same(v);
+    same(std::round(v * 1e6) / 1e6);
+  }
+  for (int e = -325; e <= 308; ++e) {  // around every power of ten: the layout's boundaries
+    const double p = std::pow(10.0, e);
+    for (double v : {p, std::nextafter(p, 0.0), std::nextafter(p, INFINITY), 9.5 * p, 1.25 * p}) {
+      same(v);
+      same(-v);
+    }
+  }
+  for (double v : {0.0, 1.0, -1.0, 0.5, 100000.0, 1e15, 1e16, 123456789012345678.0, 0.0001, 0.00001,
+                   9.999999999999999e-5, 5e-324, 2.2250738585072014e-308, 1.7976931348623157e308, 0.1, 1.0 / 3})
+    same(v);
+  CHECK(compared > 1'300'000);  // every kind above was compared (a failure shows as FAIL_CHECK)
 }

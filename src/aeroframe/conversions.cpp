@@ -69,8 +69,22 @@ A zyx_of(const detail::Mat3T<T>& M, double tol) {
 }  // namespace
 
 Path path_from(const Attitude& att, const Incidence& inc, double tol) {
-  // T_a0 = T_ab T_b0, and the path angles are its zyx sequence
-  Path p = zyx_of<Path, double>(incidence_T<double>(inc).transpose() * euler_T<double>(att), tol);
+  // T_a0 = T_ab T_b0, and the path angles are its zyx sequence.  The batch
+  // conversion's hot path: only the five elements the zyx angles read are
+  // formed (as the full product would, term for term, so the results are
+  // the same to the bit), and the general code runs where it must -- at
+  // gimbal lock, where it needs the other elements, and near gamma = ±90.
+  const detail::Mat3T<double> B = euler_T<double>(att), M = incidence_T<double>(inc);  // T_b0, T_ba
+  auto a = [&](int i, int j) { return (M(0, i) * B(0, j) + M(1, i) * B(1, j)) + M(2, i) * B(2, j); };
+  const double a00 = a(0, 0), a01 = a(0, 1), a02 = a(0, 2), a12 = a(1, 2), a22 = a(2, 2);
+  // detail::euler_angles for zyx, whose parity sign is -1
+  const double lock = std::sqrt(a22 * a22 + a12 * a12);
+  Path p;
+  if (lock > tol) {
+    p = {wrap180(atan2d(a01, a00)), atan2d(-a02, lock) + 0.0, wrap180(atan2d(a12, a22))};
+  } else {
+    p = zyx_of<Path, double>(M.transpose() * B, tol);
+  }
   if (std::fabs(p.gamma) > precise_beyond)
     p = zyx_of<Path, long double>(incidence_T<long double>(inc).transpose() * euler_T<long double>(att), tol);
   return p;

@@ -1,5 +1,8 @@
 #include "aeroframe/io/number.hpp"
 
+#include <cstdint>
+#include <cstring>
+
 #include <fmt/compile.h>
 #include <fmt/format.h>
 
@@ -69,9 +72,102 @@ std::string describe(NumStatus status, std::string_view text) {
   }
 }
 
+namespace {
+
+constexpr char digit_pairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+// The decimal digits of u, written backwards ending at `end`; returns their
+// start.  Two at a time, as fmt does.
+inline char* digits_before(char* end, std::uint64_t v) {
+  std::uint32_t u;
+  if (v >= 100000000) {  // the low eight digits in 32-bit arithmetic, unrolled
+    auto lo = static_cast<std::uint32_t>(v % 100000000);
+    u = static_cast<std::uint32_t>(v / 100000000);  // < 10^9: a significand has at most 17 digits
+    for (int k = 0; k < 4; ++k) {
+      end -= 2;
+      std::memcpy(end, digit_pairs + 2 * (lo % 100), 2);
+      lo /= 100;
+    }
+  } else {
+    u = static_cast<std::uint32_t>(v);
+  }
+  while (u >= 100) {
+    const auto r = u % 100;
+    u /= 100;
+    end -= 2;
+    std::memcpy(end, digit_pairs + 2 * r, 2);
+  }
+  if (u >= 10) {
+    end -= 2;
+    std::memcpy(end, digit_pairs + 2 * u, 2);
+  } else {
+    *--end = static_cast<char>('0' + u);
+  }
+  return end;
+}
+
+}  // namespace
+
+// fmt's "{}" for a finite double, laid out here from fmt's own shortest
+// digits (Dragonbox): fmt's general layout spends more on the layout than
+// on the digits.  The same text to the byte (tests/test_number.cpp compares
+// the two over millions of values): fixed notation for decimal exponents
+// in [-4, 16), else d.ddde±XX.  Writes up to 36 bytes at p (within the
+// callers' room, max_number_chars), fewer of them kept.
+char* format_shortest(char* p, double v) {
+  if (v == 0) {
+    *p = '0';
+    return p + 1;
+  }
+  if (v < 0) {
+    *p++ = '-';
+    v = -v;
+  }
+  const auto d = fmt::detail::dragonbox::to_decimal(v);
+  // the digits end at buf + 24, and copies of a fixed size (cheaper than
+  // exact ones) may read on to buf + 41
+  char buf[48];
+  char* const end = buf + 24;
+  const char* const dg = digits_before(end, d.significand);
+  const int n = static_cast<int>(end - dg), e = d.exponent;  // n <= 17
+  const int output_exp = e + n - 1;
+  if (output_exp < -4 || output_exp >= 16) {
+    *p = dg[0];
+    p[1] = '.';
+    std::memcpy(p + 2, dg + 1, 16);
+    p += n > 1 ? n + 1 : 1;
+    *p++ = 'e';
+    *p++ = output_exp < 0 ? '-' : '+';
+    const int x = output_exp < 0 ? -output_exp : output_exp;  // <= 324
+    if (x >= 100) *p++ = static_cast<char>('0' + x / 100);
+    std::memcpy(p, digit_pairs + 2 * (x % 100), 2);
+    return p + 2;
+  }
+  if (e >= 0) {  // 1234e2 -> 123400 (at most 16 characters)
+    std::memcpy(p, dg, 16);
+    std::memset(p + n, '0', 16);
+    return p + n + e;
+  }
+  if (n + e > 0) {  // 1234e-2 -> 12.34
+    const int ip = n + e;
+    std::memcpy(p, dg, 16);
+    std::memcpy(p + ip + 1, dg + ip, 16);
+    p[ip] = '.';
+    return p + n + 1;
+  }
+  // 1234e-6 -> 0.001234 (at most 3 zeros: output_exp >= -4)
+  const int zeros = -(n + e);
+  std::memcpy(p, "0.000", 5);
+  std::memcpy(p + 2 + zeros, dg, 17);
+  return p + 2 + zeros + n;
+}
+
 char* format_number(char* p, double v, int precision) {
   if (v == 0) v = 0.0;  // no -0
-  if (precision <= 0) return fmt::format_to(p, FMT_COMPILE("{}"), v);
+  if (precision <= 0) return format_shortest(p, v);
   return fmt::format_to(p, "{:.{}g}", v, precision);
 }
 

@@ -42,12 +42,15 @@ std::string describe(NumStatus status, std::string_view text);
 /// `text` quoted for a message: at most 40 bytes, control bytes escaped.
 std::string quote(std::string_view text);
 
-/// Most bytes format_number writes.
-inline constexpr int max_number_chars = 32;
+/// Most bytes format_number writes (the text is at most 24 of them; the
+/// rest is room for fixed-size copies).
+inline constexpr int max_number_chars = 48;
 
 /// Writes v at p and returns the end: shortest round-trip when
 /// precision == 0, else `precision` significant digits (%g style).
 /// -0 is written as 0.  v must be finite.
 char* format_number(char* p, double v, int precision);
+/// fmt's "{}" of a finite v (shortest round-trip), written faster; -0 as 0.
+char* format_shortest(char* p, double v);
 
 }  // namespace aeroframe::io

@@ -286,6 +286,19 @@ class DelimitedSource final : public RowSource {
         st.error.clear();
         return false;
       }
+      // a plain number parses straight from the line, and from_chars's end
+      // is the field's end: no separate scan for the delimiter
+      if (count < n && p != end && ((*p >= '0' && *p <= '9') || *p == '-' || *p == '.')) {
+        double v;
+        const auto r = std::from_chars(p, end, v, std::chars_format::general);
+        if (r.ec == std::errc() && (r.ptr == end || *r.ptr == delim) && r.ptr[-1] >= '0' && r.ptr[-1] <= '9') {
+          values[count] = v;  // digits last: never nan or inf
+          present[count] = true;
+          if (r.ptr == end) break;
+          p = r.ptr + 1;
+          continue;
+        }
+      }
       const char* e = p;
       while (e != end && *e != delim) ++e;
       if (count < n) {
@@ -697,6 +710,7 @@ struct ReadAheadState {
   // read; fill - take batches are published and not yet read.
   std::size_t fill = 0, take = 0;
   bool stop = false, done = false;
+  bool owned = false;  // the reading thread holds slots[fill % nslots] (only it reads or writes this)
   std::exception_ptr failure;
   std::mutex m;
   std::condition_variable cv;
@@ -715,8 +729,9 @@ struct ReadAheadState {
   // fill % nslots is then the one being read.
   void publish() {
     std::lock_guard<std::mutex> lock(m);
-    if (fill - take == nslots || slots[fill % nslots].count == 0) return;
+    if (!owned || slots[fill % nslots].count == 0) return;
     ++fill;
+    owned = false;
     cv.notify_all();
   }
 
@@ -726,10 +741,11 @@ struct ReadAheadState {
     RowStatus st;
     try {
       while (inner->next(v.data(), p.get(), st)) {
-        {  // a free slot to put the row in
+        if (!owned) {  // a free slot to fill: waited for once a batch, not once a row
           std::unique_lock<std::mutex> lock(m);
           cv.wait(lock, [this] { return stop || fill - take < nslots; });
           if (stop) return;
+          owned = true;
         }
         Batch& b = slots[fill % nslots];
         const std::size_t r = b.count;
