@@ -1,7 +1,13 @@
 #include "aeroframe/io/source.hpp"
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
+
 #include <cstdio>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -206,4 +212,55 @@ TEST_CASE("sweeps: the product, last fastest") {
   CHECK(src->unit() == "row");
   auto one = open_sweeps({}, {});
   CHECK(read_all(*one).size() == 1);
+}
+
+namespace {
+
+// A toy stage: (x, y) -> (x, y, x * y); a row with y < 0 fails.  It counts
+// the rows each thread finished.
+struct Product final : RowStage {
+  std::vector<std::string> names = {"x", "y", "xy"};
+  std::shared_ptr<std::map<std::thread::id, int>> by_thread = std::make_shared<std::map<std::thread::id, int>>();
+  std::shared_ptr<std::mutex> m = std::make_shared<std::mutex>();
+  const std::vector<std::string>& columns() const override { return names; }
+  std::unique_ptr<RowStage> clone() const override { return std::make_unique<Product>(*this); }
+  void apply(const double* in, const bool* inp, double* out, bool* outp, RowStatus& st) override {
+    {
+      std::lock_guard<std::mutex> lock(*m);
+      ++(*by_thread)[std::this_thread::get_id()];
+    }
+    out[0] = in[0], out[1] = in[1], outp[0] = inp[0], outp[1] = inp[1];
+    if (st.error.empty() && in[1] < 0) st.error = "y < 0";
+    out[2] = in[0] * in[1];
+    outp[2] = st.error.empty();
+  }
+};
+
+}  // namespace
+
+TEST_CASE("read_ahead with a stage: the rows finished in order, the work shared by both threads") {
+  std::string text = "x,y\n";
+  const int rows = 3 * 4096 + 17;  // four batches: two for each thread
+  for (int k = 0; k < rows; ++k) text += fmt::format("{},{}\n", k, k % 1000 == 7 ? -1 : 2);
+  text += "bad,2\n";
+  TempInput in(text);
+  auto stage = std::make_unique<Product>();
+  const auto counts = stage->by_thread;
+  auto src = read_ahead(open_batch(in.fd(), InputFormat::automatic, {}), false, std::move(stage));
+  CHECK(src->columns() == std::vector<std::string>{"x", "y", "xy"});
+  const auto got = read_all(*src);
+  REQUIRE(got.size() == static_cast<std::size_t>(rows + 1));
+  for (int k = 0; k < rows; ++k) {
+    const Row& r = got[static_cast<std::size_t>(k)];
+    const bool bad = k % 1000 == 7;
+    REQUIRE(r.line == static_cast<std::uint64_t>(k + 2));
+    REQUIRE(r.values[0] == k);
+    REQUIRE(r.error == (bad ? "y < 0" : ""));
+    if (!bad) REQUIRE(r.values[2] == 2.0 * k);
+    REQUIRE(r.present[2] == !bad);
+  }
+  CHECK(got.back().error == "x: not a number: \"bad\"");
+  CHECK_FALSE(got.back().present[2]);
+  REQUIRE(counts->size() == 2);  // the reader and this thread
+  for (const auto& [id, n] : *counts) CHECK(n >= 4096);
 }

@@ -68,20 +68,15 @@ Spec plan_checked(const Planner& plan, const std::vector<std::string>& known) {
 // Turns input rows into finished records: binds columns and constants to
 // the spec's inputs, converts units, checks ranges, runs the kernel, checks
 // and wraps the outputs.  Its row is the record, inputs then outputs; a
-// failed row has its error set and its outputs absent.  It is a RowSource
-// so that the read-ahead thread can run it (parse and compute there,
-// format and write in the caller's thread).
-class ComputeSource final : public RowSource {
+// failed row has its error set and its outputs absent.  A RowStage, so that
+// read_ahead can run it in either thread (each with its own copy).
+class ComputeStage final : public RowStage {
  public:
-  ComputeSource(std::unique_ptr<RowSource> inner, Spec spec, std::vector<int> col_of, std::vector<double> base,
-                const RunOptions& opt)
-      : inner_(std::move(inner)), spec_(std::move(spec)), col_of_(std::move(col_of)), base_(std::move(base)),
-        nin_(spec_.inputs.size()), nout_(spec_.outputs.size()), radians_(opt.radians) {
+  ComputeStage(Spec spec, std::vector<int> col_of, std::vector<double> base, const RunOptions& opt)
+      : spec_(std::move(spec)), col_of_(std::move(col_of)), base_(std::move(base)), nin_(spec_.inputs.size()),
+        nout_(spec_.outputs.size()), radians_(opt.radians) {
     for (const auto& f : spec_.inputs) columns_.push_back(f.name);
     for (const auto& f : spec_.outputs) columns_.push_back(f.name);
-    const std::size_t ncol = inner_->columns().size();
-    colv_.assign(ncol + 1, 0.0);
-    colp_.reset(new bool[ncol + 1]);
     in_.assign(nin_, 0.0);
     outv_.assign(nout_, 0.0);
     // what each slot needs, decided once: the row loop only moves doubles
@@ -97,12 +92,14 @@ class ComputeSource final : public RowSource {
     }
   }
 
-  bool next(double* rec, bool* present, RowStatus& st) override {
-    if (!inner_->next(colv_.data(), colp_.get(), st)) return false;
+  const std::vector<std::string>& columns() const override { return columns_; }
+  std::unique_ptr<RowStage> clone() const override { return std::make_unique<ComputeStage>(*this); }
+
+  void apply(const double* colv, const bool* colp, double* rec, bool* present, RowStatus& st) override {
     for (std::size_t s = 0; s < nin_; ++s) {
       const int c = col_of_[s];
-      rec[s] = c < 0 ? base_[s] : colv_[static_cast<std::size_t>(c)];
-      present[s] = c < 0 || colp_[static_cast<std::size_t>(c)];
+      rec[s] = c < 0 ? base_[s] : colv[static_cast<std::size_t>(c)];
+      present[s] = c < 0 || colp[static_cast<std::size_t>(c)];
     }
     std::string& err = st.error;
     if (err.empty()) {
@@ -132,6 +129,32 @@ class ComputeSource final : public RowSource {
       }
     }
     for (std::size_t k = 0; k < nout_; ++k) present[nin_ + k] = err.empty();
+  }
+
+ private:
+  Spec spec_;  // owned: a read-ahead thread may outlive the caller's copy
+  std::vector<std::string> columns_;
+  std::vector<int> col_of_;
+  std::vector<double> base_, in_, outv_, in_limit_, out_scale_;
+  std::vector<char> in_rad_, out_wrap_;
+  std::size_t nin_, nout_;
+  bool radians_;
+};
+
+// The records of one thread: the inner source's rows through the stage.
+class ComputeSource final : public RowSource {
+ public:
+  ComputeSource(std::unique_ptr<RowSource> inner, std::unique_ptr<ComputeStage> stage)
+      : inner_(std::move(inner)), stage_(std::move(stage)) {
+    columns_ = stage_->columns();
+    const std::size_t ncol = inner_->columns().size();
+    colv_.assign(ncol + 1, 0.0);
+    colp_.reset(new bool[ncol + 1]);
+  }
+
+  bool next(double* rec, bool* present, RowStatus& st) override {
+    if (!inner_->next(colv_.data(), colp_.get(), st)) return false;
+    stage_->apply(colv_.data(), colp_.get(), rec, present, st);
     return true;
   }
 
@@ -141,13 +164,9 @@ class ComputeSource final : public RowSource {
 
  private:
   std::unique_ptr<RowSource> inner_;
-  Spec spec_;  // owned: a read-ahead thread may outlive the caller's copy
-  std::vector<int> col_of_;
-  std::vector<double> base_, colv_, in_, outv_, in_limit_, out_scale_;
+  std::unique_ptr<ComputeStage> stage_;
+  std::vector<double> colv_;
   std::unique_ptr<bool[]> colp_;
-  std::vector<char> in_rad_, out_wrap_;
-  std::size_t nin_, nout_;
-  bool radians_;
 };
 
 }  // namespace
@@ -326,7 +345,8 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
 
   const bool one_liner = !batch && sweeps.empty();
   const std::string_view unit = src->unit();
-  std::unique_ptr<RowSource> records = std::make_unique<ComputeSource>(std::move(src), spec, col_of, base, opt);
+  auto stage = std::make_unique<ComputeStage>(spec, col_of, base, opt);
+  std::unique_ptr<RowSource> records;
   if (batch && opt.threads > 1) {
     // A file is read to its end in bounded time, so the reader is joined
     // when the run stops early; a pipe or a terminal may never answer, so
@@ -334,7 +354,9 @@ int run(const Planner& plan, const std::vector<std::pair<std::string, std::strin
     struct stat st {};
     const bool may_block = ::fstat(file.fd, &st) != 0 || !S_ISREG(st.st_mode);
     if (may_block) file.owned = false;
-    records = read_ahead(std::move(records), may_block);
+    records = read_ahead(std::move(src), may_block, std::move(stage));
+  } else {
+    records = std::make_unique<ComputeSource>(std::move(src), std::move(stage));
   }
   std::vector<char> out_warn(nout);
   bool any_warning = false;

@@ -701,10 +701,15 @@ struct ReadAheadState {
     std::vector<std::uint64_t> lines;
     std::vector<std::string> errors;
     std::size_t count = 0;
+    bool finished = false;  // rows through the stage (else as the inner source gave them)
   };
 
   std::unique_ptr<RowSource> inner;
-  std::size_t ncol = 0;
+  std::unique_ptr<RowStage> stage;  // the reader's copy
+  std::size_t ncol = 0;    // values of an inner row
+  std::size_t width = 0;   // values of a finished row
+  std::size_t stride = 0;  // room for either, per row of a batch
+  std::size_t batches = 0;  // started by the reader: the even ones it finishes
   Batch slots[nslots];
   // slots[fill % nslots] is being filled; slots[take % nslots] is being
   // read; fill - take batches are published and not yet read.
@@ -715,10 +720,13 @@ struct ReadAheadState {
   std::mutex m;
   std::condition_variable cv;
 
-  explicit ReadAheadState(std::unique_ptr<RowSource> in) : inner(std::move(in)), ncol(inner->columns().size()) {
+  ReadAheadState(std::unique_ptr<RowSource> in, std::unique_ptr<RowStage> st)
+      : inner(std::move(in)), stage(std::move(st)), ncol(inner->columns().size()) {
+    width = stage ? stage->columns().size() : ncol;
+    stride = std::max(ncol, width);
     for (auto& b : slots) {
-      b.values.resize(rows_per_batch * ncol);
-      b.present.resize(rows_per_batch * ncol);
+      b.values.resize(rows_per_batch * stride);
+      b.present.resize(rows_per_batch * stride);
       b.lines.resize(rows_per_batch);
       b.errors.resize(rows_per_batch);
     }
@@ -736,7 +744,7 @@ struct ReadAheadState {
   }
 
   void produce() {
-    std::unique_ptr<bool[]> p(new bool[ncol + 1]);
+    std::unique_ptr<bool[]> p(new bool[ncol + 1]), fp(new bool[width + 1]);
     std::vector<double> v(ncol + 1);
     RowStatus st;
     try {
@@ -746,11 +754,18 @@ struct ReadAheadState {
           cv.wait(lock, [this] { return stop || fill - take < nslots; });
           if (stop) return;
           owned = true;
+          slots[fill % nslots].finished = stage && batches++ % 2 == 0;
         }
         Batch& b = slots[fill % nslots];
         const std::size_t r = b.count;
-        std::copy_n(v.data(), ncol, b.values.data() + r * ncol);
-        for (std::size_t c = 0; c < ncol; ++c) b.present[r * ncol + c] = p[c];
+        double* const out = b.values.data() + r * stride;
+        if (b.finished) {
+          stage->apply(v.data(), p.get(), out, fp.get(), st);
+          for (std::size_t c = 0; c < width; ++c) b.present[r * stride + c] = fp[c];
+        } else {
+          std::copy_n(v.data(), ncol, out);
+          for (std::size_t c = 0; c < ncol; ++c) b.present[r * stride + c] = p[c];
+        }
         b.lines[r] = st.line;
         b.errors[r] = st.error;
         b.count = r + 1;
@@ -769,9 +784,12 @@ struct ReadAheadState {
 
 class ReadAhead final : public RowSource {
  public:
-  ReadAhead(std::unique_ptr<RowSource> inner, bool may_block)
-      : s_(std::make_shared<ReadAheadState>(std::move(inner))), may_block_(may_block) {
-    columns_ = s_->inner->columns();
+  ReadAhead(std::unique_ptr<RowSource> inner, bool may_block, std::unique_ptr<RowStage> stage)
+      : mine_(stage ? stage->clone() : nullptr),
+        s_(std::make_shared<ReadAheadState>(std::move(inner), std::move(stage))),
+        may_block_(may_block) {
+    columns_ = s_->stage ? s_->stage->columns() : s_->inner->columns();
+    rawp_.reset(new bool[s_->ncol + 1]);
     // a read that may wait: hand over what is parsed so far first
     s_->inner->on_refill([s = s_.get()] { s->publish(); });
     thread_ = std::thread([s = s_] { s->produce(); });
@@ -797,11 +815,19 @@ class ReadAhead final : public RowSource {
       if (cur_) release();
       if (!acquire()) return false;
     }
-    const std::size_t n = s_->ncol, r = pos_++;
-    std::copy_n(cur_->values.data() + r * n, n, values);
-    for (std::size_t c = 0; c < n; ++c) present[c] = cur_->present[r * n + c] != 0;
+    const std::size_t r = pos_++, at = r * s_->stride;
     st.line = cur_->lines[r];
     st.error = cur_->errors[r];
+    if (!mine_ || cur_->finished) {
+      const std::size_t n = s_->width;
+      std::copy_n(cur_->values.data() + at, n, values);
+      for (std::size_t c = 0; c < n; ++c) present[c] = cur_->present[at + c] != 0;
+      return true;
+    }
+    // a batch left to this thread: finish its rows here
+    const std::size_t n = s_->ncol;
+    for (std::size_t c = 0; c < n; ++c) rawp_[c] = cur_->present[at + c] != 0;
+    mine_->apply(cur_->values.data() + at, rawp_.get(), values, present, st);
     return true;
   }
 
@@ -835,8 +861,10 @@ class ReadAhead final : public RowSource {
     s_->cv.notify_all();
   }
 
+  std::unique_ptr<RowStage> mine_;  // this thread's copy of the stage
   std::shared_ptr<ReadAheadState> s_;
   bool may_block_;
+  std::unique_ptr<bool[]> rawp_;
   ReadAheadState::Batch* cur_ = nullptr;
   std::size_t pos_ = 0;
   std::function<void()> before_wait_;
@@ -845,8 +873,9 @@ class ReadAhead final : public RowSource {
 
 }  // namespace
 
-std::unique_ptr<RowSource> read_ahead(std::unique_ptr<RowSource> inner, bool may_block) {
-  return std::make_unique<ReadAhead>(std::move(inner), may_block);
+std::unique_ptr<RowSource> read_ahead(std::unique_ptr<RowSource> inner, bool may_block,
+                                      std::unique_ptr<RowStage> stage) {
+  return std::make_unique<ReadAhead>(std::move(inner), may_block, std::move(stage));
 }
 
 std::unique_ptr<RowSource> open_batch(int fd, InputFormat format, const std::vector<std::string>& columns,

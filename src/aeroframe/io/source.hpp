@@ -98,15 +98,33 @@ class RowSource {
 std::unique_ptr<RowSource> open_batch(int fd, InputFormat format, const std::vector<std::string>& columns,
                                       std::size_t chunk = std::size_t{1} << 20);
 
+/// A per-row transformation of a source's rows (the engine's computing), that
+/// read_ahead may run in either of its threads.
+class RowStage {
+ public:
+  virtual ~RowStage() = default;
+  /// The names of the values of a finished row.
+  virtual const std::vector<std::string>& columns() const = 0;
+  /// A copy with scratch space of its own, for another thread.
+  virtual std::unique_ptr<RowStage> clone() const = 0;
+  /// Finishes a row of the inner source (in, inp; st holds its line and
+  /// error) into out, outp; a failed row has st.error set.
+  virtual void apply(const double* in, const bool* inp, double* out, bool* outp, RowStatus& st) = 0;
+};
+
 /// Reads `inner` in a thread of its own, a batch of rows ahead: parsing runs
-/// beside the computing and formatting of the caller's thread.  Rows, line
-/// numbers and errors come out exactly as from `inner`, in order.  Before
+/// beside the formatting of the caller's thread.  With a `stage`, the rows
+/// come out finished by it, and the two threads share its work: the reader
+/// finishes every other batch, the caller the others, which keeps both cores
+/// busy whichever costs more, parsing or formatting.  Rows, line numbers and
+/// errors come out exactly as from `inner` (and `stage`), in order.  Before
 /// the caller waits for a batch, the refill hook runs (the output is flushed);
 /// the reader hands over a partial batch before it waits for input.  When
 /// the caller stops early, the reader is stopped and joined, unless
 /// `may_block` (a pipe or a terminal, which may never answer): then it is
 /// left to the process's exit.
-std::unique_ptr<RowSource> read_ahead(std::unique_ptr<RowSource> inner, bool may_block);
+std::unique_ptr<RowSource> read_ahead(std::unique_ptr<RowSource> inner, bool may_block,
+                                      std::unique_ptr<RowStage> stage = nullptr);
 
 /// The rows of the command line: the product of the sweeps, the last one
 /// varying fastest; a single row when there is no sweep.
