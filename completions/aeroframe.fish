@@ -19,7 +19,7 @@ complete -c aeroframe -l plot-output -x -d '--plot to FILE.svg or FILE.png (defa
 complete -c aeroframe -s i -l input -r -F -d 'read rows from FILE (- for standard input)'
 complete -c aeroframe -l input-format -x -a 'auto csv tsv ws ndjson json' -d 'auto|csv|tsv|ws|ndjson|json'
 complete -c aeroframe -l columns -x -d 'names of the columns of a headerless input: a,b,c'
-complete -c aeroframe -l threads -x -d '1: one thread; 2: parse batch input in a second thread (default: 2 on 2+ cores)'
+complete -c aeroframe -l threads -x -d '1: one thread; 2: parse batch input in a second thread, computing shared (default: 2 on 2+ cores)'
 complete -c aeroframe -l line-offset -x -d 'add N to the line numbers of messages (a chunk s place in its file)'
 complete -c aeroframe -l on-error -x -a 'record skip abort' -d 'record|skip|abort: what a bad row does (default record)'
 complete -c aeroframe -l units -x -a 'deg rad' -d 'deg|rad for every angle and angular rate, in and out (default deg)'

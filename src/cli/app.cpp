@@ -267,7 +267,7 @@ int run(int argc, const char* const* argv) {
       ->check(CLI::IsMember({"auto", "csv", "tsv", "ws", "ndjson", "json"}))
       ->group(batch_g);
   root.add_option("--columns", g.columns, "names of the columns of a headerless input: a,b,c")->group(batch_g);
-  root.add_option("--threads", g.threads, "1: one thread; 2: parse batch input in a second thread (default: 2 on 2+ cores)")
+  root.add_option("--threads", g.threads, "1: one thread; 2: parse batch input in a second thread, computing shared (default: 2 on 2+ cores)")
       ->check(CLI::Range(1, 2))
       ->group(batch_g);
   root.add_option("--line-offset", g.line_offset, "add N to the line numbers of messages (a chunk's place in its file)")
