@@ -124,6 +124,22 @@ FramePath plan_frames(Frame to, Frame from, const std::vector<std::string>& know
   return fp;
 }
 
+MatrixSubject matrix_subject(const std::string& what) {
+  MatrixSubject s;
+  if (what.empty()) return s;
+  if (const auto slash = what.find('/'); slash != std::string::npos) {
+    s.kind = MatrixSubject::Kind::pair;
+    s.to = what.substr(0, slash);
+    s.from = what.substr(slash + 1);
+  } else if (what.size() == 1 && what.find_first_of("xyzXYZ") == 0) {
+    s.kind = MatrixSubject::Kind::axis;
+    s.axis = static_cast<Axis>(std::tolower(static_cast<unsigned char>(what[0])) - 'x');
+  } else {
+    s.kind = MatrixSubject::Kind::sequence;
+  }
+  return s;
+}
+
 Approximation approximation(bool approx, bool compare) {
   if (approx && compare) throw io::UsageError("--approx and --compare exclude each other");
   return approx ? Approximation::approx : compare ? Approximation::compare : Approximation::exact;

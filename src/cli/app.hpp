@@ -103,6 +103,16 @@ struct FramePath {
 /// Throws MissingInputs, starting with `what`, when no way is known.
 FramePath plan_frames(Frame to, Frame from, const std::vector<std::string>& known, const std::string& what);
 
+/// What matrix's first positional names, told by its shape: nothing, an
+/// axis (x|y|z, any case), a frame pair TO/FROM, or else an Euler sequence.
+/// The names are parsed (parse_frame, Sequence::parse) where they are used.
+struct MatrixSubject {
+  enum class Kind { none, axis, pair, sequence } kind = Kind::none;
+  Axis axis = Axis::x;   ///< for an axis
+  std::string to, from;  ///< for a pair: the two frame names
+};
+MatrixSubject matrix_subject(const std::string& what);
+
 /// --approx and --compare, shared by the commands that have small-angle forms.
 enum class Approximation { exact, approx, compare };
 Approximation approximation(bool approx, bool compare);  // throws UsageError for both

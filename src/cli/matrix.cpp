@@ -16,9 +16,6 @@ namespace aeroframe::cli {
 
 namespace {
 
-// How the matrix of one row is made.
-enum class Form { axis, sequence, frames, rotation };
-
 struct Matrix {
   std::string what;
   std::vector<std::string> positional;
@@ -31,59 +28,51 @@ struct Matrix {
     const double tol = g.tol;
     const GimbalPolicy policy = gimbal_policy(g);
     const std::string what_ = what;
-    const bool pair = what_.find('/') != std::string::npos;
+    const MatrixSubject subject = matrix_subject(what);  // with none, the rows give the rotation itself
+    const bool pair = subject.kind == MatrixSubject::Kind::pair;
     // the spec with the attitude as psi theta phi (the only form a frame pair
     // sees: with_attitude_forms below turns the other forms into it)
     io::Planner base = [=](const std::vector<std::string>& known) {
       io::Spec spec;
-      Form form;
-      Axis axis = Axis::x;
       Sequence seq{};
       Frame to = Frame::body, from = Frame::earth;
       std::optional<RotationInput> rot;
       if (!pair) rot = plan_rotation(known);
-      if (what_.empty()) {
+      if (subject.kind == MatrixSubject::Kind::none) {
         if (!rot)
           throw io::MissingInputs(
               "matrix needs an axis (x|y|z), a sequence (zyx ...), a frame pair (b/0 ...), or the rotation as "
               "--quat, --dcm, --axis-angle or --rotvec");
-        form = Form::rotation;
       } else if (rot) {
         throw io::UsageError(fmt::format(
             "--{} is the rotation itself: give it without {} (with a frame pair it is the attitude, T_b0)",
             rotation_option(rot->form), what_));
-      } else if (what_.size() == 1 && what_.find_first_of("xyzXYZ") == 0) {
-        form = Form::axis;
-        axis = static_cast<Axis>(std::tolower(what_[0]) - 'x');
       } else if (pair) {
-        form = Form::frames;
-        const auto slash = what_.find('/');
-        to = parse_frame(what_.substr(0, slash));
-        from = parse_frame(what_.substr(slash + 1));
-      } else {
-        form = Form::sequence;
+        to = parse_frame(subject.to);
+        from = parse_frame(subject.from);
+      } else if (subject.kind == MatrixSubject::Kind::sequence) {
         seq = Sequence::parse(what_);
       }
       FramePath frames;
-      if (form == Form::axis) {
-        spec.inputs.push_back(io::angle("angle"));
-      } else if (form == Form::sequence) {
-        for (const char* n : {"a1", "a2", "a3"}) spec.inputs.push_back(io::angle(n));
-      } else if (form == Form::rotation) {
-        spec.inputs = rot->fields;
-      } else {
-        frames = plan_frames(to, from, known, "matrix " + what_);
-        for (const auto& n : frames.angles) spec.inputs.push_back(angle_in(n));
+      switch (subject.kind) {
+        case MatrixSubject::Kind::axis: spec.inputs.push_back(io::angle("angle")); break;
+        case MatrixSubject::Kind::sequence:
+          for (const char* n : {"a1", "a2", "a3"}) spec.inputs.push_back(io::angle(n));
+          break;
+        case MatrixSubject::Kind::none: spec.inputs = rot->fields; break;
+        case MatrixSubject::Kind::pair:
+          frames = plan_frames(to, from, known, "matrix " + what_);
+          for (const auto& n : frames.angles) spec.inputs.push_back(angle_in(n));
       }
       spec.outputs = representation_fields(reps, policy);
       const std::optional<RotationInput> r = rot;
       spec.kernel = [=](const double* in, double* out) {
         Rotation R;
-        switch (form) {
-          case Form::axis: R.T = T_axis(axis, in[0]); break;
-          case Form::sequence: R.T = euler_matrix(seq, in[0], in[1], in[2]); break;
-          case Form::rotation: R = r->read(in, tol); break;
-          default: R.T = transfer(to, from, frames.read(in), tol);
+        switch (subject.kind) {
+          case MatrixSubject::Kind::axis: R.T = T_axis(subject.axis, in[0]); break;
+          case MatrixSubject::Kind::sequence: R.T = euler_matrix(seq, in[0], in[1], in[2]); break;
+          case MatrixSubject::Kind::none: R = r->read(in, tol); break;
+          case MatrixSubject::Kind::pair: R.T = transfer(to, from, frames.read(in), tol);
         }
         write_representations(reps, R, policy, tol, out);
       };
@@ -145,9 +134,9 @@ Command& add_matrix(CLI::App& root, Globals&, std::vector<Command*>& all) {
   };
   c.extra_values = [] {
     std::vector<std::pair<std::string, std::string>> v;
-    const bool axis = m.what.size() == 1;
-    const bool sequence = !axis && !m.what.empty() && m.what.find('/') == std::string::npos;
-    const std::size_t most = axis ? 1 : sequence ? 3 : 0;
+    const MatrixSubject::Kind kind = matrix_subject(m.what).kind;
+    const bool axis = kind == MatrixSubject::Kind::axis;
+    const std::size_t most = axis ? 1 : kind == MatrixSubject::Kind::sequence ? 3 : 0;
     if (m.positional.size() > most)
       throw io::UsageError(most == 0 ? "matrix " + m.what + " takes its angles as options (--psi 30 ...), not positionally"
                                      : fmt::format("matrix {} takes {} angle{}, got {}", m.what, most,

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <fmt/format.h>
 
+#include "aeroframe/io/sink.hpp"
 #include "aeroframe/io/source.hpp"
 #include "aeroframe/io/sweep.hpp"
 
@@ -107,13 +108,14 @@ class Gnuplot {
     out_ = out[0];
   }
   /// Ends the script, then copies gnuplot's output to `to`, less a leading
-  /// form feed.  False when `to` cannot be written.
-  bool copy_output(int to) {
+  /// form feed.  Throws as io::Writer does.
+  void copy_output(int to) {
     if (fd_ >= 0) ::close(fd_);
     fd_ = -1;
-    if (out_ < 0) return true;
+    if (out_ < 0) return;
+    io::Writer w(to);
     char buf[65536];
-    bool first = true, ok = true;
+    bool first = true;
     for (;;) {
       ssize_t n = ::read(out_, buf, sizeof buf);
       if (n < 0 && errno == EINTR) continue;
@@ -121,30 +123,17 @@ class Gnuplot {
       const char* p = buf;
       if (first && buf[0] == '\f') ++p, --n;
       first = false;
-      while (ok && n > 0) {
-        const ssize_t w = ::write(to, p, static_cast<std::size_t>(n));
-        if (w < 0 && errno == EINTR) continue;
-        if (w < 0) {
-          ok = false;
-          break;
-        }
-        p += w, n -= w;
-      }
+      w.put(std::string_view(p, static_cast<std::size_t>(n)));
     }
-    ::close(out_);
-    out_ = -1;
-    return ok;
+    w.flush();
   }
   ~Gnuplot() { finish(); }
   int fd() const { return fd_; }
+  /// Writes script text; throws as io::Writer does.
   void put(const std::string& s) {
-    std::size_t done = 0;
-    while (done < s.size()) {
-      const ssize_t n = ::write(fd_, s.data() + done, s.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n < 0) throw Error(fmt::format("writing to gnuplot: {}", std::strerror(errno)));
-      done += static_cast<std::size_t>(n);
-    }
+    io::Writer w(fd_);
+    w.put(s);
+    w.flush();
   }
   /// Closes the pipe and waits; gnuplot's exit status (-1: killed).
   int finish() {
@@ -246,13 +235,17 @@ int run_plot(const io::Planner& plan, const std::vector<std::pair<std::string, s
                           g.plot_output.empty() ? "lines" : "linespoints pt 7 ps 0.4", gp_string(keys[k]));
     try {
       gp.put(plot + "\n");
+    } catch (const io::BrokenPipe&) {  // gnuplot has gone: its exit status says why
     } catch (const Error& e) {
-      std::fprintf(stderr, "aeroframe: %s\n", e.what());
+      std::fprintf(stderr, "aeroframe: writing to gnuplot: %s\n", e.what());
       status = 1;
     }
   }
-  if (started && !gp.copy_output(out_fd) && errno != EPIPE && status == 0) {  // a closed pipe: the reader's choice
-    std::fprintf(stderr, "aeroframe: cannot write the plot: %s\n", std::strerror(errno));
+  try {
+    if (started) gp.copy_output(out_fd);
+  } catch (const io::BrokenPipe&) {  // a closed pipe: the reader's choice
+  } catch (const Error& e) {
+    if (status == 0) std::fprintf(stderr, "aeroframe: cannot write the plot: %s\n", e.what());
     status = 1;
   }
   const int gs = gp.finish();

@@ -37,7 +37,7 @@ const char* rotation_option(RotationForm f) {
 
 const std::vector<std::string>& rotation_names(RotationForm form) {
   static const std::vector<std::string> quat = {"q0", "q1", "q2", "q3"},
-                                        dcm = {"m11", "m12", "m13", "m21", "m22", "m23", "m31", "m32", "m33"},
+                                        dcm(io::matrix_names.begin(), io::matrix_names.end()),
                                         aa = {"ax", "ay", "az", "angle"}, rv = {"rx", "ry", "rz"};
   switch (form) {
     case RotationForm::quat: return quat;
@@ -46,6 +46,19 @@ const std::vector<std::string>& rotation_names(RotationForm form) {
     default: return rv;
   }
 }
+
+namespace {
+
+// The fields of a form, in or out: an angle (and a rotation vector's
+// components, angles too) follows --units; the rest are plain numbers.
+std::vector<io::Field> rotation_fields(RotationForm f) {
+  std::vector<io::Field> fields;
+  for (const auto& n : rotation_names(f))
+    fields.push_back(f == RotationForm::rotvec || n == "angle" ? io::angle(n) : io::plain(n));
+  return fields;
+}
+
+}  // namespace
 
 Rotation RotationInput::read(const double* in, double tol) const {
   Quaternion q;
@@ -83,10 +96,7 @@ std::optional<RotationInput> plan_rotation(const std::vector<std::string>& known
       throw io::UsageError(fmt::format("the rotation is given twice: as {} ({}) and as {} ({})", describe(found->form),
                                        fmt::join(rotation_names(found->form), " "), describe(f),
                                        fmt::join(names, " ")));
-    RotationInput r{f, {}};
-    for (const auto& n : names)
-      r.fields.push_back(f == RotationForm::rotvec || n == "angle" ? io::angle(n) : io::plain(n));
-    found = r;
+    found = RotationInput{f, rotation_fields(f)};
   }
   return found;
 }
@@ -116,7 +126,7 @@ io::Spec with_attitude_forms(const std::vector<std::string>& known, const io::Pl
   // the inner inputs: each either an attitude angle (0 1 2) or a slot of the new inputs
   std::vector<io::Field> inputs;
   std::vector<int> angle_of, slot_of;
-  bool placed = false;
+  int first = -1;  // where the rotation's fields start among the new inputs
   for (const auto& f : spec.inputs) {
     const auto a = std::find(attitude.begin(), attitude.end(), f.name);
     if (a == attitude.end()) {
@@ -125,16 +135,16 @@ io::Spec with_attitude_forms(const std::vector<std::string>& known, const io::Pl
       inputs.push_back(f);
       continue;
     }
-    if (!placed) inputs.insert(inputs.end(), rot->fields.begin(), rot->fields.end());
+    if (first < 0) {
+      first = static_cast<int>(inputs.size());
+      inputs.insert(inputs.end(), rot->fields.begin(), rot->fields.end());
+    }
     angle_of.push_back(static_cast<int>(a - attitude.begin()));
     slot_of.push_back(-1);
-    placed = true;
   }
-  if (!placed)
+  if (first < 0)
     throw io::UsageError(
         fmt::format("{} stands for the attitude (psi theta phi), and this needs none", describe(rot->form)));
-  int first = 0;  // where the rotation's fields start among the new inputs
-  while (inputs[static_cast<std::size_t>(first)].name != rot->fields[0].name) ++first;
   const std::size_t n = spec.inputs.size();
   if (n > 32) throw Error("internal: too many inputs");
   auto kernel = std::move(spec.kernel);
@@ -188,23 +198,32 @@ std::vector<std::string> representation_names() {
   return v;
 }
 
+namespace {
+
+// The input form whose names an output representation (not euler) has.
+RotationForm form_of(Representation::Kind k) {
+  switch (k) {
+    case Representation::quat: return RotationForm::quat;
+    case Representation::axis_angle: return RotationForm::axis_angle;
+    case Representation::rotvec: return RotationForm::rotvec;
+    default: return RotationForm::dcm;
+  }
+}
+
+}  // namespace
+
 std::vector<io::Field> representation_fields(const std::vector<Representation>& reps, GimbalPolicy policy) {
   std::vector<io::Field> out;
   for (const auto& r : reps) {
     switch (r.kind) {
       case Representation::matrix:
-        for (const auto& m : rotation_names(RotationForm::dcm)) out.push_back(io::plain(m));
-        break;
       case Representation::quat:
-        for (const auto& q : rotation_names(RotationForm::quat)) out.push_back(io::plain(q));
-        break;
       case Representation::axis_angle:
-        for (const char* n : {"ax", "ay", "az"}) out.push_back(io::plain(n));
-        out.push_back(io::angle("angle"));
+      case Representation::rotvec: {
+        const auto f = rotation_fields(form_of(r.kind));
+        out.insert(out.end(), f.begin(), f.end());
         break;
-      case Representation::rotvec:
-        for (const auto& n : rotation_names(RotationForm::rotvec)) out.push_back(io::angle(n));
-        break;
+      }
       case Representation::euler:
         for (const char* n : {"angle1", "angle2", "angle3"}) out.push_back(io::angle(n));
         out.push_back(io::flag(
@@ -220,7 +239,11 @@ std::vector<io::Field> representation_fields(const std::vector<Representation>& 
 double* write_representations(const std::vector<Representation>& reps, const Rotation& rot, GimbalPolicy policy,
                               double tol, double* o) {
   const Mat3& T = rot.T;
-  auto quat = [&] { return rot.q ? *rot.q : quaternion(T); };
+  std::optional<Quaternion> known = rot.q;  // from the matrix once, when first wanted
+  auto quat = [&] {
+    if (!known) known = quaternion(T);
+    return *known;
+  };
   for (const auto& r : reps) {
     switch (r.kind) {
       case Representation::matrix:

@@ -63,28 +63,28 @@ int run_symbolic(const SymbolicRequest& r, const Globals& g,
   // the matrix, and the name it is shown under
   sym::Matrix M;
   std::string name = "T";
-  const auto slash = r.what.find('/');
-  if (r.what.empty()) {
+  const MatrixSubject subject = matrix_subject(r.what);
+  if (subject.kind == MatrixSubject::Kind::none) {
     throw io::UsageError("--symbolic needs an axis (x|y|z), a sequence (zyx ...) or a frame pair (b/0 ...)");
-  } else if (slash != std::string::npos) {
+  } else if (subject.kind == MatrixSubject::Kind::pair) {
     if (!r.names.empty())
       throw io::UsageError(fmt::format("matrix {} --symbolic names its angles as the reference does (psi theta phi, "
                                        "chi gamma mu, alpha beta): no positional names",
                                        r.what));
-    const Frame to = parse_frame(r.what.substr(0, slash)), from = parse_frame(r.what.substr(slash + 1));
+    const Frame to = parse_frame(subject.to), from = parse_frame(subject.from);
     std::optional<Frame> via;
     if (!r.via.empty()) via = parse_frame(r.via);
     M = sym::transfer(to, from, via);
     name = latex ? fmt::format("T_{{{}{}}}", symbol(to), symbol(from)) : fmt::format("T_{}{}", symbol(to), symbol(from));
   } else {
     if (!r.via.empty()) throw io::UsageError("--via is for a frame pair (a/0 --via b)");
-    if (r.what.size() == 1 && r.what.find_first_of("xyzXYZ") == 0) {
-      const Axis axis = static_cast<Axis>(std::tolower(r.what[0]) - 'x');
+    if (subject.kind == MatrixSubject::Kind::axis) {
       if (r.names.size() > 1) throw io::UsageError(fmt::format("matrix {} --symbolic takes one angle name, got {}",
                                                                r.what, r.names.size()));
       // the reference's names: Tx(a), Ty(b), Tz(c)
-      const std::string n = r.names.empty() ? std::string(1, static_cast<char>('a' + static_cast<int>(axis))) : r.names[0];
-      M = sym::expand({{axis, n}});
+      const std::string n =
+          r.names.empty() ? std::string(1, static_cast<char>('a' + static_cast<int>(subject.axis))) : r.names[0];
+      M = sym::expand({{subject.axis, n}});
     } else {
       const Sequence seq = Sequence::parse(r.what);
       if (!r.names.empty() && r.names.size() != 3)
@@ -126,9 +126,7 @@ int run_symbolic(const SymbolicRequest& r, const Globals& g,
     }
   } else if (format == "csv" || format == "tsv") {
     const char d = format == "csv" ? ',' : '\t';
-    if (!g.no_header) out = fmt::format("{}\n", fmt::join(std::vector<std::string>{"m11", "m12", "m13", "m21", "m22",
-                                                                                "m23", "m31", "m32", "m33"},
-                                                        std::string(1, d)));
+    if (!g.no_header) out = fmt::format("{}\n", fmt::join(io::matrix_names, std::string(1, d)));
     for (std::size_t k = 0; k < 9; ++k) out += (k ? std::string(1, d) : "") + csv_field(e[k], d);
     out += "\n";
   } else {  // json, ndjson

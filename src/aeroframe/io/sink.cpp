@@ -178,10 +178,9 @@ class JsonSink final : public Sink {
   JsonSink(bool array, std::vector<OutField> f, Writer& out, const SinkOptions& o)
       : array_(array), fields_(std::move(f)), out_(out), precision_(o.precision) {
     // m11 ... m33 in a row, in order, are one field: "matrix": [[m11, m12, m13], [...], [...]]
-    static const char* const m[9] = {"m11", "m12", "m13", "m21", "m22", "m23", "m31", "m32", "m33"};
     for (std::size_t k = 0; k + 9 <= fields_.size() && matrix_at_ == npos; ++k) {
       bool run = true;
-      for (std::size_t e = 0; e < 9; ++e) run = run && fields_[k + e].name == m[e];
+      for (std::size_t e = 0; e < 9; ++e) run = run && fields_[k + e].name == matrix_names[e];
       if (run) matrix_at_ = k;
     }
     for (std::size_t k = 0; k < fields_.size(); ++k)

@@ -7,6 +7,7 @@
 // elsewhere.  Nothing non-finite reaches a sink: the engine rejects it.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -48,6 +49,12 @@ class Writer {
   std::vector<char> buf_;
   char* pos_;
 };
+
+/// The fields of a matrix in a record, row by row.  JSON output writes them
+/// together as one key, "matrix": [[m11, m12, m13], [...], [...]], and JSON
+/// input reads that key back as these columns.
+inline constexpr std::array<std::string_view, 9> matrix_names = {"m11", "m12", "m13", "m21", "m22",
+                                                                "m23", "m31", "m32", "m33"};
 
 struct OutField {
   std::string name;

@@ -14,6 +14,7 @@
 
 #include "aeroframe/error.hpp"
 #include "aeroframe/io/number.hpp"
+#include "aeroframe/io/sink.hpp"  // matrix_names
 
 namespace aeroframe::io {
 
@@ -438,7 +439,7 @@ class ObjectReader {
   template <class Field, class Fail>
   bool read_matrix(Field& field, std::vector<std::string>& columns, bool learn, double* values, bool* present,
                    std::size_t& seen, Fail& fail) {
-    static const char* const m[9] = {"m11", "m12", "m13", "m21", "m22", "m23", "m31", "m32", "m33"};
+    const auto& m = matrix_names;
     std::size_t at[9];
     for (std::size_t e = 0; e < 9; ++e) {
       at[e] = 0;
@@ -448,7 +449,7 @@ class ObjectReader {
           fail(fmt::format("key {} appears twice (as itself and in \"matrix\")", m[e]));
           return true;
         }
-        columns.push_back(m[e]);
+        columns.emplace_back(m[e]);
       } else if (at[e] == columns.size()) {
         fail(fmt::format("unknown key \"matrix\" (the first object has {})", fmt::join(columns, ",")));
         return true;
@@ -732,9 +733,8 @@ struct ReadAheadState {
     }
   }
 
-  // Makes the batch being filled visible, if it has rows (reading thread).
-  // With every slot published there is no batch being filled: the slot at
-  // fill % nslots is then the one being read.
+  // Makes the batch being filled visible, if the reading thread holds one
+  // and it has rows (reading thread only).
   void publish() {
     std::lock_guard<std::mutex> lock(m);
     if (!owned || slots[fill % nslots].count == 0) return;
