@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# Copyright (c) 2026 the aeroframe authors
 cmake_minimum_required(VERSION 3.25)
 project(aeroframe VERSION 0.1.0 DESCRIPTION "Flight-mechanics reference frames" LANGUAGES CXX)
 

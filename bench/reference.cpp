@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // The single-purpose baseline of bench/run: attitude + incidence -> path
 // angles, CSV in (psi,theta,phi,alpha,beta with a header), CSV out
 // (chi,gamma,mu), written the way a careful programmer would write this one

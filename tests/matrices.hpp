@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // Helpers shared by the tests of rotation.hpp and frames.hpp.
 #pragma once
 

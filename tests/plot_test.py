@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# Copyright (c) 2026 the aeroframe authors
 """--plot through gnuplot: an SVG parsed as XML has one marker per sweep value
 (and one in the key), a PNG is a PNG, a text plot fits the terminal, and
 without gnuplot on the PATH the error names the package.

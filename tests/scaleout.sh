@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Copyright (c) 2026 the aeroframe authors
 # Chunked processing is exact: --columns + --no-header + --on-error record
 # give the same bytes from one run and from GNU parallel --pipe over
 # chunks, concatenated in order (200k rows, some bad).

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# Copyright (c) 2026 the aeroframe authors
 """Shell integration checks of the real binary.
 
     shell_integration.py CHECK BINARY SOURCE_DIR

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Copyright (c) 2026 the aeroframe authors
 # The LaTeX of matrix --symbolic compiles (amsmath), for a frame pair, a
 # sequence with numbered names and the five-angle a/0 through b.  Skipped
 # (77) where pdflatex is not installed.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 #include "aeroframe/conversions.hpp"
 
 #include <catch2/catch.hpp>

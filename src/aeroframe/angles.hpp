@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // The three angle sets of flight mechanics (reference §3), in degrees.
 //
 //   Attitude  (psi, theta, phi)  body Euler angles,        T_b0 = Tx(phi) Ty(theta) Tz(psi)

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // Conversions between the attitude, incidence and path angle sets, and
 // from velocities (reference §3 and §4).  Angles in degrees.
 //

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // Exact degree trigonometry and angle wrapping.
 //
 // Every angle in the library is in degrees (rates in degrees per second);

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // aeroframe::Error — the one exception type of the library.
 //
 // Every domain error (a matrix that is not a rotation, a singular inverse,

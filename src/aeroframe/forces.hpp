@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // Force resolution between frames and the fin sideslip problem (reference §6).
 //
 // A force, a coefficient vector or a moment resolves between frames with

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // The named frames and the transfer matrix between any two of them
 // (reference §1 and §3).
 //

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // Angular rates (reference §5), in degrees per second, angles in degrees.
 //
 // Body rates Omega_b0 = (p, q, r) in Rb from the Euler rates of the

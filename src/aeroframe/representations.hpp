@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // Other representations of a rotation than the transfer matrix: unit
 // quaternions, axis-angle and rotation vectors.
 //

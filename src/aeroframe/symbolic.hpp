@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // Transfer matrices as formulas: products of elementary rotations expanded
 // into sums of products of sines and cosines of named angles, as the
 // reference writes T_b0 (reference §2 and §3).

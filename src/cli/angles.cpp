@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // aeroframe angles: conversions between the attitude, incidence and path
 // angle sets, and from velocities; exact, small-angle, or both.
 #include <fmt/format.h>

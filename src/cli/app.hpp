@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // CLI11 wiring shared by every command: the global options, numeric value
 // options (numbers or sweeps), and the run of a command on the row engine.
 #pragma once

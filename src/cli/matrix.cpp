@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // aeroframe matrix: elementary matrices, Euler sequences, the matrix between
 // two named frames, or a checked DCM; shown as a matrix, a quaternion or
 // Euler angles.

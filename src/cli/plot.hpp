@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // --plot: the records of any command drawn by gnuplot, driven through a pipe.
 #pragma once
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // aeroframe rates: Euler rates <-> body rates, path rates <-> aerodynamic
 // rates, and aerodynamic rates from body rates (exact and small-angle).
 #include <fmt/format.h>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // A rotation given as something else than Euler angles -- a quaternion, a
 // matrix, an axis and angle, a rotation vector -- and shown that way (--as).
 // Shared by `matrix` (the rotation itself) and the commands that take an

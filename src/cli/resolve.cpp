@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // aeroframe resolve: a vector, a force or its coefficients, or a moment,
 // in another frame: v_to = T_{to/from} v_from.
 #include <fmt/format.h>

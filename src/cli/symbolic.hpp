@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // matrix --symbolic: a transfer matrix printed as formulas (symbolic.hpp).
 #pragma once
 

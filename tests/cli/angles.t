@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# Copyright (c) 2026 the aeroframe authors
 # aeroframe angles: every --to, exact and small-angle, batch, errors.
 # Reference values (issue 3): attitude (30, 10, 20) with incidence (5, 2) gives
 # (chi, gamma, mu) = (30.172674, 4.618501, 19.934662); small-angle gamma 4.6175.

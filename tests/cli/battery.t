@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# Copyright (c) 2026 the aeroframe authors
 # The bad-input battery: each class of bad input against the real binary,
 # with its exact exit status and message (line, field, what is wrong).
 # Decisions: a leading '+' and blanks around a number are accepted (CSV

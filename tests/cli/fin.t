@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# Copyright (c) 2026 the aeroframe authors
 # aeroframe fin: the fin sideslip quadratic (alpha = 0).
 # The issue's case: k 0.2, Cy_beta -1.5, Cx0 0.3, beta 0.1 rad gives
 # Cy_a = -0.120362026, Cx = 0.302897403, other root 49.95.

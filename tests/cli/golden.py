@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# Copyright (c) 2026 the aeroframe authors
 """Golden tests of the real aeroframe binary, in a cram-like format.
 
 A case file holds blocks:

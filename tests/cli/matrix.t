@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# Copyright (c) 2026 the aeroframe authors
 # aeroframe matrix: every form, every format, batch, errors.
 # Expected values were checked independently: cos 30 = sqrt(3)/2, the MATLAB
 # Aerospace Toolbox examples in tests/test_rotation.cpp, and python3's math

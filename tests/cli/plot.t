@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# Copyright (c) 2026 the aeroframe authors
 # --plot: the usage errors, found before gnuplot is looked for (tests/plot_test.py draws the plots).
 $ aeroframe fin --cy-beta -1.5 --cx0 0.3 --k 0.2 --beta 5 --plot cy_a
 2> aeroframe: --plot needs an x axis: a swept input (--beta -20:20:0.5) or --plot-x NAME

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# Copyright (c) 2026 the aeroframe authors
 # aeroframe rates: every --to, exact and small-angle, singularities, batch.
 # Checked by hand: at phi = theta = 0, p = phidot - psidot sin 0 = phidot,
 # q = thetadot, r = psidot; at phi = 90, q = psidot cos theta, r = -thetadot.

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# Copyright (c) 2026 the aeroframe authors
 # Rotation representations: quaternions, axis-angle, rotation vectors, DCM; in and out, batch, errors.
 # Expected values are checked by hand or with python3's math module, as the comments say.
 # q = (1/2, 1/2, 1/2, 1/2): 120 degrees about (1,1,1)/sqrt 3.  quat2dcm by hand: rows (0 1 0), (0 0 1), (1 0 0);

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# Copyright (c) 2026 the aeroframe authors
 # aeroframe resolve: vectors and coefficients between frames.
 # The weight direction: the unit vertical of R0 in Rb is (-s theta, c theta s phi, c theta c phi)
 # = (-0.173648, 0.336824, 0.925417) for theta 10, phi 20.

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# Copyright (c) 2026 the aeroframe authors
 # Streams: a closed pipe ends quietly, a full disk is an error, results
 # reach a pipe before the input ends.
 # head closes the pipe after two lines of a 12 MB output: no message, status 0.

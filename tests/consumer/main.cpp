@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // Uses the installed library as a C++ user would: the issue-3 reference case.
 #include <aeroframe/conversions.hpp>
 #include <aeroframe/error.hpp>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // Fuzzes --dcm: nine numbers from the bytes (as the CLI splits them) are
 // checked as a rotation; an accepted one must give finite Euler angles for
 // every sequence that rebuild it, a unit quaternion with q0 >= 0, and an

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // Fuzzes the strict number parser: anything it accepts is finite, and the
 // shortest formatting of it reads back to the same double.
 #include <cmath>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // Fuzzes every batch input path: the bytes become a file, opened with the
 // format the first byte picks (or detected), and every row is read.  Each
 // row must come back with a line number that increases, and with either no

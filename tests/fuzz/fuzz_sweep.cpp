@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // Fuzzes START:STOP:STEP: an accepted sweep has 1 to max_sweep_rows finite
 // values, starts at START and, when it lands, ends at STOP exactly.
 #include <cmath>

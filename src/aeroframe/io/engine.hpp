@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // The row engine that every command runs on.
 //
 // A command declares what a row needs and gives (a Spec: named input and

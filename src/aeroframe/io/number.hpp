@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // Strict, locale-free number parsing and shortest round-trip formatting.
 //
 // Accepted: what std::from_chars(chars_format::general) accepts (decimal,

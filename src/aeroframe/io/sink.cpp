@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 #include "aeroframe/io/sink.hpp"
 
 #include <fmt/format.h>

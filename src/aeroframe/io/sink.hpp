@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // Where records go: table, CSV, TSV, JSON (an array), NDJSON, through one
 // buffered writer.
 //

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // Where rows come from: delimited text with a header (CSV, TSV, whitespace),
 // NDJSON, a JSON array of objects, or the sweeps of the command line.
 //

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
 // Values given on the command line: a number, or a sweep START:STOP:STEP.
 //
 // A sweep is inclusive of STOP when STOP is reached to within 1e-9 steps,
