@@ -134,3 +134,84 @@ TEST_CASE("MATLAB dcmbody2wind(0.4363, 0.1745) is our T_ab = T_ba^T") {
   CHECK(max_diff(T_ab, ref) <= 5e-5);
   CHECK(max_diff(T_ab, T_ba({to_degrees(0.4363), to_degrees(0.1745)}).transpose()) == 0);
 }
+
+namespace {
+
+// Stored products and transposes, one at a time, as transfer() forms them:
+// the same factors in the same order give the same bits.
+Mat3 mul(const Mat3& a, const Mat3& b) { return a * b; }
+Mat3 tr(const Mat3& a) { return a.transpose(); }
+
+}  // namespace
+
+TEST_CASE("transfer, every ordered pair and both ways round the cycle, is the explicit product to the bit") {
+  const double psi = GENERATE(-170.0, 33.3, 179.0);
+  const double theta = GENERATE(-89.0, 12.5, 90.0);
+  const double phi = GENERATE(-120.0, 20.0);
+  const double alpha = GENERATE(-17.0, 4.25);
+  const double beta = GENERATE(-90.0, 2.5, 31.0);
+  // the path need not agree with the rest: each way is given only its angles
+  const Attitude att{psi, theta, phi};
+  const Path path{psi / 3 + 7, theta / 2 - 1, phi / 5 + 3};
+  const Mat3 B0 = T_b0(att), BI = T_bi(alpha), IA = T_ia(beta), A0 = T_a0(path);
+  const auto E = Frame::earth, B = Frame::body, I = Frame::stability, A = Frame::aero;
+  struct Way {
+    Frame to, from;
+    bool attitude, path, alpha, beta;  // what the way needs
+    Mat3 expected;
+  };
+  // Written out from the cycle 0 -> b -> i -> a -> 0 (frames.hpp): T_{to/from}
+  // walks from `from` and multiplies each new factor on the left.
+  const Way ways[] = {
+      {B, E, true, false, false, false, B0},
+      {B, E, false, true, true, true, mul(BI, mul(IA, A0))},
+      {E, B, true, false, false, false, tr(B0)},
+      {E, B, false, true, true, true, mul(tr(A0), mul(tr(IA), tr(BI)))},
+      {I, E, true, false, true, false, mul(tr(BI), B0)},
+      {I, E, false, true, false, true, mul(IA, A0)},
+      {E, I, true, false, true, false, mul(tr(B0), BI)},
+      {E, I, false, true, false, true, mul(tr(A0), tr(IA))},
+      {A, E, false, true, false, false, A0},
+      {A, E, true, false, true, true, mul(tr(IA), mul(tr(BI), B0))},
+      {E, A, false, true, false, false, tr(A0)},
+      {E, A, true, false, true, true, mul(tr(B0), mul(BI, IA))},
+      {I, B, false, false, true, false, tr(BI)},
+      {I, B, true, true, false, true, mul(IA, mul(A0, tr(B0)))},
+      {B, I, false, false, true, false, BI},
+      {B, I, true, true, false, true, mul(B0, mul(tr(A0), tr(IA)))},
+      {A, B, false, false, true, true, mul(tr(IA), tr(BI))},
+      {A, B, true, true, false, false, mul(A0, tr(B0))},
+      {B, A, false, false, true, true, mul(BI, IA)},
+      {B, A, true, true, false, false, mul(B0, tr(A0))},
+      {A, I, false, false, false, true, tr(IA)},
+      {A, I, true, true, true, false, mul(A0, mul(tr(B0), BI))},
+      {I, A, false, false, false, true, IA},
+      {I, A, true, true, true, false, mul(tr(BI), mul(B0, tr(A0)))},
+  };
+  for (const Way& w : ways) {
+    INFO(symbol(w.to) << "/" << symbol(w.from) << " with" << (w.attitude ? " attitude" : "")
+                      << (w.path ? " path" : "") << (w.alpha ? " alpha" : "") << (w.beta ? " beta" : ""));
+    FrameAngles k;
+    if (w.attitude) k.attitude = att;
+    if (w.path) k.path = path;
+    if (w.alpha) k.alpha = alpha;
+    if (w.beta) k.beta = beta;
+    const Mat3 T = transfer(w.to, w.from, k, 1e-9);
+    CHECK(T == w.expected);
+  }
+  for (Frame f : {E, B, I, A}) CHECK(transfer(f, f, {}, 1e-9) == Mat3::Identity());
+}
+
+TEST_CASE("transfer with every angle known takes the way with fewer angles (the first when they tie)") {
+  const FrameAngles k = consistent(40, -25, 70, 8, -3);
+  const Mat3 B0 = T_b0(*k.attitude), BI = T_bi(*k.alpha), IA = T_ia(*k.beta), A0 = T_a0(*k.path);
+  const auto E = Frame::earth, B = Frame::body, I = Frame::stability, A = Frame::aero;
+  CHECK(transfer(B, E, k, 1e-9) == B0);
+  CHECK(transfer(A, E, k, 1e-9) == A0);
+  CHECK(transfer(I, B, k, 1e-9) == tr(BI));
+  CHECK(transfer(A, I, k, 1e-9) == tr(IA));
+  CHECK(transfer(A, B, k, 1e-9) == mul(tr(IA), tr(BI)));
+  CHECK(transfer(I, E, k, 1e-9) == mul(tr(BI), B0));  // tie (4 and 4): forward round the cycle
+  CHECK(transfer(E, I, k, 1e-9) == mul(tr(A0), tr(IA)));
+  CHECK(transfer(B, A, k, 1e-9) == mul(BI, IA));  // 2 angles against 6
+}
