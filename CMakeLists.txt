@@ -45,7 +45,8 @@ add_library(aeroframe
   src/aeroframe/conversions.cpp
   src/aeroframe/rates.cpp
   src/aeroframe/forces.cpp
-  src/aeroframe/symbolic.cpp)
+  src/aeroframe/symbolic.cpp
+  src/aeroframe/validate.cpp)
 add_library(aeroframe::aeroframe ALIAS aeroframe)
 target_include_directories(aeroframe PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>

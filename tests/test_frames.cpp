@@ -2,8 +2,12 @@
 // Copyright (c) 2026 the aeroframe authors
 #include "aeroframe/frames.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cctype>
 #include <cmath>
+#include <numbers>
+#include <string>
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
@@ -14,6 +18,7 @@ using aeroframe::test::max_diff;
 using aeroframe::test::rows;
 using Catch::Matchers::Contains;
 using Catch::Matchers::Equals;
+using Catch::Matchers::WithinAbs;
 
 namespace {
 
@@ -214,4 +219,117 @@ TEST_CASE("transfer with every angle known takes the way with fewer angles (the 
   CHECK(transfer(I, E, k, 1e-9) == mul(tr(BI), B0));  // tie (4 and 4): forward round the cycle
   CHECK(transfer(E, I, k, 1e-9) == mul(tr(A0), tr(IA)));
   CHECK(transfer(B, A, k, 1e-9) == mul(BI, IA));  // 2 angles against 6
+}
+
+TEST_CASE("the frame name table: every name parses to its frame, the first of a group is the symbol") {
+  CHECK(frame_names.size() == 10);
+  for (const FrameName& n : frame_names) {
+    CHECK(parse_frame(n.name) == n.frame);
+    std::string upper(n.name);
+    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    CHECK(parse_frame(upper) == n.frame);
+  }
+  // the groups, written out from the reference's names
+  CHECK(frame_names[0].name == "0");
+  CHECK(frame_names[3].name == "b");
+  CHECK(frame_names[5].name == "a");
+  CHECK(frame_names[8].name == "i");
+  for (std::size_t k : {0u, 3u, 5u, 8u}) CHECK(symbol(frame_names[k].frame) == frame_names[k].name);
+  CHECK_THROWS_WITH(parse_frame("x"), Equals("unknown frame \"x\" (0|earth|ned, b|body, a|aero|wind, i|stability)"));
+}
+
+TEST_CASE("the frame angle names, in their documented order, are the names the chains use") {
+  CHECK(frame_angle_names ==
+        std::array<std::string_view, 8>{"psi", "theta", "phi", "chi", "gamma", "mu", "alpha", "beta"});
+  for (const FrameEdge& e : frame_edges)
+    for (int r = 0; r < e.count; ++r)
+      CHECK(std::find(frame_angle_names.begin(), frame_angle_names.end(),
+                      e.rotations[static_cast<std::size_t>(r)].angle) != frame_angle_names.end());
+}
+
+TEST_CASE("transfer_chain gives the reference's products, derived from the one edge table") {
+  auto text = [](const std::vector<ElementaryRotation>& c) {
+    std::string s;
+    for (const auto& r : c)
+      s += std::string(1, static_cast<char>('x' + static_cast<int>(r.axis))) + (r.sign < 0 ? "-" : "+") +
+           std::string(r.angle) + " ";
+    return s;
+  };
+  const auto E = Frame::earth, B = Frame::body, I = Frame::stability, A = Frame::aero;
+  CHECK(text(transfer_chain(B, E)) == "x+phi y+theta z+psi ");
+  CHECK(text(transfer_chain(E, B)) == "z-psi y-theta x-phi ");
+  CHECK(text(transfer_chain(B, A)) == "y+alpha z-beta ");
+  CHECK(text(transfer_chain(A, B)) == "z+beta y-alpha ");
+  CHECK(text(transfer_chain(A, E)) == "x+mu y+gamma z+chi ");
+  CHECK(text(transfer_chain(A, E, B)) == "z+beta y-alpha x+phi y+theta z+psi ");
+  CHECK(text(transfer_chain(I, E)) == "y-alpha x+phi y+theta z+psi ");  // the tie: forward through b
+  CHECK(text(transfer_chain(I, E, A)) == "z-beta x+mu y+gamma z+chi ");
+  CHECK(transfer_chain(B, B).empty());
+  CHECK_THROWS_WITH(transfer_chain(B, E, B), Equals("via b: the way between two frames is through another one"));
+}
+
+TEST_CASE("resolve is the transfer times the vector") {
+  FrameAngles k;
+  k.attitude = Attitude{0, 10, 20};
+  const Vec3 z0 = resolve(Vec3(0, 0, 1), Frame::body, Frame::earth, k, 1e-9);
+  // the local vertical in Rb: (-s theta, c theta s phi, c theta c phi)
+  CHECK_THAT(z0.x(), WithinAbs(-0.17364817766693033, 1e-16));
+  CHECK_THAT(z0.y(), WithinAbs(0.98480775301220802 * 0.34202014332566871, 1e-16));
+  CHECK_THAT(z0.z(), WithinAbs(0.98480775301220802 * 0.93969262078590832, 1e-16));
+  CHECK(resolve(Vec3(1, 2, 3), Frame::earth, Frame::body, k, 1e-9) ==
+        Vec3(transfer(Frame::earth, Frame::body, k, 1e-9) * Vec3(1, 2, 3)));
+  CHECK_THROWS_WITH(resolve(Vec3(1, NAN, 3), Frame::body, Frame::earth, k, 1e-9), Equals("y is not a finite number"));
+}
+
+TEST_CASE("the angles are checked: finite, and |theta|, |gamma|, |beta| at most 90 degrees and 1e-9") {
+  CHECK_NOTHROW(T_b0({0, 90, 0}));
+  CHECK_NOTHROW(T_b0({0, -90 - 1e-9, 0}));
+  CHECK_NOTHROW(T_b0({0, to_degrees(std::numbers::pi / 2), 0}));  // 90.00000000000001
+  CHECK_THROWS_WITH(T_b0({0, 90 + 2e-9, 0}),
+                    Equals("theta = 90.000000002 is out of range: |theta| must be at most 90 degrees"));
+  CHECK_THROWS_WITH(T_b0({0, 120, 0}), Equals("theta = 120 is out of range: |theta| must be at most 90 degrees"));
+  CHECK_THROWS_WITH(T_b0({NAN, 0, 0}), Equals("psi is not a finite number"));
+  CHECK_THROWS_WITH(T_b0({0, INFINITY, 0}), Equals("theta is not a finite number"));
+  CHECK_THROWS_WITH(T_b0({0, 0, -INFINITY}), Equals("phi is not a finite number"));
+  CHECK_THROWS_WITH(T_a0({0, -91, 0}), Equals("gamma = -91 is out of range: |gamma| must be at most 90 degrees"));
+  CHECK_THROWS_WITH(T_a0({0, 0, NAN}), Equals("mu is not a finite number"));
+  CHECK_THROWS_WITH(T_ba({0, 90.5}), Equals("beta = 90.5 is out of range: |beta| must be at most 90 degrees"));
+  CHECK_THROWS_WITH(T_ia(-90 - 2e-9), Contains("|beta| must be at most 90 degrees"));
+  CHECK_THROWS_WITH(T_bi(INFINITY), Equals("alpha is not a finite number"));
+  // transfer checks every angle given, also one its way does not use
+  FrameAngles k;
+  k.alpha = 5;
+  k.path = Path{0, 100, 0};
+  CHECK_THROWS_WITH(transfer(Frame::body, Frame::stability, k, 1e-9), Contains("gamma = 100 is out of range"));
+  k.path.reset();
+  k.beta = NAN;
+  CHECK_THROWS_WITH(transfer(Frame::body, Frame::stability, k, 1e-9), Equals("beta is not a finite number"));
+  try {
+    (void)T_b0({0, 100, 0});
+  } catch (const Error& e) {
+    CHECK(e.parameter() == Error::Parameter::none);
+  }
+}
+
+TEST_CASE("the loop check near its tolerance, and its tag") {
+  // gamma off by d: the loop differs from I by about d in radians
+  const FrameAngles ok = consistent(30, 10, 20, 5, 2);
+  for (double d : {1e-9, 1e-8, 1e-6}) {
+    FrameAngles bad = ok;
+    bad.path->gamma += to_degrees(d);
+    const Mat3 L = T_a0(*bad.path).transpose() * T_ba({*bad.alpha, *bad.beta}).transpose() * T_b0(*bad.attitude);
+    const double defect = (L - Mat3::Identity()).cwiseAbs().maxCoeff();
+    // the loop is a rotation by d about some axis n: I + d [n]x to first
+    // order, whose largest element is d max|n_i|, between d / sqrt 3 and d
+    CHECK(defect <= d * (1 + 1e-3));
+    CHECK(defect >= d / std::sqrt(3.0) * (1 - 1e-3));
+    CHECK_NOTHROW(transfer(Frame::body, Frame::earth, bad, 1.5 * defect));
+    try {
+      (void)transfer(Frame::body, Frame::earth, bad, 0.5 * defect);
+      FAIL("no Error");
+    } catch (const Error& e) {
+      CHECK(e.parameter() == Error::Parameter::tolerance);
+      CHECK_THAT(std::string(e.what()), Contains("more than the tolerance"));
+    }
+  }
 }

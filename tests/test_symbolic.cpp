@@ -6,6 +6,7 @@
 #include <map>
 #include <random>
 
+#include "aeroframe/error.hpp"
 #include "matrices.hpp"
 
 using namespace aeroframe;
@@ -73,7 +74,7 @@ TEST_CASE("every sequence and every frame pair, evaluated, is the numeric matrix
   }
 }
 
-TEST_CASE("a/0 through b is T_ab T_b0 with five angles; --via an end frame is an error") {
+TEST_CASE("a/0 through b is T_ab T_b0 with five angles; via an end frame is an error") {
   const sym::Matrix M = sym::transfer(Frame::aero, Frame::earth, Frame::body);
   CHECK(M.angles == std::vector<std::string>{"beta", "alpha", "phi", "theta", "psi"});
   CHECK(to_string(M.product, sym::Notation::short_form) == "Tz(β) Ty(−α) Tx(φ) Ty(θ) Tz(ψ)");
@@ -81,7 +82,13 @@ TEST_CASE("a/0 through b is T_ab T_b0 with five angles; --via an end frame is an
   // (−sθ, sφ cθ, cφ cθ): four factors first, then by factor (β, α, φ, θ; sin before cos)
   CHECK(to_string(M(0, 2), M.angles, sym::Notation::short_form) == "cβ sα cφ cθ + sβ sφ cθ − cβ cα sθ");
   CHECK_THROWS_WITH(sym::transfer(Frame::aero, Frame::earth, Frame::aero),
-                    "--via a: the way between two frames is through another one");
+                    "via a: the way between two frames is through another one");
+  try {
+    (void)transfer_chain(Frame::aero, Frame::earth, Frame::earth);
+    FAIL("no Error");
+  } catch (const Error& e) {
+    CHECK(e.parameter() == Error::Parameter::via);
+  }
 }
 
 TEST_CASE("like terms are collected, zero entries are 0, signs are clean") {

@@ -10,18 +10,21 @@
 #include <utility>
 
 #include "aeroframe/error.hpp"
+#include "aeroframe/validate.hpp"
 
 namespace aeroframe {
 
 Frame parse_frame(std::string_view name) {
   std::string n(name);
   for (char& ch : n) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  if (n == "0" || n == "earth" || n == "ned") return Frame::earth;
-  if (n == "b" || n == "body") return Frame::body;
-  if (n == "a" || n == "aero" || n == "wind") return Frame::aero;
-  if (n == "i" || n == "stability") return Frame::stability;
-  throw Error("unknown frame \"" + std::string(name) +
-              "\" (0|earth|ned, b|body, a|aero|wind, i|stability)");
+  for (const FrameName& f : frame_names)
+    if (n == f.name) return f.frame;
+  std::string valid;  // "0|earth|ned, b|body, ...": a group per frame
+  for (std::size_t k = 0; k < frame_names.size(); ++k) {
+    if (k) valid += frame_names[k].frame == frame_names[k - 1].frame ? "|" : ", ";
+    valid.append(frame_names[k].name);
+  }
+  throw Error("unknown frame \"" + std::string(name) + "\" (" + valid + ")");
 }
 
 std::string_view symbol(Frame f) {
@@ -29,39 +32,89 @@ std::string_view symbol(Frame f) {
   return s[static_cast<int>(f)];
 }
 
-Mat3 T_b0(const Attitude& att) { return detail::zyx_matrix(att.psi, att.theta, att.phi); }
-Mat3 T_a0(const Path& path) { return detail::zyx_matrix(path.chi, path.gamma, path.mu); }
-Mat3 T_ba(const Incidence& inc) { return Ty(inc.alpha) * Tz(-inc.beta); }
-Mat3 T_ia(double beta) { return Tz(-beta); }
-Mat3 T_bi(double alpha) { return Ty(alpha); }
+Mat3 T_b0(const Attitude& att) {
+  detail::check_finite(att.psi, "psi");
+  detail::check_pitch(att.theta, "theta");
+  detail::check_finite(att.phi, "phi");
+  return detail::zyx_matrix(att.psi, att.theta, att.phi);
+}
+Mat3 T_a0(const Path& path) {
+  detail::check_finite(path.chi, "chi");
+  detail::check_pitch(path.gamma, "gamma");
+  detail::check_finite(path.mu, "mu");
+  return detail::zyx_matrix(path.chi, path.gamma, path.mu);
+}
+Mat3 T_ba(const Incidence& inc) {
+  detail::check_finite(inc.alpha, "alpha");
+  detail::check_pitch(inc.beta, "beta");
+  return Ty(inc.alpha) * Tz(-inc.beta);
+}
+Mat3 T_ia(double beta) {
+  detail::check_pitch(beta, "beta");
+  return Tz(-beta);
+}
+Mat3 T_bi(double alpha) {
+  detail::check_finite(alpha, "alpha");
+  return Ty(alpha);
+}
 
 namespace {
 
-// Edge e of the cycle 0 -> b -> i -> a -> 0 goes from node e to node e+1
-// (mod 4); its forward matrix is T_{next/this}.
-constexpr std::array<std::array<std::string_view, 3>, 4> edge_angles = {{
-    {"psi", "theta", "phi"},  // 0 -> b: T_b0
-    {"alpha", "", ""},        // b -> i: T_ib = Ty(-alpha)
-    {"beta", "", ""},         // i -> a: T_ai = Tz(beta)
-    {"chi", "gamma", "mu"},   // a -> 0: T_0a
-}};
+// ---- the cycle, derived from frame_edges
+
+constexpr int node(Frame f) { return static_cast<int>(f); }
+
+constexpr bool edges_are_the_cycle() {
+  for (int e = 0; e < 4; ++e) {
+    const FrameEdge& E = frame_edges[static_cast<std::size_t>(e)];
+    const int a = node(E.to), b = node(E.from), next = (e + 1) % 4;
+    if (!((a == e && b == next) || (a == next && b == e))) return false;
+    // a three-angle edge is Tx(a3) Ty(a2) Tz(a1) with + signs: zyx_matrix forms it
+    if (E.count == 3)
+      for (int r = 0; r < 3; ++r)
+        if (E.rotations[static_cast<std::size_t>(r)].axis != static_cast<Axis>(r) ||
+            E.rotations[static_cast<std::size_t>(r)].sign != 1)
+          return false;
+    if (E.count != 1 && E.count != 3) return false;
+  }
+  return true;
+}
+static_assert(edges_are_the_cycle(), "frame_edges must be the cycle 0 -> b -> i -> a -> 0, edge e at frame e");
+
+// Whether walking edge e forward round the cycle (frame e -> frame e+1)
+// goes along its (from -> to): then the step's matrix is the edge's own,
+// else its transpose.
+constexpr bool along(int e) { return node(frame_edges[static_cast<std::size_t>(e)].from) == e; }
 
 bool edge_known(int e, const FrameAngles& k) {
-  switch (e) {
-    case 0: return k.attitude.has_value();
-    case 1: return k.alpha.has_value();
-    case 2: return k.beta.has_value();
+  switch (frame_edges[static_cast<std::size_t>(e)].angles) {
+    case EdgeAngles::attitude: return k.attitude.has_value();
+    case EdgeAngles::alpha: return k.alpha.has_value();
+    case EdgeAngles::beta: return k.beta.has_value();
     default: return k.path.has_value();
   }
 }
 
-Mat3 edge_forward(int e, const FrameAngles& k) {
-  switch (e) {
-    case 0: return T_b0(*k.attitude);
-    case 1: return T_bi(*k.alpha).transpose();
-    case 2: return T_ia(*k.beta).transpose();
-    default: return T_a0(*k.path).transpose();
+// The edge's matrix T_{to/from}, by the functions the reference names (so
+// the bits are those of T_b0, T_bi, T_ia, T_a0).
+Mat3 edge_matrix(int e, const FrameAngles& k) {
+  const FrameEdge& E = frame_edges[static_cast<std::size_t>(e)];
+  double v[3] = {0, 0, 0};
+  switch (E.angles) {
+    case EdgeAngles::attitude: v[0] = k.attitude->phi, v[1] = k.attitude->theta, v[2] = k.attitude->psi; break;
+    case EdgeAngles::alpha: v[0] = *k.alpha; break;
+    case EdgeAngles::beta: v[0] = *k.beta; break;
+    default: v[0] = k.path->mu, v[1] = k.path->gamma, v[2] = k.path->chi; break;
   }
+  if (E.count == 3) return detail::zyx_matrix(v[2], v[1], v[0]);  // Tx(v0) Ty(v1) Tz(v2)
+  return T_axis(E.rotations[0].axis, E.rotations[0].sign < 0 ? -v[0] : v[0]);
+}
+
+// The matrix of edge e walked forward round the cycle: T_{e+1 / e}.
+Mat3 edge_forward(int e, const FrameAngles& k) {
+  Mat3 M = edge_matrix(e, k);
+  if (!along(e)) M.transposeInPlace();
+  return M;
 }
 
 // The edges walked from `from` to `to` going forward (+1) or backward (-1):
@@ -70,81 +123,95 @@ struct Walk {
   std::array<int, 4> edge{};
   int count = 0;
   int names = 0;  // how many angles the walk needs
+  int dir = +1;
 };
-
-constexpr std::array<int, 4> edge_name_count = {3, 1, 1, 3};
 
 Walk walk(int from, int to, int dir) {
   Walk w;
+  w.dir = dir;
   for (int n = from; n != to; n = (n + dir + 4) % 4) {
     const int e = dir > 0 ? n : (n + 3) % 4;
-    w.edge[w.count++] = e;
-    w.names += edge_name_count[e];
+    w.edge[static_cast<std::size_t>(w.count++)] = e;
+    w.names += frame_edges[static_cast<std::size_t>(e)].count;
   }
   return w;
 }
 
+// The two ways, the one with fewer angles first; forward first on a tie.
+// transfer, transfer_needs and transfer_chain all choose through this.
+std::array<Walk, 2> ways(Frame from, Frame to) {
+  std::array<Walk, 2> w = {walk(node(from), node(to), +1), walk(node(from), node(to), -1)};
+  if (w[1].names < w[0].names) std::swap(w[0], w[1]);
+  return w;
+}
+
+// The rotations of edge e walked in direction dir, leftmost first.
+void append_rotations(int e, int dir, std::vector<ElementaryRotation>& out) {
+  const FrameEdge& E = frame_edges[static_cast<std::size_t>(e)];
+  std::vector<ElementaryRotation> r(E.rotations.begin(), E.rotations.begin() + E.count);
+  if ((dir > 0) != along(e)) {  // against (from -> to): the transpose, factors reversed and angles negated
+    std::reverse(r.begin(), r.end());
+    for (auto& x : r) x.sign = -x.sign;
+  }
+  out.insert(out.begin(), r.begin(), r.end());  // the first edge walked is rightmost
+}
+
 std::vector<std::string_view> needs_of(const Walk& w) {
   std::vector<std::string_view> names;
-  for (int k = 0; k < w.count; ++k)
-    for (std::string_view n : edge_angles[w.edge[k]])
-      if (!n.empty()) names.push_back(n);
+  for (int k = 0; k < w.count; ++k) {
+    const FrameEdge& E = frame_edges[static_cast<std::size_t>(w.edge[static_cast<std::size_t>(k)])];
+    // in the edge's order of frame_angle_names: psi theta phi, not phi theta psi
+    for (int r = E.count - 1; r >= 0; --r) names.push_back(E.rotations[static_cast<std::size_t>(r)].angle);
+  }
   return names;
+}
+
+void check_known(const FrameAngles& k) {
+  if (k.attitude) {
+    detail::check_finite(k.attitude->psi, "psi");
+    detail::check_pitch(k.attitude->theta, "theta");
+    detail::check_finite(k.attitude->phi, "phi");
+  }
+  if (k.path) {
+    detail::check_finite(k.path->chi, "chi");
+    detail::check_pitch(k.path->gamma, "gamma");
+    detail::check_finite(k.path->mu, "mu");
+  }
+  if (k.alpha) detail::check_finite(*k.alpha, "alpha");
+  if (k.beta) detail::check_pitch(*k.beta, "beta");
 }
 
 }  // namespace
 
 std::vector<std::vector<std::string_view>> transfer_needs(Frame to, Frame from) {
-  const int f = static_cast<int>(from), t = static_cast<int>(to);
-  if (f == t) return {};
-  Walk fw = walk(f, t, +1), bw = walk(f, t, -1);
-  if (bw.names < fw.names) std::swap(fw, bw);
-  return {needs_of(fw), needs_of(bw)};
+  if (to == from) return {};
+  const auto w = ways(from, to);
+  return {needs_of(w[0]), needs_of(w[1])};
 }
 
 std::vector<ElementaryRotation> transfer_chain(Frame to, Frame from, std::optional<Frame> via) {
-  // each edge's forward matrix, leftmost factor first (see edge_forward)
-  static const std::array<std::vector<ElementaryRotation>, 4> edges = {{
-      {{Axis::x, "phi", 1}, {Axis::y, "theta", 1}, {Axis::z, "psi", 1}},  // T_b0
-      {{Axis::y, "alpha", -1}},                                           // T_ib = Ty(-alpha)
-      {{Axis::z, "beta", 1}},                                             // T_ai = Tz(beta)
-      {{Axis::z, "chi", -1}, {Axis::y, "gamma", -1}, {Axis::x, "mu", -1}},  // T_0a = T_a0^T
-  }};
-  const int f = static_cast<int>(from), t = static_cast<int>(to);
   if (via && (*via == to || *via == from))
-    throw Error("--via " + std::string(symbol(*via)) + ": the way between two frames is through another one");
-  if (f == t) return {};
-  Walk ways[2] = {walk(f, t, +1), walk(f, t, -1)};
-  int dirs[2] = {+1, -1};
-  if (ways[1].names < ways[0].names) {
-    std::swap(ways[0], ways[1]);
-    std::swap(dirs[0], dirs[1]);
-  }
-  int k = 0;
+    throw Error("via " + std::string(symbol(*via)) + ": the way between two frames is through another one",
+                Error::Parameter::via);
+  if (to == from) return {};
+  const auto w = ways(from, to);
+  std::size_t k = 0;
   if (via) {  // the way whose nodes include via
-    auto passes = [&](int d) {
-      for (int n = (f + d + 4) % 4; n != t; n = (n + d + 4) % 4)
-        if (n == static_cast<int>(*via)) return true;
+    auto passes = [&](const Walk& x) {
+      for (int n = (node(from) + x.dir + 4) % 4; n != node(to); n = (n + x.dir + 4) % 4)
+        if (n == node(*via)) return true;
       return false;
     };
-    k = passes(dirs[0]) ? 0 : 1;
+    k = passes(w[0]) ? 0 : 1;
   }
-  const Walk& w = ways[k];
-  std::vector<ElementaryRotation> chain;  // built right to left: the first edge walked is rightmost
-  for (int i = 0; i < w.count; ++i) {
-    std::vector<ElementaryRotation> e = edges[static_cast<std::size_t>(w.edge[i])];
-    if (dirs[k] < 0) {  // backwards: the transpose, factors reversed and angles negated
-      std::reverse(e.begin(), e.end());
-      for (auto& r : e) r.sign = -r.sign;
-    }
-    chain.insert(chain.begin(), e.begin(), e.end());
-  }
+  std::vector<ElementaryRotation> chain;
+  for (int i = 0; i < w[k].count; ++i) append_rotations(w[k].edge[static_cast<std::size_t>(i)], w[k].dir, chain);
   return chain;
 }
 
 Mat3 transfer(Frame to, Frame from, const FrameAngles& known, double tol) {
-  const int f = static_cast<int>(from), t = static_cast<int>(to);
-  if (f == t) return Mat3::Identity();
+  check_known(known);
+  if (to == from) return Mat3::Identity();
   bool all = true;
   for (int e = 0; e < 4; ++e) all = all && edge_known(e, known);
   if (all) {
@@ -154,29 +221,27 @@ Mat3 transfer(Frame to, Frame from, const FrameAngles& known, double tol) {
     if (d > tol) {
       char buf[200];
       std::snprintf(buf, sizeof buf,
-                    "attitude, path and incidence disagree: T_0a T_ai T_ib T_b0 differs from I by %.3g "
-                    "(> --tol %.3g)",
+                    "attitude, path and incidence disagree: T_0a T_ai T_ib T_b0 differs from I by %.3g, "
+                    "more than the tolerance %.3g",
                     d, tol);
-      throw Error(buf);
+      throw Error(buf, Error::Parameter::tolerance);
     }
   }
   // The way with fewer angles first: fewer elementary products, and the one a
   // reader of the reference expects (T_a0 from the path angles, not through b).
-  Walk ways[2] = {walk(f, t, +1), walk(f, t, -1)};
-  int dirs[2] = {+1, -1};
-  if (ways[1].names < ways[0].names) {
-    std::swap(ways[0], ways[1]);
-    std::swap(dirs[0], dirs[1]);
-  }
-  for (int k = 0; k < 2; ++k) {
-    const Walk& w = ways[k];
+  for (const Walk& w : ways(from, to)) {
     bool ok = true;
-    for (int i = 0; i < w.count; ++i) ok = ok && edge_known(w.edge[i], known);
+    for (int i = 0; i < w.count; ++i) ok = ok && edge_known(w.edge[static_cast<std::size_t>(i)], known);
     if (!ok) continue;
+    // walked backwards an edge's forward matrix is transposed; the product
+    // grows on the left, a stored matrix at each step
     Mat3 T = edge_forward(w.edge[0], known);
-    if (dirs[k] < 0) T.transposeInPlace();
-    for (int i = 1; i < w.count; ++i)
-      T = (dirs[k] > 0 ? edge_forward(w.edge[i], known) : edge_forward(w.edge[i], known).transpose()) * T;
+    if (w.dir < 0) T.transposeInPlace();
+    for (int i = 1; i < w.count; ++i) {
+      Mat3 step = edge_forward(w.edge[static_cast<std::size_t>(i)], known);
+      if (w.dir < 0) step.transposeInPlace();
+      T = step * T;
+    }
     return T;
   }
   std::string msg = "T_";
@@ -190,6 +255,13 @@ Mat3 transfer(Frame to, Frame from, const FrameAngles& known, double tol) {
     }
   }
   throw Error(msg);
+}
+
+Vec3 resolve(const Vec3& v, Frame to, Frame from, const FrameAngles& known, double tol) {
+  detail::check_finite(v.x(), "x");
+  detail::check_finite(v.y(), "y");
+  detail::check_finite(v.z(), "z");
+  return transfer(to, from, known, tol) * v;
 }
 
 }  // namespace aeroframe

@@ -71,7 +71,7 @@ psi,theta,phi,alpha,beta,chi,gamma,mu
 $ aeroframe angles --to path --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2 --chi 30.2 --gamma 4.61850122621366 --mu 19.93466192874472 -f csv --precision 6
 psi,theta,phi,alpha,beta,chi,gamma,mu
 30,10,20,5,2,30.2,4.6185,19.9347
-2> aeroframe: attitude, path and incidence disagree: T_0a T_ai T_ib T_b0 differs from I by 0.000477 (> --tol 1e-09)
+2> aeroframe: attitude, path and incidence disagree: T_0a T_ai T_ib T_b0 differs from I by 0.000477, more than the tolerance 1e-09
 [1]
 
 # Domain errors: one row each, exit 1, the row kept in place.

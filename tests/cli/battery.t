@@ -348,7 +348,7 @@ cy_beta,cx0,k,beta,cy_a,cx,cy,discriminant,fx_b,fy_b,cy_a_other
 $ aeroframe angles --to path --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2 --chi 30 --gamma 4.6 --mu 20 -f csv
 psi,theta,phi,alpha,beta,chi,gamma,mu
 30,10,20,5,2,30,4.6,20
-2> aeroframe: attitude, path and incidence disagree: T_0a T_ai T_ib T_b0 differs from I by 0.00311 (> --tol 1e-09)
+2> aeroframe: attitude, path and incidence disagree: T_0a T_ai T_ib T_b0 differs from I by 0.00311, more than the tolerance 1e-09
 [1]
 
 $ aeroframe angles --to path --vn 0 --ve 0 --vd 10 -f csv
