@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
@@ -11,6 +12,7 @@
 
 using namespace aeroframe;
 using Catch::Matchers::Contains;
+using Catch::Matchers::Equals;
 using Catch::Matchers::WithinAbs;
 
 namespace {
@@ -155,4 +157,63 @@ TEST_CASE("small-angle mu keeps the side of phi and refuses sin mu beyond 1") {
   const Path p = path_from_approx({0, 2, 170}, {1, 1});
   CHECK(std::fabs(p.mu) > 90);
   CHECK_THROWS_WITH(path_from_approx({0, 80, 89}, {0, 60}), Contains("outside [-1, 1]"));
+}
+
+TEST_CASE("all_from_ground_velocity: V and the path of the air velocity, then the incidence and mu") {
+  // air along chi = 30, gamma = 5 at V = 100 (cos and sin of 5 and 30 degrees
+  // written out), plus a wind (3, -2, 1); attitude psi 30, theta 10, phi 0:
+  // longitudinal flight, so alpha = theta - gamma = 5, beta = mu = 0
+  const double c5 = 0.99619469809174553, s5 = 0.087155742747658174, c30 = 0.86602540378443865;
+  const Vec3 wind(3, -2, 1);
+  const Vec3 ground = Vec3(100 * c5 * c30, 100 * c5 * 0.5, -100 * s5) + wind;
+  const AirState s = all_from_ground_velocity({30, 10, 0}, ground, wind, 1e-9);
+  CHECK_THAT(s.V, WithinAbs(100, 1e-12));
+  CHECK_THAT(s.path.chi, WithinAbs(30, 1e-12));
+  CHECK_THAT(s.path.gamma, WithinAbs(5, 1e-12));
+  CHECK_THAT(s.incidence.alpha, WithinAbs(5, 1e-12));
+  CHECK_THAT(s.incidence.beta, WithinAbs(0, 1e-12));
+  CHECK_THAT(s.path.mu, WithinAbs(0, 1e-12));
+  // level air along north, the aircraft rolled 30: mu = phi, no incidence
+  const AirState r = all_from_ground_velocity({0, 0, 30}, {50, 0, 0});
+  CHECK_THAT(r.path.mu, WithinAbs(30, 1e-13));
+  CHECK_THAT(r.incidence.alpha, WithinAbs(0, 1e-13));
+  CHECK_THAT(r.incidence.beta, WithinAbs(0, 1e-13));
+  // the same bits as the two calls it stands for (what angles --to all computes)
+  const Attitude att{-41, 17, 63};
+  const Vec3 g(120, -35, 8), w(4, 9, -1);
+  const PathVelocity pv = path_from_velocity(g, w);
+  const IncidenceBank ib = incidence_from(att, pv.chi, pv.gamma, 1e-9);
+  const AirState a = all_from_ground_velocity(att, g, w, 1e-9);
+  CHECK(a.V == pv.V);
+  CHECK(a.path.chi == pv.chi);
+  CHECK(a.path.gamma == pv.gamma);
+  CHECK(a.incidence.alpha == ib.incidence.alpha);
+  CHECK(a.incidence.beta == ib.incidence.beta);
+  CHECK(a.path.mu == ib.mu);
+  CHECK_THROWS_WITH(all_from_ground_velocity({0, 95, 0}, g, w), Contains("theta = 95 is out of range"));
+  CHECK_THROWS_WITH(all_from_ground_velocity(att, g, Vec3(0, NAN, 0)), Equals("we is not a finite number"));
+  CHECK_THROWS_WITH(all_from_ground_velocity(att, w, w), Contains("V = 0"));
+}
+
+TEST_CASE("the conversions check their inputs: domains at 90, 90 + 1e-9 and 90 + 2e-9 degrees, and NaN") {
+  // the example: theta = 120 used to give gamma = 60 silently
+  CHECK_THROWS_WITH(path_from({0, 120, 0}, {0, 0}),
+                    Equals("theta = 120 is out of range: |theta| must be at most 90 degrees"));
+  CHECK_NOTHROW(path_from({0, 90, 0}, {0, 0}));
+  CHECK_NOTHROW(path_from({0, 90 + 1e-9, 0}, {0, 0}));
+  CHECK_THROWS_AS(path_from({0, 90 + 2e-9, 0}, {0, 0}), Error);
+  CHECK_THROWS_AS(path_from({0, -90 - 2e-9, 0}, {0, 0}), Error);
+  CHECK_THROWS_WITH(path_from({0, 0, 0}, {0, 90 + 2e-9}), Contains("beta = 90.000000002 is out of range"));
+  CHECK_THROWS_WITH(path_from({NAN, 0, 0}, {0, 0}), Equals("psi is not a finite number"));
+  CHECK_THROWS_WITH(path_from({0, 0, 0}, {INFINITY, 0}), Equals("alpha is not a finite number"));
+  CHECK_THROWS_WITH(attitude_from({0, -100, 0}, {0, 0}), Contains("gamma = -100 is out of range"));
+  CHECK_THROWS_WITH(attitude_from({0, 0, NAN}, {0, 0}), Equals("mu is not a finite number"));
+  CHECK_THROWS_WITH(incidence_from({0, 0, 0}, NAN, 0), Equals("chi is not a finite number"));
+  CHECK_THROWS_WITH(incidence_from({0, 0, 0}, 0, 90 + 2e-9), Contains("|gamma| must be at most 90 degrees"));
+  CHECK_THROWS_WITH(air_data({1, NAN, 0}), Equals("v is not a finite number"));
+  CHECK_THROWS_WITH(path_from_velocity({1, 0, INFINITY}), Equals("vd is not a finite number"));
+  CHECK_THROWS_WITH(path_from_approx({0, 0, 0}, {0, -91}), Contains("beta = -91 is out of range"));
+  CHECK_THROWS_WITH(incidence_from_approx({0, 0, NAN}, 0, 0), Equals("phi is not a finite number"));
+  // pi/2 rad in degrees, 90.00000000000001, is inside the slack
+  CHECK_NOTHROW(attitude_from({0, to_degrees(std::numbers::pi / 2), 0}, {0, 0}));
 }

@@ -10,6 +10,7 @@
 
 using namespace aeroframe;
 using Catch::Matchers::Contains;
+using Catch::Matchers::Equals;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
@@ -103,4 +104,72 @@ TEST_CASE("the wind-axis force has the reference's signs: drag along -x_a, lift 
   CHECK(b.cz == 0);
   // and the drag at alpha = 90 acts along -z_b
   CHECK(body_from_wind({1, 0, 0}, {90, 0}).cz == -1);
+}
+
+TEST_CASE("coefficient sets: their force vectors and back, resolved between frames") {
+  // wind -> body at alpha 5, beta 0, from the reference's CL = CN ca - CA sa,
+  // CD = CA ca + CN sa solved for CA, CN (cos and sin of 5 degrees written out)
+  const double c5 = 0.99619469809174553, s5 = 0.087155742747658174;
+  const double cd = 0.03, cy_a = 0.1, cl = 0.5;
+  FrameAngles k;
+  k.alpha = 5;
+  k.beta = 0;
+  const Vec3 Fb = resolve_coefficients({cd, cy_a, cl}, CoefficientSet::wind, Frame::body, k, 1e-9);
+  const Vec3 axial = coefficients(CoefficientSet::axial, Fb);
+  CHECK_THAT(axial.x(), WithinAbs(cd * c5 - cl * s5, 1e-16));  // ca
+  CHECK_THAT(axial.y(), WithinAbs(cy_a, 1e-16));
+  CHECK_THAT(axial.z(), WithinAbs(cl * c5 + cd * s5, 1e-16));  // cn
+  const Vec3 body = coefficients(CoefficientSet::body, Fb);
+  CHECK(body.x() == -axial.x());
+  CHECK(body.z() == -axial.z());
+  // axial -> wind at zero incidence: the same numbers with the wind names
+  k.alpha = 0;
+  const Vec3 w = coefficients(CoefficientSet::wind,
+                              resolve_coefficients({0.2, 0.1, 0.7}, CoefficientSet::axial, Frame::aero, k, 1e-9));
+  CHECK(w == Vec3(0.2, 0.1, 0.7));
+  // stability -> body at alpha 90: T_bi = Ty(90) = [0 0 -1; 0 1 0; 1 0 0]
+  FrameAngles k90;
+  k90.alpha = 90;
+  CHECK(resolve_coefficients({1, 2, 3}, CoefficientSet::stability, Frame::body, k90, 1e-9) == Vec3(-3, 2, 1));
+  // the sets' frames and names
+  CHECK(coefficient_sets[static_cast<std::size_t>(CoefficientSet::wind)].frame == Frame::aero);
+  CHECK(coefficient_sets[static_cast<std::size_t>(CoefficientSet::axial)].names[2] == "cn");
+  CHECK(coefficient_sets[static_cast<std::size_t>(CoefficientSet::stability)].frame == Frame::stability);
+  for (std::size_t s = 0; s < coefficient_sets.size(); ++s) CHECK(static_cast<std::size_t>(coefficient_sets[s].set) == s);
+  // round trips, and the typed forms
+  CHECK(force_vector(CoefficientSet::axial, {0.2, 0.1, 0.7}) == Vec3(-0.2, 0.1, -0.7));
+  CHECK(force_vector(BodyCoefficients::from_axial(0.2, 0.1, 0.7)) == Vec3(-0.2, 0.1, -0.7));
+  CHECK(force_vector(WindCoefficients{0.2, 0.1, 0.7}) == Vec3(-0.2, 0.1, -0.7));
+  CHECK(force_vector(StabilityCoefficients{1, 2, 3}) == Vec3(1, 2, 3));
+  CHECK(stability_coefficients({1, 2, 3}).cz_i == 3);
+  CHECK(body_coefficients({1, 2, 3}).cn() == -3);
+  CHECK_THROWS_WITH(resolve_coefficients({0.1, NAN, 0}, CoefficientSet::wind, Frame::body, k, 1e-9),
+                    Equals("cy_a is not a finite number"));
+}
+
+TEST_CASE("resolve_coefficients is the CLI's resolve kernel to the bit") {
+  FrameAngles k;
+  k.attitude = Attitude{-70, 33, 140};
+  k.alpha = 12.5;
+  k.beta = -7;
+  const Vec3 in(0.031, -0.12, 0.77);
+  const Frame to[] = {Frame::earth, Frame::body, Frame::stability};
+  for (Frame t : to) {
+    // what src/cli/resolve.cpp forms: the vector with the reference's signs, times transfer
+    const Vec3 wind = transfer(t, Frame::aero, k, 1e-9) * Vec3(-in[0], in[1], -in[2]);
+    CHECK(resolve_coefficients(in, CoefficientSet::wind, t, k, 1e-9) == wind);
+  }
+  const Vec3 axial = transfer(Frame::aero, Frame::body, k, 1e-9) * Vec3(-in[0], in[1], -in[2]);
+  const Vec3 r = resolve_coefficients(in, CoefficientSet::axial, Frame::aero, k, 1e-9);
+  CHECK(r == axial);
+  const WindCoefficients wc = wind_coefficients(axial);
+  CHECK(coefficients(CoefficientSet::wind, r) == Vec3(wc.cd, wc.cy_a, wc.cl));
+}
+
+TEST_CASE("forces check their inputs") {
+  CHECK_THROWS_WITH(body_from_wind({NAN, 0, 0}, {0, 0}), Equals("cd is not a finite number"));
+  CHECK_THROWS_WITH(wind_from_body({0, 0, INFINITY}, {0, 0}), Equals("cz is not a finite number"));
+  CHECK_THROWS_WITH(body_from_wind({0, 0, 0}, {0, 95}), Contains("beta = 95 is out of range"));
+  CHECK_THROWS_WITH(fin(NAN, 0.3, 0.2, 5), Equals("cy_beta is not a finite number"));
+  CHECK_THROWS_WITH(fin(-1.5, 0.3, 0.2, 90 + 2e-9), Contains("|beta| must be at most 90 degrees"));
 }

@@ -11,6 +11,7 @@
 
 using namespace aeroframe;
 using Catch::Matchers::Contains;
+using Catch::Matchers::Equals;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
@@ -77,4 +78,28 @@ TEST_CASE("small-angle aerodynamic rates: pa and ra second order, qa drops -p si
   CHECK_THAT(x.p, WithinAbs(10 + 8 * to_radians(2), 1e-15));
   CHECK_THAT(x.r, WithinAbs(8 - 10 * to_radians(2), 1e-15));
   CHECK(aero_rates_approx(2, 0, 3, 1, {10, 5, 8}).q == 2);
+}
+
+TEST_CASE("rates: the singular case carries the tolerance tag; inputs are checked and named per set") {
+  try {
+    (void)euler_rates(10, 90, {1, 2, 3}, 1e-9, attitude_euler_names);
+    FAIL("no Error");
+  } catch (const Error& e) {
+    CHECK(e.parameter() == Error::Parameter::tolerance);
+    CHECK_THAT(std::string(e.what()), Contains("|cos theta| = 0 is not above the tolerance 1e-09"));
+  }
+  // near the tolerance: cos theta = sin(90 - theta) ~ (90 - theta) degree
+  CHECK_NOTHROW(euler_rates(0, 90 - 2e-7, {1, 2, 3}, 1e-9));   // cos ~ 3.5e-9
+  CHECK_THROWS_AS(euler_rates(0, 90 - 5e-8, {1, 2, 3}, 1e-9), Error);  // cos ~ 8.7e-10
+  CHECK_THROWS_WITH(body_rates(0, 91, {1, 2, 3}), Contains("theta = 91 is out of range"));
+  CHECK_THROWS_WITH(body_rates(0, 91, {1, 2, 3}, path_euler_names), Contains("gamma = 91 is out of range"));
+  CHECK_THROWS_WITH(body_rates(NAN, 0, {1, 2, 3}, path_euler_names), Equals("mu is not a finite number"));
+  CHECK_THROWS_WITH(body_rates(0, 0, {1, INFINITY, 3}), Equals("thetadot is not a finite number"));
+  CHECK_THROWS_WITH(body_rates(0, 0, {1, 2, NAN}, path_euler_names), Equals("chidot is not a finite number"));
+  CHECK_THROWS_WITH(euler_rates(0, 0, {1, NAN, 3}, 1e-9, path_euler_names), Equals("qa is not a finite number"));
+  CHECK_THROWS_WITH(euler_rates(0, 0, {NAN, 2, 3}, 1e-9, "gamma"), Equals("pa is not a finite number"));
+  CHECK_THROWS_WITH(aero_rates(0, 90 + 2e-9, 0, 0, {1, 2, 3}), Contains("|beta| must be at most 90 degrees"));
+  CHECK_NOTHROW(aero_rates(0, 90 + 1e-9, 0, 0, {1, 2, 3}));
+  CHECK_THROWS_WITH(aero_rates_approx(0, 0, NAN, 0, {1, 2, 3}), Equals("alphadot is not a finite number"));
+  CHECK_THROWS_WITH(aero_rates(0, 0, 0, 0, {1, 2, -INFINITY}), Equals("r is not a finite number"));
 }

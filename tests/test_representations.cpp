@@ -184,7 +184,7 @@ TEST_CASE("round trips among matrix, quaternion, axis-angle, rotation vector and
 
 TEST_CASE("bad inputs are errors that say what is wrong") {
   CHECK_THROWS_WITH(normalised({1.5, 0, 0, 0}, 1e-9),
-                    "quaternion is not a unit quaternion: |q| = 1.5, off by 0.5, more than --tol 1e-09");
+                    "quaternion is not a unit quaternion: |q| = 1.5, off by 0.5, more than the tolerance 1e-09");
   CHECK_THROWS_WITH(normalised({0.9227, -0.0191, 0.0462, 0.3822}, 1e-9), Contains("|q| = 0.9999756897, off by -2.43e-05"));
   const Quaternion ok = normalised({0.9227, -0.0191, 0.0462, 0.3822}, 1e-4);
   CHECK_THAT(ok.q0 * ok.q0 + ok.q1 * ok.q1 + ok.q2 * ok.q2 + ok.q3 * ok.q3, WithinAbs(1, 4 * eps));

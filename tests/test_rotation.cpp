@@ -16,6 +16,7 @@ using namespace aeroframe;
 using aeroframe::test::max_diff;
 using aeroframe::test::rows;
 using Catch::Matchers::Contains;
+using Catch::Matchers::Equals;
 using Catch::Matchers::WithinAbs;
 
 namespace {
@@ -175,7 +176,7 @@ TEST_CASE("check_rotation accepts rotations and says by how much others fail") {
   CHECK_NOTHROW(check_rotation(euler_matrix(Sequence::parse("zxz"), 10, 20, 30), 1e-9));
   Mat3 M = Tz(30);
   M(0, 0) += 1e-6;
-  CHECK_THROWS_WITH(check_rotation(M, 1e-9), Contains("max |T^T T - I| = 1.73e-06 exceeds --tol 1e-09"));
+  CHECK_THROWS_WITH(check_rotation(M, 1e-9), Contains("max |T^T T - I| = 1.73e-06 exceeds the tolerance 1e-09"));
   CHECK_NOTHROW(check_rotation(M, 1e-5));
   CHECK_THROWS_WITH(check_rotation(-Mat3::Identity(), 1e-9), Contains("determinant is -1 (a reflection)"));
   Mat3 N = Mat3::Identity();
@@ -183,3 +184,21 @@ TEST_CASE("check_rotation accepts rotations and says by how much others fail") {
   CHECK_THROWS_WITH(check_rotation(N, 1e-9), Contains("non-finite"));
 }
 
+
+TEST_CASE("elementary and Euler matrices refuse non-finite angles; check_rotation is tagged") {
+  CHECK_THROWS_WITH(Tx(NAN), Equals("angle is not a finite number"));
+  CHECK_THROWS_WITH(T_axis(Axis::z, INFINITY), Equals("angle is not a finite number"));
+  CHECK_THROWS_WITH(euler_matrix(Sequence::parse("zyx"), 0, NAN, 0), Equals("angle2 is not a finite number"));
+  try {
+    check_rotation(2 * Mat3::Identity(), 1e-9);
+    FAIL("no Error");
+  } catch (const Error& e) {
+    CHECK(e.parameter() == Error::Parameter::tolerance);
+  }
+  // near the tolerance: I + e in one element has max |T^T T - I| = 2e + e^2
+  Mat3 M = Mat3::Identity();
+  M(0, 0) += 4e-10;
+  CHECK_NOTHROW(check_rotation(M, 1e-9));
+  M(0, 0) = 1 + 6e-10;
+  CHECK_THROWS_AS(check_rotation(M, 1e-9), Error);
+}

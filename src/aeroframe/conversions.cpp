@@ -8,6 +8,7 @@
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
 #include "aeroframe/frames.hpp"
+#include "aeroframe/validate.hpp"
 
 namespace aeroframe {
 
@@ -27,6 +28,34 @@ double approx_mu(double sin_mu, double phi) {
     throw Error(fmt3("the small-angle sin mu = %.6g is outside [-1, 1]: the approximation does not hold here", sin_mu));
   const double m = asind(sin_mu);
   return std::fabs(wrap180(phi)) > 90 ? wrap180(180 - m) : m;
+}
+
+void check(const Attitude& a) {
+  detail::check_finite(a.psi, "psi");
+  detail::check_pitch(a.theta, "theta");
+  detail::check_finite(a.phi, "phi");
+}
+
+void check(const Incidence& i) {
+  detail::check_finite(i.alpha, "alpha");
+  detail::check_pitch(i.beta, "beta");
+}
+
+void check(const Path& p) {
+  detail::check_finite(p.chi, "chi");
+  detail::check_pitch(p.gamma, "gamma");
+  detail::check_finite(p.mu, "mu");
+}
+
+void check_direction(double chi, double gamma) {
+  detail::check_finite(chi, "chi");
+  detail::check_pitch(gamma, "gamma");
+}
+
+void check(const Vec3& v, const char* x, const char* y, const char* z) {
+  detail::check_finite(v.x(), x);
+  detail::check_finite(v.y(), y);
+  detail::check_finite(v.z(), z);
 }
 
 }  // namespace
@@ -76,6 +105,8 @@ Path path_from(const Attitude& att, const Incidence& inc, double tol) {
   // formed (as the full product would, term for term, so the results are
   // the same to the bit), and the general code runs where it must -- at
   // gimbal lock, where it needs the other elements, and near gamma = ±90.
+  check(att);
+  check(inc);
   const detail::Mat3T<double> B = euler_T<double>(att), M = incidence_T<double>(inc);  // T_b0, T_ba
   auto a = [&](int i, int j) { return (M(0, i) * B(0, j) + M(1, i) * B(1, j)) + M(2, i) * B(2, j); };
   const double a00 = a(0, 0), a01 = a(0, 1), a02 = a(0, 2), a12 = a(1, 2), a22 = a(2, 2);
@@ -94,6 +125,8 @@ Path path_from(const Attitude& att, const Incidence& inc, double tol) {
 
 Attitude attitude_from(const Path& path, const Incidence& inc, double tol) {
   // T_b0 = T_ba T_a0, with T_a0 of the same form as T_b0
+  check(path);
+  check(inc);
   const Attitude as_path{path.chi, path.gamma, path.mu};
   Attitude a = zyx_of<Attitude, double>(incidence_T<double>(inc) * euler_T<double>(as_path), tol);
   if (std::fabs(a.theta) > precise_beyond)
@@ -102,6 +135,8 @@ Attitude attitude_from(const Path& path, const Incidence& inc, double tol) {
 }
 
 IncidenceBank incidence_from(const Attitude& att, double chi, double gamma, double tol) {
+  check(att);
+  check_direction(chi, gamma);
   double sc, cc, sg, cg;
   sincosd(chi, sc, cc);
   sincosd(gamma, sg, cg);
@@ -120,6 +155,7 @@ IncidenceBank incidence_from(const Attitude& att, double chi, double gamma, doub
 }
 
 AirData air_data(const Vec3& uvw) {
+  check(uvw, "u", "v", "w");
   const double V = uvw.norm();
   if (V == 0) throw Error("V = 0: alpha and beta are undefined without an air velocity");
   if (uvw.x() == 0 && uvw.z() == 0)
@@ -129,6 +165,8 @@ AirData air_data(const Vec3& uvw) {
 }
 
 PathVelocity path_from_velocity(const Vec3& ground_ned, const Vec3& wind_ned) {
+  check(ground_ned, "vn", "ve", "vd");
+  check(wind_ned, "wn", "we", "wd");
   const Vec3 air = ground_ned - wind_ned;
   const double V = air.norm();
   if (V == 0) throw Error("V = 0: chi and gamma are undefined without an air velocity");
@@ -137,7 +175,16 @@ PathVelocity path_from_velocity(const Vec3& ground_ned, const Vec3& wind_ned) {
   return {V, atan2d(air.y(), air.x()), atan2d(-air.z(), h)};
 }
 
+AirState all_from_ground_velocity(const Attitude& att, const Vec3& ground_ned, const Vec3& wind_ned, double tol) {
+  check(att);
+  const PathVelocity pv = path_from_velocity(ground_ned, wind_ned);
+  const IncidenceBank r = incidence_from(att, pv.chi, pv.gamma, tol);
+  return {pv.V, r.incidence, {pv.chi, pv.gamma, r.mu}};
+}
+
 Path path_from_approx(const Attitude& att, const Incidence& inc) {
+  check(att);
+  check(inc);
   double sp, cp;
   sincosd(att.phi, sp, cp);
   Path p{};
@@ -149,6 +196,8 @@ Path path_from_approx(const Attitude& att, const Incidence& inc) {
 }
 
 IncidenceBank incidence_from_approx(const Attitude& att, double chi, double gamma) {
+  check(att);
+  check_direction(chi, gamma);
   double sp, cp;
   sincosd(att.phi, sp, cp);
   const double dchi = wrap180(chi - att.psi), dth = att.theta - gamma;

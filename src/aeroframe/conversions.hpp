@@ -6,6 +6,10 @@
 // The exact conversions come from the matrices, T_a0 = T_ab T_b0 and its
 // siblings, so they hold at any attitude; the small-angle forms are the
 // slides' first-order formulas, for comparison.
+//
+// Every function checks its inputs: angles and velocities must be finite,
+// and |theta|, |gamma|, |beta| at most 90 degrees, with a slack of 1e-9
+// (pi/2 rad in degrees is 90.00000000000001).  An Error names the quantity.
 #pragma once
 
 #include "aeroframe/angles.hpp"
@@ -14,55 +18,96 @@
 namespace aeroframe {
 
 /// Path angles from attitude and incidence: T_a0 = T_ab T_b0, read as the
-/// zyx sequence.  At gamma = ±90° only chi ± mu is defined: mu is set to 0
-/// (lock detected with `tol`).
+/// zyx sequence.  At gamma = ±90° only chi ± mu is defined: mu is set to 0.
+/// Beyond |gamma| = 87° the angles are computed again in long double.
+/// @param att the attitude, degrees.  @param inc the incidence, degrees.
+/// @param tol gimbal lock is declared when cos gamma <= tol.
+/// @return chi, mu in (-180, 180], gamma in [-90, 90].
+/// @throws Error for a non-finite angle or |theta|, |beta| > 90.
 Path path_from(const Attitude& att, const Incidence& inc, double tol = 1e-9);
 
 /// Attitude from path and incidence: T_b0 = T_ba T_a0.  At theta = ±90°,
 /// phi is set to 0.
+/// @param path, inc degrees.  @param tol gimbal lock when cos theta <= tol.
+/// @return psi, phi in (-180, 180], theta in [-90, 90].
+/// @throws Error for a non-finite angle or |gamma|, |beta| > 90.
 Attitude attitude_from(const Path& path, const Incidence& inc, double tol = 1e-9);
 
 /// Incidence and bank from attitude and the direction of the air velocity
 /// (chi, gamma): x_a is known in R0, so x_a(Rb) = T_b0 x_a(R0) =
 /// (ca cb, sb, sa cb) gives alpha and beta, and Tx(mu) = T_ab T_b0 (Ty(gamma) Tz(chi))^T
-/// gives mu.  Throws Error where alpha is undefined (x_a along y_b).
+/// gives mu.
 struct IncidenceBank {
   Incidence incidence;
   double mu;
 };
+/// @param att the attitude, degrees.  @param chi, gamma the direction of
+///   the air velocity, degrees, |gamma| <= 90.
+/// @param tol alpha is undefined when cos beta <= tol.
+/// @return alpha, mu in [-180, 180], beta in [-90, 90].
+/// @throws Error where alpha is undefined (x_a along y_b), for a non-finite
+///   angle or |theta|, |gamma| > 90.
 IncidenceBank incidence_from(const Attitude& att, double chi, double gamma, double tol = 1e-9);
 
 /// Airspeed, alpha and beta from the air velocity in body axes (u, v, w):
-/// V = |(u, v, w)|, alpha = atan2(w, u), beta = asin(v / V).  Throws Error
-/// for V = 0, and for u = w = 0 (the air velocity along y_b: alpha undefined).
+/// V = |(u, v, w)|, alpha = atan2(w, u), beta = asin(v / V).
 struct AirData {
   double V;
   Incidence incidence;
 };
+/// @param uvw (u, v, w), any unit of speed, finite.
+/// @return V in that unit; alpha in [-180, 180], beta in [-90, 90].
+/// @throws Error for V = 0, for u = w = 0 (the air velocity along y_b:
+///   alpha undefined), and for a non-finite component.
 AirData air_data(const Vec3& uvw);
 
 /// Airspeed and path angles from the NED velocity of the air relative to
 /// the aircraft's ground velocity: air = ground - wind; chi = atan2(vE, vN),
-/// gamma = -asin(vD / V).  Throws Error for V = 0 and for vertical flight
-/// (vN = vE = 0: chi undefined).
+/// gamma = -asin(vD / V).
 struct PathVelocity {
   double V, chi, gamma;
 };
+/// @param ground_ned (vn, ve, vd), the ground velocity; @param wind_ned
+///   (wn, we, wd), the wind; one unit of speed, finite.
+/// @return V in that unit; chi in [-180, 180], gamma in [-90, 90].
+/// @throws Error for V = 0, for vertical flight (vN = vE = 0 relative to
+///   the air: chi undefined), and for a non-finite component.
 PathVelocity path_from_velocity(const Vec3& ground_ned, const Vec3& wind_ned = Vec3::Zero());
+
+/// Everything a ground velocity, a wind and an attitude fix: V, chi and
+/// gamma by path_from_velocity, then alpha, beta and mu by incidence_from
+/// at (chi, gamma).
+struct AirState {
+  double V;
+  Incidence incidence;  ///< alpha, beta
+  Path path;            ///< chi, gamma (of the air velocity), mu
+};
+/// @param att the attitude, degrees.  @param ground_ned, wind_ned as for
+///   path_from_velocity.  @param tol as for incidence_from.
+/// @return V, alpha, beta, chi, gamma, mu.
+/// @throws Error as path_from_velocity and incidence_from do.
+AirState all_from_ground_velocity(const Attitude& att, const Vec3& ground_ned, const Vec3& wind_ned = Vec3::Zero(),
+                                  double tol = 1e-9);
 
 /// The slides' small-angle forms (alpha, beta, theta small; degrees):
 ///   chi   ~ psi + beta cos phi - alpha sin phi
 ///   gamma ~ theta - alpha cos phi - beta sin phi
 ///   sin mu ~ sin phi + beta (theta - alpha cos phi)   (products in radians)
 /// mu is taken on the side of phi (|mu| > 90° when |phi| > 90°).  Exact for
-/// longitudinal flight (beta = phi = 0: theta = alpha + gamma).  Throws
-/// Error when the approximate sin mu falls outside [-1, 1].
+/// longitudinal flight (beta = phi = 0: theta = alpha + gamma).
+/// @param att, inc degrees.
+/// @return the approximate path angles (chi, gamma not wrapped).
+/// @throws Error when the approximate sin mu falls outside [-1, 1], for a
+///   non-finite angle or |theta|, |beta| > 90.
 Path path_from_approx(const Attitude& att, const Incidence& inc);
 
 /// The inverse of the linear forms above (a rotation by phi):
 ///   alpha ~ (theta - gamma) cos phi - (chi - psi) sin phi
 ///   beta  ~ (chi - psi) cos phi + (theta - gamma) sin phi
 /// and mu from sin mu ~ sin phi + beta (theta - alpha cos phi).
+/// @param att degrees; @param chi, gamma degrees, |gamma| <= 90.
+/// @return the approximate incidence and mu.
+/// @throws Error as path_from_approx does.
 IncidenceBank incidence_from_approx(const Attitude& att, double chi, double gamma);
 
 }  // namespace aeroframe

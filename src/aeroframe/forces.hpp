@@ -5,12 +5,17 @@
 // A force, a coefficient vector or a moment resolves between frames with
 // the transfer matrices: F_b = T_ba F_a.  In Ra the aerodynamic force is
 // (-Cx, Cy_a, -Cz) in the reference's notation: drag along -x_a, lateral
-// lift along y_a, lift along -z_a; here they are named cd, cy_a, cl.
+// lift along y_a, lift along -z_a; here they are named cd, cy_a, cl.  The
+// sign flips are the only thing that distinguishes a named coefficient set
+// from the plain components of a vector; they live here, once.
 #pragma once
 
+#include <array>
 #include <optional>
+#include <string_view>
 
 #include "aeroframe/angles.hpp"
+#include "aeroframe/frames.hpp"
 #include "aeroframe/rotation.hpp"
 
 namespace aeroframe {
@@ -25,16 +30,79 @@ struct BodyCoefficients {
   double cx, cy, cz;
   double ca() const { return -cx; }
   double cn() const { return -cz; }
+  /// @return the body coefficients of axial ca, side cy and normal cn: (-ca, cy, -cn).
+  static BodyCoefficients from_axial(double ca, double cy, double cn) { return {-ca, cy, -cn}; }
 };
 
-/// The force vector of wind coefficients, in Ra: (-cd, cy_a, -cl).
+/// Stability-axis force coefficients: the plain components along x_i, y_i, z_i.
+struct StabilityCoefficients {
+  double cx_i, cy_i, cz_i;
+};
+
+/// The force vector of each set in its own frame, and back.  No checks:
+/// only signs change (NaN stays NaN).  The "back" functions of wind add
+/// +0.0 (no -0 escapes); those of body and stability return the components
+/// as they are, as the CLI's resolve always has.
+/// @return (-cd, cy_a, -cl) in Ra.
 Vec3 wind_vector(const WindCoefficients& w);
-/// And back from a vector in Ra.
+/// @return wind_vector(w).
+Vec3 force_vector(const WindCoefficients& w);
+/// @param F_a a force (coefficient) vector in Ra.  @return (-F_x, F_y, -F_z) + 0.0.
 WindCoefficients wind_coefficients(const Vec3& F_a);
+/// @return (cx, cy, cz) in Rb.
+Vec3 force_vector(const BodyCoefficients& b);
+/// @param F_b a vector in Rb.  @return its components as cx, cy, cz (ca(), cn() give the axial form).
+BodyCoefficients body_coefficients(const Vec3& F_b);
+/// @return (cx_i, cy_i, cz_i) in Ri.
+Vec3 force_vector(const StabilityCoefficients& s);
+/// @param F_i a vector in Ri.  @return its components.
+StabilityCoefficients stability_coefficients(const Vec3& F_i);
+
+/// The named coefficient sets, for code that handles them uniformly.
+enum class CoefficientSet { wind, body, axial, stability };
+
+struct CoefficientSetInfo {
+  CoefficientSet set;
+  Frame frame;                             ///< the frame whose axes the set is measured along
+  std::array<std::string_view, 3> names;  ///< in the order of the Vec3 of force_vector / coefficients
+};
+
+/// Indexed by CoefficientSet.
+inline constexpr std::array<CoefficientSetInfo, 4> coefficient_sets = {{
+    {CoefficientSet::wind, Frame::aero, {"cd", "cy_a", "cl"}},
+    {CoefficientSet::body, Frame::body, {"cx", "cy", "cz"}},
+    {CoefficientSet::axial, Frame::body, {"ca", "cy", "cn"}},
+    {CoefficientSet::stability, Frame::stability, {"cx_i", "cy_i", "cz_i"}},
+}};
+
+/// @param set which coefficients c holds, in the order of coefficient_sets.
+/// @param c the three coefficients (dimensionless).
+/// @return the force vector in the set's frame: wind (-cd, cy_a, -cl),
+///   axial (-ca, cy, -cn), body and stability c itself.
+Vec3 force_vector(CoefficientSet set, const Vec3& c);
+/// The inverse of force_vector: the coefficients of `set` of a vector F in
+/// the set's frame (wind through wind_coefficients, with its +0.0).
+Vec3 coefficients(CoefficientSet set, const Vec3& F);
+
+/// A coefficient set resolved in another frame:
+/// resolve(force_vector(from, c), to, frame of `from`, known, tol).
+/// @param c the coefficients of `from`, finite.
+/// @param to the frame wanted; its components, to be read with coefficients()
+///   of a set of that frame, or as they are.
+/// @param known, tol as for transfer.
+/// @return the force vector in `to`.
+/// @throws Error naming a non-finite coefficient, and as transfer does.
+Vec3 resolve_coefficients(const Vec3& c, CoefficientSet from, Frame to, const FrameAngles& known, double tol);
 
 /// F_b = T_ba (-cd, cy_a, -cl).  For beta = 0: cn = cl cos a + cd sin a and
 /// ca = cd cos a - cl sin a, i.e. CL = CN cos a - CA sin a, CD = CA cos a + CN sin a.
+/// @param w the wind coefficients, finite.
+/// @param inc alpha finite, |beta| <= 90 (+1e-9), degrees.
+/// @return the body coefficients (+0.0: no -0).
+/// @throws Error for a non-finite coefficient or angle, or |beta| > 90.
 BodyCoefficients body_from_wind(const WindCoefficients& w, const Incidence& inc);
+/// F_a = T_ba^T (cx, cy, cz); the inverse of body_from_wind.
+/// @throws Error for a non-finite coefficient or angle, or |beta| > 90.
 WindCoefficients wind_from_body(const BodyCoefficients& b, const Incidence& inc);
 
 /// The fin in sideslip at alpha = 0 (the source model has no other case).
@@ -51,9 +119,15 @@ struct FinResult {
   std::optional<double> other_root;  ///< none when the equation is linear (k sb = 0)
 };
 
-/// beta in degrees; cy_beta per radian of beta, or per degree when
-/// per_degree.  The root is 2c / (cb + sqrt(disc)), free of cancellation,
-/// exact at beta = 0 and k = 0.  Throws Error when disc < 0 (no real root).
+/// The root is 2c / (cb + sqrt(disc)), free of cancellation, exact at
+/// beta = 0 and k = 0.
+/// @param cy_beta lateral force slope, per radian of beta (per degree when
+///   per_degree), finite.
+/// @param cx0 zero-lift drag, finite.  @param k induced-drag factor, finite.
+/// @param beta sideslip, degrees, |beta| <= 90 (+1e-9).
+/// @return the root, the forces and the discriminant.
+/// @throws Error when disc < 0 (no real root), for a non-finite input, or
+///   |beta| > 90.
 FinResult fin(double cy_beta, double cx0, double k, double beta, bool per_degree = false);
 
 }  // namespace aeroframe

@@ -12,21 +12,50 @@
 namespace aeroframe {
 
 struct EulerRates {
-  double phidot, thetadot, psidot;  ///< of (phi, theta, psi), or of (mu, gamma, chi)
+  double phidot, thetadot, psidot;  ///< of (phi, theta, psi), or of (mu, gamma, chi); degrees/s
 };
 
 struct BodyRates {
-  double p, q, r;  ///< in Rb, or (p_a, q_a, r_a) in Ra
+  double p, q, r;  ///< in Rb, or (p_a, q_a, r_a) in Ra; degrees/s
 };
+
+/// What the quantities of body_rates and euler_rates are called in their
+/// messages: the same relations serve the attitude and the path set.  The
+/// Euler rates are named after their angle with "dot" ("phidot").
+struct EulerNames {
+  const char* roll;   ///< phi or mu
+  const char* pitch;  ///< theta or gamma
+  const char* yaw;    ///< psi or chi
+  const char* p;      ///< p or pa
+  const char* q;      ///< q or qa
+  const char* r;      ///< r or ra
+};
+inline constexpr EulerNames attitude_euler_names{"phi", "theta", "psi", "p", "q", "r"};
+inline constexpr EulerNames path_euler_names{"mu", "gamma", "chi", "pa", "qa", "ra"};
 
 /// p = phi' - psi' sin theta;  q = psi' sin phi cos theta + theta' cos phi;
 /// r = psi' cos phi cos theta - theta' sin phi.
-BodyRates body_rates(double phi, double theta, const EulerRates& rates);
+/// @param phi roll (or mu), degrees, finite.
+/// @param theta pitch (or gamma), degrees, |theta| <= 90 (+1e-9).
+/// @param rates the Euler rates, degrees/s, finite.
+/// @param names what the messages call the quantities.
+/// @return (p, q, r) in Rb (or (p_a, q_a, r_a) in Ra), degrees/s.
+/// @throws Error for a non-finite input or |theta| > 90.
+BodyRates body_rates(double phi, double theta, const EulerRates& rates, const EulerNames& names = attitude_euler_names);
 
 /// The inverse: psi' cos theta = q sin phi + r cos phi; theta' = q cos phi -
-/// r sin phi; phi' = p + psi' sin theta.  Throws Error when |cos theta| <=
-/// tol (gimbal lock: the Euler rates are singular there); the message
-/// calls the pitch angle `pitch_name` ("gamma" for the path set).
+/// r sin phi; phi' = p + psi' sin theta.  Singular at cos theta = 0 (gimbal
+/// lock), where psi' and phi' are not defined by the body rates.
+/// @param phi, theta as for body_rates.
+/// @param body (p, q, r), degrees/s, finite.
+/// @param tol |cos theta| at or below which the rates are refused.
+/// @param names what the messages call the quantities.
+/// @return the Euler rates, degrees/s.
+/// @throws Error (Parameter::tolerance) when |cos theta| <= tol; Error for a
+///   non-finite input or |theta| > 90.
+EulerRates euler_rates(double phi, double theta, const BodyRates& body, double tol, const EulerNames& names);
+/// The same, naming the pitch angle only: "gamma" selects path_euler_names, any
+/// other name attitude_euler_names with that pitch name.  Kept for existing callers.
 EulerRates euler_rates(double phi, double theta, const BodyRates& body, double tol = 1e-9,
                        const char* pitch_name = "theta");
 
@@ -34,10 +63,18 @@ EulerRates euler_rates(double phi, double theta, const BodyRates& body, double t
 ///   p_a = (p ca + r sa) cb + (q - alpha') sb
 ///   q_a = -(p ca + r sa) sb + (q - alpha') cb
 ///   r_a = beta' + r ca - p sa
+/// @param alpha degrees, finite; @param beta degrees, |beta| <= 90 (+1e-9).
+/// @param alphadot, betadot degrees/s, finite.
+/// @param body (p, q, r), degrees/s, finite.
+/// @return (p_a, q_a, r_a), degrees/s.
+/// @throws Error for a non-finite input or |beta| > 90.
 BodyRates aero_rates(double alpha, double beta, double alphadot, double betadot, const BodyRates& body);
 
 /// Small-angle forms: p_a ~ p + r alpha, q_a ~ q - alpha', r_a ~ r - p alpha + beta'
-/// (alpha in radians in the products).
+/// (alpha in radians in the products).  beta does not enter them.
+/// @param alpha, beta, alphadot, betadot, body as for aero_rates.
+/// @return the approximate (p_a, q_a, r_a), degrees/s.
+/// @throws Error for a non-finite input or |beta| > 90.
 BodyRates aero_rates_approx(double alpha, double beta, double alphadot, double betadot, const BodyRates& body);
 
 }  // namespace aeroframe

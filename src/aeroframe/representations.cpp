@@ -68,9 +68,9 @@ Quaternion normalised(const Quaternion& q, double tol) {
   if (!std::isfinite(n)) throw Error("quaternion has a non-finite component");
   if (!(std::fabs(n - 1) <= tol)) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "quaternion is not a unit quaternion: |q| = %.10g, off by %.3g, more than --tol %.3g",
+    std::snprintf(buf, sizeof buf, "quaternion is not a unit quaternion: |q| = %.10g, off by %.3g, more than the tolerance %.3g",
                   n, n - 1, tol);
-    throw Error(buf);
+    throw Error(buf, Error::Parameter::tolerance);
   }
   return canonical({q.q0 / n, q.q1 / n, q.q2 / n, q.q3 / n});
 }

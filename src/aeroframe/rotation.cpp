@@ -12,6 +12,7 @@
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
+#include "aeroframe/validate.hpp"
 
 namespace aeroframe {
 
@@ -62,10 +63,13 @@ template Mat3T<long double> zyx_matrix(long double, long double, long double);
 
 }  // namespace detail
 
-Mat3 Tx(double a) { return detail::axis_matrix(Axis::x, a); }
-Mat3 Ty(double b) { return detail::axis_matrix(Axis::y, b); }
-Mat3 Tz(double c) { return detail::axis_matrix(Axis::z, c); }
-Mat3 T_axis(Axis axis, double angle) { return detail::axis_matrix(axis, angle); }
+Mat3 Tx(double a) { return T_axis(Axis::x, a); }
+Mat3 Ty(double b) { return T_axis(Axis::y, b); }
+Mat3 Tz(double c) { return T_axis(Axis::z, c); }
+Mat3 T_axis(Axis axis, double angle) {
+  detail::check_finite(angle, "angle");
+  return detail::axis_matrix(axis, angle);
+}
 
 Sequence Sequence::parse(std::string_view name) {
   std::string lower(name);
@@ -88,6 +92,9 @@ std::string Sequence::name() const {
 }
 
 Mat3 euler_matrix(Sequence seq, double angle1, double angle2, double angle3) {
+  detail::check_finite(angle1, "angle1");
+  detail::check_finite(angle2, "angle2");
+  detail::check_finite(angle3, "angle3");
   if (seq.axes[0] == Axis::z && seq.axes[1] == Axis::y && seq.axes[2] == Axis::x)
     return detail::zyx_matrix(angle1, angle2, angle3);
   return T_axis(seq.axes[2], angle3) * T_axis(seq.axes[1], angle2) * T_axis(seq.axes[0], angle1);
@@ -171,9 +178,9 @@ void check_rotation(const Mat3& T, double tol) {
   }
   if (d.orthonormality > tol) {
     std::snprintf(buf, sizeof buf,
-                  "matrix is not a rotation: max |T^T T - I| = %.3g exceeds --tol %.3g", d.orthonormality,
-                  tol);
-    throw Error(buf);
+                  "matrix is not a rotation: max |T^T T - I| = %.3g exceeds the tolerance %.3g",
+                  d.orthonormality, tol);
+    throw Error(buf, Error::Parameter::tolerance);
   }
 }
 

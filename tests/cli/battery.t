@@ -314,19 +314,19 @@ u,v,w,V,alpha,beta
 $ aeroframe rates --to euler --phi 0 --theta 90 --p 1 --q 2 --r 3 -f csv
 phi,theta,p,q,r,phidot,thetadot,psidot
 0,90,1,2,3,,,
-2> aeroframe: theta = 90: the rates are singular at cos theta = 0 (gimbal lock), |cos theta| = 0 <= --tol
+2> aeroframe: theta = 90: the rates are singular at cos theta = 0 (gimbal lock), |cos theta| = 0 is not above the tolerance 1e-09
 [1]
 
 $ aeroframe rates --to path --mu 0 --gamma -90 --pa 1 --qa 2 --ra 3 -f csv
 mu,gamma,pa,qa,ra,mudot,gammadot,chidot
 0,-90,1,2,3,,,
-2> aeroframe: gamma = -90: the rates are singular at cos gamma = 0 (gimbal lock), |cos gamma| = 0 <= --tol
+2> aeroframe: gamma = -90: the rates are singular at cos gamma = 0 (gimbal lock), |cos gamma| = 0 is not above the tolerance 1e-09
 [1]
 
 $ aeroframe matrix --dcm "1 0 0 0 1 0 0 0 1.1" --as quat -f csv
 m11,m12,m13,m21,m22,m23,m31,m32,m33,q0,q1,q2,q3
 1,0,0,0,1,0,0,0,1.1,,,,
-2> aeroframe: matrix is not a rotation: max |T^T T - I| = 0.21 exceeds --tol 1e-09
+2> aeroframe: matrix is not a rotation: max |T^T T - I| = 0.21 exceeds the tolerance 1e-09
 [1]
 
 $ aeroframe matrix --dcm "1 0 0 0 1 0 0 0 -1" --as quat -f csv
