@@ -99,6 +99,7 @@ install(TARGETS aeroframe EXPORT aeroframeTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES
+  src/aeroframe/aeroframe.hpp
   src/aeroframe/angles.hpp
   src/aeroframe/conversions.hpp
   src/aeroframe/degrees.hpp

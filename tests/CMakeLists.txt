@@ -18,7 +18,8 @@ add_executable(unit_tests
   test_engine.cpp
   test_conversions.cpp
   test_rates.cpp
-  test_forces.cpp)
+  test_forces.cpp
+  test_umbrella.cpp)
 target_link_libraries(unit_tests PRIVATE aeroframe_io Catch2::Catch2)
 aeroframe_warnings(unit_tests)
 catch_discover_tests(unit_tests)

@@ -9,6 +9,11 @@
 // Canonical ranges: psi, chi, phi, mu, alpha in (-180, 180]; theta, gamma,
 // beta in [-90, 90].  beta > 0 when the air velocity has a positive
 // component along y_b (the relative wind comes from the right).
+//
+// The functions that take these sets accept any finite psi, chi, phi, mu,
+// alpha (they are angles on a circle) and |theta|, |gamma|, |beta| up to
+// 90 degrees and a slack of 1e-9 (pi/2 rad in degrees is
+// 90.00000000000001); they throw Error for anything else.
 #pragma once
 
 namespace aeroframe {

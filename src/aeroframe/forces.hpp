@@ -42,7 +42,7 @@ struct StabilityCoefficients {
 /// The force vector of each set in its own frame, and back.  No checks:
 /// only signs change (NaN stays NaN).  The "back" functions of wind add
 /// +0.0 (no -0 escapes); those of body and stability return the components
-/// as they are, as the CLI's resolve always has.
+/// as they are (a -0 stays -0), which callers that compare bits rely on.
 /// @return (-cd, cy_a, -cl) in Ra.
 Vec3 wind_vector(const WindCoefficients& w);
 /// @return wind_vector(w).

@@ -44,29 +44,42 @@ struct RotationVector {
 /// The quaternion of a rotation matrix by Shepperd's method: the largest of
 /// 4 q0², 4 q1², 4 q2², 4 q3² is taken from the trace and the diagonal and
 /// the others divided by it, so no division is by a small number (the trace
-/// formula alone loses all precision near 180°).  Canonical, unit norm.
+/// formula alone loses all precision near 180°).
+/// @param T a rotation matrix (checked by the caller, see check_rotation).
+/// @return the canonical unit quaternion.
 Quaternion quaternion(const Mat3& T);
-/// The transfer matrix of a unit quaternion (divided by |q|², which for a
-/// unit quaternion removes the rounding of its components).
+/// The transfer matrix of a quaternion, divided by |q|² (which for a unit
+/// quaternion removes the rounding of its components).
+/// @param q a non-zero quaternion, unit norm as a rule (see normalised).
+/// @return the passive transfer matrix T = quat2dcm(q).
 Mat3 matrix(const Quaternion& q);
 
-/// q unchanged in direction, scaled to unit norm, made canonical.  Throws
-/// Error when | |q| - 1 | > tol (the message gives |q|): an input that is not
-/// a unit quaternion is a mistake, not something to repair silently.
+/// q unchanged in direction, scaled to unit norm, made canonical: an input
+/// that is not a unit quaternion is a mistake, not something to repair
+/// silently, so only rounding (within tol) is taken out.
+/// @param q the quaternion.  @param tol the largest | |q| - 1 | accepted.
+/// @return the canonical unit quaternion.
+/// @throws Error for a non-finite component; Error (Parameter::tolerance)
+///   when | |q| - 1 | > tol (the message gives |q|).
 Quaternion normalised(const Quaternion& q, double tol);
-/// q or -q, whichever is canonical (the same rotation).
+/// @return q or -q, whichever is canonical (the same rotation).
 Quaternion canonical(const Quaternion& q);
 
-/// Throws Error when the axis is zero or not finite, or the angle is not
-/// finite.  Any angle is accepted (270 about n is 90 about -n).
+/// @param aa any non-zero finite axis; any finite angle, degrees (270 about
+///   n is 90 about -n).
+/// @return the canonical unit quaternion.
+/// @throws Error when the axis is zero or not finite, or the angle is not finite.
 Quaternion quaternion(const AxisAngle& aa);
-/// Canonical axis-angle of a unit quaternion: angle = 2 atan2(|v|, q0),
-/// accurate at 0 and at 180 alike.
+/// @param q a unit quaternion.
+/// @return the canonical axis-angle: angle = 2 atan2(|v|, q0) in [0, 180]
+///   degrees, accurate at 0 and at 180 alike.
 AxisAngle axis_angle(const Quaternion& q);
 
-/// Throws Error for a non-finite component.  |r| may exceed 180.
+/// @param rv a rotation vector, degrees; |r| may exceed 180.
+/// @return the canonical unit quaternion.
+/// @throws Error for a non-finite component.
 Quaternion quaternion(const RotationVector& rv);
-/// Canonical rotation vector of a unit quaternion.
+/// @param q a unit quaternion.  @return its canonical rotation vector, |r| in [0, 180].
 RotationVector rotation_vector(const Quaternion& q);
 
 }  // namespace aeroframe

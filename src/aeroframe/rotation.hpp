@@ -25,9 +25,13 @@ enum class Axis { x = 0, y = 1, z = 2 };
 /// Elementary transfer matrices: the frame turned by +a degrees about one axis.
 ///   Tx(a) = [1 0 0; 0 ca sa; 0 -sa ca], Ty(b) = [cb 0 -sb; 0 1 0; sb 0 cb],
 ///   Tz(c) = [cc sc 0; -sc cc 0; 0 0 1].
+/// @param a, b, c, angle degrees, any finite value.
+/// @return the passive matrix T_{turned/original}.
+/// @throws Error ("angle is not a finite number") for NaN or inf.
 Mat3 Tx(double a);
 Mat3 Ty(double b);
 Mat3 Tz(double c);
+/// @param axis x, y or z.  @param angle as for Tx.
 Mat3 T_axis(Axis axis, double angle);
 
 /// An Euler sequence such as "zyx": the first letter is the first rotation.
@@ -36,11 +40,13 @@ Mat3 T_axis(Axis axis, double angle);
 struct Sequence {
   std::array<Axis, 3> axes;
 
-  /// Parses a sequence name, case-insensitive; throws Error otherwise.
+  /// @param name one of sequence_names, in any case.
+  /// @return the sequence.
+  /// @throws Error for any other name; the message lists the valid ones.
   static Sequence parse(std::string_view name);
-  /// The lower-case name, e.g. "zyx".
+  /// @return the lower-case name, e.g. "zyx".
   std::string name() const;
-  /// True for the proper Euler sequences (first axis = last axis).
+  /// @return true for the proper Euler sequences (first axis = last axis).
   bool proper() const { return axes[0] == axes[2]; }
 };
 
@@ -50,6 +56,11 @@ inline constexpr std::array<std::string_view, 12> sequence_names = {
 
 /// T = T_{a3}(angle3) T_{a2}(angle2) T_{a1}(angle1) for the sequence a1 a2 a3:
 /// "zyx 30 10 20" is Tx(20) Ty(10) Tz(30), i.e. T_b0 for (psi, theta, phi).
+/// No range is imposed: a generic sequence has no pitch limit of its own.
+/// @param seq the sequence.  @param angle1, angle2, angle3 degrees, finite,
+///   first rotation first.
+/// @return the passive transfer matrix.
+/// @throws Error naming angle1, angle2 or angle3 when it is not finite.
 Mat3 euler_matrix(Sequence seq, double angle1, double angle2, double angle3);
 
 /// What to do with the free angle at gimbal lock, where only the sum or the
@@ -64,23 +75,28 @@ struct EulerAngles {
   bool gimbal_lock;               ///< the middle rotation is at a singularity
 };
 
-/// Angles of `seq` that reproduce T (T must be a rotation).  Ranges:
-/// angle1, angle3 in (-180, 180]; angle2 in [-90, 90] (Tait-Bryan) or
-/// [0, 180] (proper Euler).  Lock is declared when the cosine (Tait-Bryan)
-/// or sine (proper) of angle2 is at most `tol`; the free angle then follows
-/// `policy`.
+/// Angles of `seq` that reproduce T.
+/// @param T a rotation matrix (check it with check_rotation first: the
+///   angles of anything else are not defined, and no check is made here).
+/// @param seq the sequence.  @param policy the free angle at gimbal lock.
+/// @param tol lock is declared when the cosine (Tait-Bryan) or sine
+///   (proper) of angle2 is at most tol.
+/// @return angle1, angle3 in (-180, 180]; angle2 in [-90, 90] (Tait-Bryan)
+///   or [0, 180] (proper Euler), degrees; and whether lock was declared.
 EulerAngles euler_angles(const Mat3& T, Sequence seq, GimbalPolicy policy, double tol);
 
-/// How far T is from a rotation: max |T^T T - I| over the elements, and
-/// its determinant.
+/// How far T is from a rotation.
 struct RotationDefect {
   double orthonormality;  ///< max_ij |(T^T T - I)_ij|
   double determinant;
 };
+/// @param T any matrix.  @return max |T^T T - I| over the elements, and det T.
 RotationDefect rotation_defect(const Mat3& T);
 
-/// Throws Error unless T is orthonormal with det +1 within tol; the message
-/// says by how much it fails.
+/// @param T the matrix to check.  @param tol the largest max |T^T T - I| accepted.
+/// @throws Error for a non-finite element or a negative determinant (a
+///   reflection); Error (Parameter::tolerance) when max |T^T T - I| > tol.
+///   The message says by how much T fails.
 void check_rotation(const Mat3& T, double tol);
 
 namespace detail {

@@ -51,7 +51,9 @@ class Expression {
   Expression operator-() const;
   bool is_zero() const { return terms_.empty(); }
   const std::vector<Term>& terms() const { return terms_; }
-  /// The value at the given angles (degrees, by index), exact degree trigonometry.
+  /// @param degrees the angles by index, degrees.
+  /// @return the value, in exact degree trigonometry.
+  /// @throws std::out_of_range when an index of the expression is not in `degrees`.
   double evaluate(const std::vector<double>& degrees) const;
 
  private:
@@ -72,17 +74,23 @@ struct Matrix {
   std::vector<Rotation> product;  ///< what was expanded, leftmost first
   std::array<Expression, 9> m;    ///< row by row
   const Expression& operator()(int i, int j) const { return m[static_cast<std::size_t>(3 * i + j)]; }
-  /// The numeric matrix at the given angles (degrees, in the order of `angles`).
+  /// @param degrees the angles in the order of `angles`, degrees.
+  /// @return the numeric matrix.
+  /// @throws std::out_of_range when `degrees` is too short.
   Mat3 evaluate(const std::vector<double>& degrees) const;
 };
 
-/// The expansion of a product of elementary rotations, leftmost first.  The
-/// same name twice is the same angle (its powers add up).
+/// The expansion of a product of elementary rotations.  The same name
+/// twice is the same angle (its powers add up).
+/// @param product the factors, leftmost first (empty: the identity).
+/// @return the matrix, its angles in order of first appearance.
 Matrix expand(const std::vector<Rotation>& product);
-/// T of an Euler sequence: Tx(a3) Ty(a2) Tz(a1) for zyx, angle names first
-/// rotation first.
+/// T of an Euler sequence: Tx(a3) Ty(a2) Tz(a1) for zyx.
+/// @param names the angle names, first rotation first.
 Matrix sequence(Sequence seq, const std::array<std::string, 3>& names);
-/// T_{to/from} of the named frames (transfer_chain): ψ θ φ, χ γ μ, α β.
+/// T_{to/from} of the named frames, expanded from transfer_chain: ψ θ φ, χ γ μ, α β.
+/// @param via as for transfer_chain.
+/// @throws Error (Parameter::via) when via is to or from.
 Matrix transfer(Frame to, Frame from, std::optional<Frame> via = std::nullopt);
 
 enum class Notation {
@@ -94,10 +102,15 @@ enum class Notation {
 
 /// The entry as text.  Names are shown as Greek letters when they name one
 /// (psi -> ψ, \psi), a trailing number as a subscript (a1 -> a₁, a_{1}).
+/// @param e the entry.  @param names the matrix's angle names (by index).
+/// @param n the notation.  @return the text; "0" for a zero entry.
+/// @throws std::out_of_range when an index of e is not in `names`.
 std::string to_string(const Expression& e, const std::vector<std::string>& names, Notation n);
-/// An angle name as the notation shows it.
+/// @param name an angle name.  @param n the notation.
+/// @return the name as the notation shows it (ascii: unchanged).
 std::string display_name(const std::string& name, Notation n);
-/// The product as text: "Tx(φ) Ty(θ) Tz(ψ)", "Tz(−β)".
+/// @param product the factors, leftmost first.  @param n the notation.
+/// @return the product as text: "Tx(φ) Ty(θ) Tz(ψ)", "Tz(−β)"; "I" when empty.
 std::string to_string(const std::vector<Rotation>& product, Notation n);
 
 }  // namespace aeroframe::symbolic
