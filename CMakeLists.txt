@@ -61,8 +61,20 @@ set_target_properties(aeroframe PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(aeroframe_io STATIC
   src/aeroframe/io/number.cpp
   src/aeroframe/io/sweep.cpp
-  src/aeroframe/io/source.cpp
+  src/aeroframe/io/spec.cpp
+  src/aeroframe/io/format.cpp
+  src/aeroframe/io/names.cpp
+  src/aeroframe/io/map.cpp
+  src/aeroframe/io/buffer.cpp
+  src/aeroframe/io/delimited.cpp
+  src/aeroframe/io/json_object.cpp
+  src/aeroframe/io/json_array.cpp
+  src/aeroframe/io/input.cpp
+  src/aeroframe/io/compute.cpp
   src/aeroframe/io/sink.cpp
+  src/aeroframe/io/worker.cpp
+  src/aeroframe/io/pipeline.cpp
+  src/aeroframe/io/plan.cpp
   src/aeroframe/io/engine.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(aeroframe_io PUBLIC aeroframe fmt::fmt simdjson::simdjson Threads::Threads)

@@ -149,15 +149,20 @@ _aeroframe() {
     -i|--input) COMPREPLY=($(compgen -f -- "$cur")); return ;;
     --input-format) COMPREPLY=($(compgen -W "auto csv tsv ws ndjson json" -- "$cur")); return ;;
     --columns) COMPREPLY=(); return ;;
+    --map) COMPREPLY=(); return ;;
+    --map-file) COMPREPLY=(); return ;;
+    --keep) COMPREPLY=(); return ;;
     --threads) COMPREPLY=(); return ;;
     --line-offset) COMPREPLY=(); return ;;
     --on-error) COMPREPLY=($(compgen -W "record skip abort" -- "$cur")); return ;;
     --units) COMPREPLY=($(compgen -W "deg rad" -- "$cur")); return ;;
+    --input-units) COMPREPLY=($(compgen -W "deg rad" -- "$cur")); return ;;
+    --output-units) COMPREPLY=($(compgen -W "deg rad" -- "$cur")); return ;;
     --tol) COMPREPLY=(); return ;;
     --gimbal) COMPREPLY=($(compgen -W "zero-last zero-first" -- "$cur")); return ;;
   esac
   if [[ "$cur" == -* ]]; then
-    COMPREPLY=($(compgen -W "$opts -h --help --version -f --format --precision --fields --no-header --heading --plot --plot-x --plot-output -i --input --input-format --columns --threads --line-offset --on-error --units --tol --gimbal" -- "$cur"))
+    COMPREPLY=($(compgen -W "$opts -h --help --version -f --format --precision --fields --no-header --heading --plot --plot-x --plot-output -i --input --input-format --columns --map --map-file --keep --threads --line-offset --on-error --units --input-units --output-units --normalize --tol --gimbal" -- "$cur"))
   elif [[ -z "$sub" ]]; then
     COMPREPLY=($(compgen -W "matrix angles rates resolve fin completion" -- "$cur"))
   else

@@ -14,7 +14,7 @@ add_executable(unit_tests
   test_frames.cpp
   test_number.cpp
   test_sweep.cpp
-  test_source.cpp
+  test_input.cpp
   test_engine.cpp
   test_conversions.cpp
   test_rates.cpp

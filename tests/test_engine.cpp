@@ -39,18 +39,18 @@ struct TempFile {
 // A toy command: s = x + y (an angle, wrapped), big = (x > 100); fails when y < 0.
 Spec toy_spec() {
   Spec s;
-  s.inputs = {angle("x"), plain("y")};
-  s.outputs = {angle("s", Wrap::pm180), flag("big")};
-  s.kernel = [](const double* in, double* out) {
-    if (in[1] < 0) throw aeroframe::Error("y must not be negative");
-    out[0] = in[0] + in[1];
-    out[1] = in[0] > 100;
+  const In x = s.input(angle("x")), y = s.input(plain("y"));
+  const Out sum = s.output(angle("s", Wrap::pm180)), big = s.output(flag("big"));
+  s.kernel = [=](RowRef r) {
+    if (r[y] < 0) throw aeroframe::Error("y must not be negative");
+    r[sum] = r[x] + r[y];
+    r[big] = r[x] > 100;
   };
   return s;
 }
 
 Planner toy_planner() {
-  return [](const std::vector<std::string>& known) {
+  return [](const Known& known) {
     for (const char* n : {"x", "y"})
       if (!has(known, n)) throw MissingInputs(std::string("missing ") + n);
     return toy_spec();
@@ -96,7 +96,7 @@ TEST_CASE("sweeps give a streaming table; --fields selects and orders") {
 
 TEST_CASE("units: radians in and out; kernels see degrees") {
   RunOptions opt;
-  opt.radians = true;
+  opt.units.input_radians = opt.units.output_radians = true;
   opt.format = OutputFormat::csv;
   const Result r = run_toy("", opt, {{"x", "3.141592653589793"}, {"y", "0"}});
   CHECK(r.out == "x,y,s,big\n3.141592653589793,0,3.141592653589793,1\n");
@@ -108,7 +108,7 @@ TEST_CASE("usage errors: a value twice, a bad number, a column also given as opt
   CHECK_THROWS_WITH(run_toy("", opt, {{"x", "1q"}, {"y", "2"}}), Equals("x: not a number: \"1q\""));
   CHECK_THROWS_WITH(run_toy("x,y\n1,2\n", opt, {{"x", "1"}}), Contains("x is given both as a column and as --x"));
   CHECK_THROWS_WITH(run_toy("x\n1\n", opt, {{"y", "0:1:1"}}), Contains("cannot be combined with batch"));
-  CHECK_THROWS_WITH(run_toy("x,y,z\n1,2,3\n", opt), Contains("unknown column z (this command takes x, y)"));
+  CHECK_THROWS_WITH(run_toy("x\n1\n", opt, {{"y", "1"}, {"z", "2"}}), Contains("this command does not use z (it takes x, y)"));
   CHECK_THROWS_AS(run_toy("", opt, {{"x", "1"}}), MissingInputs);
 }
 
@@ -136,9 +136,9 @@ TEST_CASE("no lost rows: each --on-error mode in each input format keeps exactly
   const std::string fmt_name = GENERATE("csv", "tsv", "ws", "ndjson", "json");
   const OnError mode = GENERATE(OnError::record, OnError::skip, OnError::abort);
   const unsigned seed = GENERATE(take(6, random(1u, 1000000u)));
-  const int threads = GENERATE(1, 2);  // the read-ahead thread changes nothing
+  const int threads = GENERATE(1, 2, 3);  // the threads change nothing
   std::mt19937 rng(seed);
-  const int n = seed % 2 ? 40 : 9000;  // 9000: across batches of the read-ahead
+  const int n = seed % 2 ? 40 : 9000;  // 9000: across many chunks (chunk_bytes below)
   std::vector<int> kind(n);  // 0 good, 1 not a number, 2 missing field, 3 kernel error
   std::vector<double> xs(n), ys(n);
   std::ostringstream in;
@@ -169,6 +169,7 @@ TEST_CASE("no lost rows: each --on-error mode in each input format keeps exactly
   opt.on_error = mode;
   opt.format = OutputFormat::ndjson;
   opt.threads = threads;
+  opt.chunk_bytes = 4096;
   const Result r = run_toy(in.str(), opt);
   std::vector<std::string> lines;
   std::istringstream o(r.out);
@@ -202,14 +203,14 @@ TEST_CASE("no lost rows: each --on-error mode in each input format keeps exactly
 
 TEST_CASE("a result named as an input replaces it: once in the record, the input in an error record") {
   // y out = |y in| (a canonical form), failing for y > 10
-  const Planner plan = [](const std::vector<std::string>&) {
+  const Planner plan = [](const Known&) {
     Spec s;
-    s.inputs = {plain("x"), plain("y")};
-    s.outputs = {plain("z"), plain("y")};
-    s.kernel = [](const double* in, double* out) {
-      if (in[1] > 10) throw aeroframe::Error("y too big");
-      out[0] = in[0] * 2;
-      out[1] = std::abs(in[1]);
+    const In x = s.input(plain("x")), y = s.input(plain("y"));
+    const Out z = s.output(plain("z")), y_out = s.output(plain("y"));
+    s.kernel = [=](RowRef r) {
+      if (r[y] > 10) throw aeroframe::Error("y too big");
+      r[z] = r[x] * 2;
+      r[y_out] = std::abs(r[y]);
     };
     return s;
   };

@@ -8,38 +8,16 @@
 #include "aeroframe/frames.hpp"
 #include "app.hpp"
 #include "representations.hpp"
+#include "slots.hpp"
 
 namespace aeroframe::cli {
 
 namespace {
 
-using Names = std::vector<std::string>;
-const Names attitude_names = {"psi", "theta", "phi"};
-const Names path_names = {"chi", "gamma", "mu"};
-const Names incidence_names = {"alpha", "beta"};
 const Names direction_names = {"chi", "gamma"};
 const Names body_velocity = {"u", "v", "w"};
 const Names ned_velocity = {"vn", "ve", "vd"};
 const Names wind = {"wn", "we", "wd"};
-
-std::vector<io::Field> angle_inputs(std::initializer_list<const Names*> sets) {
-  std::vector<io::Field> f;
-  for (const Names* s : sets)
-    for (const auto& n : *s) f.push_back(angle_in(n));
-  return f;
-}
-
-std::vector<io::Field> plain_fields(const Names& names) {
-  std::vector<io::Field> f;
-  for (const auto& n : names) f.push_back(io::plain(n));
-  return f;
-}
-
-std::vector<io::Field> angle_outputs(const Names& names) {
-  std::vector<io::Field> f;
-  for (const auto& n : names) f.push_back(angle_out(n));
-  return f;
-}
 
 // Checks that attitude, path and incidence close the frame loop (an
 // over-determined row): transfer() throws with the size of the disagreement.
@@ -48,152 +26,143 @@ void check_loop(const Attitude& a, const Path& p, const Incidence& i, double tol
   (void)transfer(Frame::aero, Frame::earth, k, tol);
 }
 
-// wind: none, or all three components
-bool wind_given(const Names& known) {
-  bool any = false;
-  for (const auto& n : wind) any = any || io::has(known, n);
-  if (any && !all_known(wind, known)) throw io::MissingInputs("the wind needs all of " + needs(wind, known));
-  return any;
+// Any of --wn --we --wd: the wind, the components not given being zero.
+bool wind_given(const io::Known& known) {
+  for (const auto& n : wind)
+    if (io::has(known, n)) return true;
+  return false;
 }
 
-Vec3 ned(const double* in) { return {in[0], in[1], in[2]}; }
-
-struct Angles {
+struct Angles : Command {
   std::string to;
   bool approx = false, compare = false;
-
-  io::Planner planner(const Globals& g) const {
-    const Approximation mode = approximation(approx, compare);
-    const double tol = g.tol;
-    const std::string to_ = to;
-    return [=](const Names& known) -> io::Spec {
-      auto exact_only = [&](const char* what) {
-        if (mode != Approximation::exact)
-          throw io::UsageError(fmt::format("--approx and --compare: the reference has no small-angle form for {}", what));
-      };
-      if (to_ == "path") {
-        if (all_known(attitude_names, known) && all_known(incidence_names, known)) {
-          const bool over = all_known(path_names, known);
-          auto inputs = over ? angle_inputs({&attitude_names, &incidence_names, &path_names})
-                             : angle_inputs({&attitude_names, &incidence_names});
-          Kernel exact = [=](const double* in, double* out) {
-            const Attitude a{in[0], in[1], in[2]};
-            const Incidence i{in[3], in[4]};
-            if (over) check_loop(a, {in[5], in[6], in[7]}, i, tol);
-            const Path p = path_from(a, i, tol);
-            out[0] = p.chi, out[1] = p.gamma, out[2] = p.mu;
-          };
-          Kernel approx_k = [](const double* in, double* out) {
-            const Path p = path_from_approx({in[0], in[1], in[2]}, {in[3], in[4]});
-            out[0] = p.chi, out[1] = p.gamma, out[2] = p.mu;
-          };
-          // an over-determined row is checked, and carries the given path once
-          return approximated(inputs, over ? std::vector<io::Field>{} : angle_outputs(path_names),
-                              over ? Kernel([=](const double* in, double*) {
-                                check_loop({in[0], in[1], in[2]}, {in[5], in[6], in[7]}, {in[3], in[4]}, tol);
-                              })
-                                   : exact,
-                              approx_k, over ? Approximation::exact : mode);
-        }
-        if (all_known(ned_velocity, known)) {
-          exact_only("velocities");
-          const bool w = wind_given(known);
-          io::Spec s;
-          s.inputs = plain_fields(ned_velocity);
-          if (w) for (auto& f : plain_fields(wind)) s.inputs.push_back(f);
-          s.outputs = {io::plain("V"), angle_out("chi"), angle_out("gamma")};
-          s.kernel = [w](const double* in, double* out) {
-            const PathVelocity pv = path_from_velocity(ned(in), w ? ned(in + 3) : Vec3::Zero());
-            out[0] = pv.V, out[1] = pv.chi, out[2] = pv.gamma;
-          };
-          return s;
-        }
-        throw io::MissingInputs("angles --to path needs " + needs({"psi", "theta", "phi", "alpha", "beta"}, known) +
-                                "; or " + needs(ned_velocity, known) + " [--wn --we --wd]");
-      }
-      if (to_ == "attitude") {
-        if (!all_known(path_names, known) || !all_known(incidence_names, known))
-          throw io::MissingInputs("angles --to attitude needs " +
-                                  needs({"chi", "gamma", "mu", "alpha", "beta"}, known));
-        exact_only("--to attitude");
-        const bool over = all_known(attitude_names, known);
-        io::Spec s;
-        s.inputs = over ? angle_inputs({&path_names, &incidence_names, &attitude_names})
-                        : angle_inputs({&path_names, &incidence_names});
-        if (!over) s.outputs = angle_outputs(attitude_names);  // else: checked, given once
-        s.kernel = [=](const double* in, double* out) {
-          const Path p{in[0], in[1], in[2]};
-          const Incidence i{in[3], in[4]};
-          if (over) return check_loop({in[5], in[6], in[7]}, p, i, tol);
-          const Attitude a = attitude_from(p, i, tol);
-          out[0] = a.psi, out[1] = a.theta, out[2] = a.phi;
-        };
-        return s;
-      }
-      if (to_ == "incidence") {
-        if (all_known(attitude_names, known) && all_known(direction_names, known)) {
-          const bool over = io::has(known, "mu");
-          auto inputs = angle_inputs({&attitude_names, &direction_names});
-          if (over) inputs.push_back(angle_in("mu"));
-          // with mu given the row is over-determined: mu is checked, not computed again
-          Kernel exact = [=](const double* in, double* out) {
-            const Attitude a{in[0], in[1], in[2]};
-            const IncidenceBank r = incidence_from(a, in[3], in[4], tol);
-            if (over) check_loop(a, {in[3], in[4], in[5]}, r.incidence, tol);
-            out[0] = r.incidence.alpha, out[1] = r.incidence.beta;
-            if (!over) out[2] = r.mu;
-          };
-          Kernel approx_k = [over](const double* in, double* out) {
-            const IncidenceBank r = incidence_from_approx({in[0], in[1], in[2]}, in[3], in[4]);
-            out[0] = r.incidence.alpha, out[1] = r.incidence.beta;
-            if (!over) out[2] = r.mu;
-          };
-          return approximated(inputs, angle_outputs(over ? Names{"alpha", "beta"} : Names{"alpha", "beta", "mu"}),
-                              exact, approx_k, mode);
-        }
-        if (all_known(body_velocity, known)) {
-          exact_only("velocities");
-          io::Spec s;
-          s.inputs = plain_fields(body_velocity);
-          s.outputs = {io::plain("V"), angle_out("alpha"), angle_out("beta")};
-          s.kernel = [](const double* in, double* out) {
-            const AirData d = air_data(ned(in));
-            out[0] = d.V, out[1] = d.incidence.alpha, out[2] = d.incidence.beta;
-          };
-          return s;
-        }
-        throw io::MissingInputs("angles --to incidence needs " + needs({"psi", "theta", "phi", "chi", "gamma"}, known) +
-                                "; or " + needs(body_velocity, known));
-      }
-      // all
-      if (!all_known(attitude_names, known) || !all_known(ned_velocity, known))
-        throw io::MissingInputs("angles --to all needs " + needs({"psi", "theta", "phi", "vn", "ve", "vd"}, known) +
-                                " [--wn --we --wd]");
-      exact_only("--to all");
-      const bool w = wind_given(known);
-      io::Spec s;
-      s.inputs = angle_inputs({&attitude_names});
-      for (auto& f : plain_fields(ned_velocity)) s.inputs.push_back(f);
-      if (w) for (auto& f : plain_fields(wind)) s.inputs.push_back(f);
-      s.outputs = {io::plain("V"), angle_out("alpha"), angle_out("beta"), angle_out("chi"), angle_out("gamma"),
-                   angle_out("mu")};
-      s.kernel = [=](const double* in, double* out) {
-        const Attitude a{in[0], in[1], in[2]};
-        const PathVelocity pv = path_from_velocity(ned(in + 3), w ? ned(in + 6) : Vec3::Zero());
-        const IncidenceBank r = incidence_from(a, pv.chi, pv.gamma, tol);
-        out[0] = pv.V, out[1] = r.incidence.alpha, out[2] = r.incidence.beta;
-        out[3] = pv.chi, out[4] = pv.gamma, out[5] = r.mu;
-      };
-      return s;
-    };
-  }
 };
+
+io::Spec to_path(const io::Known& known, Approximation mode, double tol) {
+  if (io::all_known(attitude_names, known) && io::all_known(incidence_names, known)) {
+    io::Spec s;
+    const AttitudeIn att(s);
+    const IncidenceIn inc(s);
+    if (io::all_known(path_names, known)) {  // over-determined: checked, and the given path carried once
+      const PathIn path(s);
+      s.kernel = [=](io::RowRef r) { check_loop(att(r), path(r), inc(r), tol); };
+      return s;
+    }
+    const PathOut out(s);
+    return approximated(
+        s, [=](io::RowRef r) { out(r, path_from(att(r), inc(r), tol)); },
+        [=](io::RowRef r) { out(r, path_from_approx(att(r), inc(r))); }, mode);
+  }
+  if (io::all_known(ned_velocity, known)) {
+    if (mode != Approximation::exact)
+      throw io::UsageError("--approx and --compare: the reference has no small-angle form for velocities");
+    io::Spec s;
+    const VectorIn ground(s, ned_velocity);
+    const bool w = wind_given(known);
+    const VectorIn air_wind(s, wind, &known);
+    const io::Out V = s.output(io::plain("V")), chi = s.output(angle_out("chi")), gamma = s.output(angle_out("gamma"));
+    s.kernel = [=](io::RowRef r) {
+      const PathVelocity pv = path_from_velocity(ground(r), w ? air_wind(r) : Vec3::Zero());
+      r[V] = pv.V, r[chi] = pv.chi, r[gamma] = pv.gamma;
+    };
+    return s;
+  }
+  io::throw_missing("angles --to path", {{"psi", "theta", "phi", "alpha", "beta"}, ned_velocity}, known,
+                    " [--wn --we --wd]");
+}
+
+io::Spec to_attitude(const io::Known& known, Approximation mode, double tol) {
+  if (!io::all_known(path_names, known) || !io::all_known(incidence_names, known))
+    io::throw_missing("angles --to attitude", {{"chi", "gamma", "mu", "alpha", "beta"}}, known);
+  if (mode != Approximation::exact)
+    throw io::UsageError("--approx and --compare: the reference has no small-angle form for --to attitude");
+  io::Spec s;
+  const PathIn path(s);
+  const IncidenceIn inc(s);
+  if (io::all_known(attitude_names, known)) {  // over-determined: checked, given once
+    const AttitudeIn att(s);
+    s.kernel = [=](io::RowRef r) { check_loop(att(r), path(r), inc(r), tol); };
+    return s;
+  }
+  const AttitudeOut out(s);
+  s.kernel = [=](io::RowRef r) { out(r, attitude_from(path(r), inc(r), tol)); };
+  return s;
+}
+
+io::Spec to_incidence(const io::Known& known, Approximation mode, double tol) {
+  if (io::all_known(attitude_names, known) && io::all_known(direction_names, known)) {
+    io::Spec s;
+    const AttitudeIn att(s);
+    const io::In chi = s.input(angle_in("chi")), gamma = s.input(angle_in("gamma"));
+    // with mu given the row is over-determined: mu is checked, not computed again
+    const std::optional<io::In> mu = io::has(known, "mu") ? std::optional(s.input(angle_in("mu"))) : std::nullopt;
+    const io::Out alpha = s.output(angle_out("alpha")), beta = s.output(angle_out("beta"));
+    const std::optional<io::Out> mu_out = mu ? std::nullopt : std::optional(s.output(angle_out("mu")));
+    auto write = [=](io::RowRef r, const IncidenceBank& ib) {
+      r[alpha] = ib.incidence.alpha, r[beta] = ib.incidence.beta;
+      if (mu_out) r[*mu_out] = ib.mu;
+    };
+    return approximated(
+        s,
+        [=](io::RowRef r) {
+          const IncidenceBank ib = incidence_from(att(r), r[chi], r[gamma], tol);
+          if (mu) check_loop(att(r), {r[chi], r[gamma], r[*mu]}, ib.incidence, tol);
+          write(r, ib);
+        },
+        [=](io::RowRef r) { write(r, incidence_from_approx(att(r), r[chi], r[gamma])); }, mode);
+  }
+  if (io::all_known(body_velocity, known)) {
+    if (mode != Approximation::exact)
+      throw io::UsageError("--approx and --compare: the reference has no small-angle form for velocities");
+    io::Spec s;
+    const VectorIn uvw(s, body_velocity);
+    const io::Out V = s.output(io::plain("V")), alpha = s.output(angle_out("alpha")), beta = s.output(angle_out("beta"));
+    s.kernel = [=](io::RowRef r) {
+      const AirData d = air_data(uvw(r));
+      r[V] = d.V, r[alpha] = d.incidence.alpha, r[beta] = d.incidence.beta;
+    };
+    return s;
+  }
+  io::throw_missing("angles --to incidence", {{"psi", "theta", "phi", "chi", "gamma"}, body_velocity}, known);
+}
+
+io::Spec to_all(const io::Known& known, Approximation mode, double tol) {
+  if (!io::all_known(attitude_names, known) || !io::all_known(ned_velocity, known))
+    io::throw_missing("angles --to all", {{"psi", "theta", "phi", "vn", "ve", "vd"}}, known, " [--wn --we --wd]");
+  if (mode != Approximation::exact)
+    throw io::UsageError("--approx and --compare: the reference has no small-angle form for --to all");
+  io::Spec s;
+  const AttitudeIn att(s);
+  const VectorIn ground(s, ned_velocity);
+  const bool w = wind_given(known);
+  const VectorIn air_wind(s, wind, &known);
+  const io::Out V = s.output(io::plain("V")), alpha = s.output(angle_out("alpha")), beta = s.output(angle_out("beta"));
+  const PathOut path(s);
+  s.kernel = [=](io::RowRef r) {
+    const AirState a = all_from_ground_velocity(att(r), ground(r), w ? air_wind(r) : Vec3::Zero(), tol);
+    r[V] = a.V, r[alpha] = a.incidence.alpha, r[beta] = a.incidence.beta;
+    path(r, a.path);
+  };
+  return s;
+}
+
+io::Planner planner(const Angles& a, const Globals& g) {
+  const Approximation mode = approximation(a.approx, a.compare);
+  const double tol = g.tol;
+  const std::string to = a.to;
+  return [=](const io::Known& known) -> io::Spec {
+    if (to == "path") return to_path(known, mode, tol);
+    if (to == "attitude") return to_attitude(known, mode, tol);
+    if (to == "incidence") return to_incidence(known, mode, tol);
+    return to_all(known, mode, tol);
+  };
+}
 
 }  // namespace
 
-Command& add_angles(CLI::App& root, Globals&, std::vector<Command*>& all) {
-  static Angles a;
-  Command& c = new_command(root, all, "angles", "convert between angle sets: attitude, incidence, path, velocities");
+Command& add_angles(CLI::App& root, Globals&, Commands& all) {
+  Angles& c = new_command<Angles>(root, all, "angles", "convert between angle sets: attitude, incidence, path, velocities");
+  Angles& a = c;
   CLI::App* app = c.app;
   app->footer(
       "--to path:      --psi --theta --phi --alpha --beta -> chi gamma mu;  --vn --ve --vd [wind] -> V chi gamma\n"
@@ -215,13 +184,13 @@ Command& add_angles(CLI::App& root, Globals&, std::vector<Command*>& all) {
   add_value(c, "vn", "ground velocity north (any unit)");
   add_value(c, "ve", "ground velocity east");
   add_value(c, "vd", "ground velocity down");
-  add_value(c, "wn", "wind velocity north (air moves with it; air velocity = ground - wind)");
+  add_value(c, "wn", "wind velocity north (air moves with it; air velocity = ground - wind; a component not given is 0)");
   add_value(c, "we", "wind velocity east");
   add_value(c, "wd", "wind velocity down");
   app->add_flag("--approx", a.approx, "the slides' small-angle formulas instead of the exact ones")->group("Output");
   app->add_flag("--compare", a.compare, "exact, approximate and their difference (NAME, NAME_approx, NAME_diff)")
       ->group("Output");
-  c.planner = [](const Globals& g) { return with_attitude_forms(a.planner(g), g); };
+  c.planner = [&a](const Globals& g) { return with_attitude_forms(planner(a, g), g); };
   return c;
 }
 

@@ -5,12 +5,18 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <sched.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <thread>
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
+#include "aeroframe/io/names.hpp"
 #include "aeroframe/io/number.hpp"
 #include "aeroframe/version.hpp"
 #include "plot.hpp"
@@ -66,63 +72,45 @@ io::Field angle_out(const std::string& name) {
   return io::angle(name);
 }
 
-bool all_known(const std::vector<std::string>& names, const std::vector<std::string>& known) {
-  for (const auto& n : names)
-    if (!io::has(known, n)) return false;
-  return true;
+std::vector<std::string> frame_choices() {
+  std::vector<std::string> v;
+  for (const auto& f : frame_names) v.emplace_back(f.name);
+  return v;
 }
 
-std::string needs(const std::vector<std::string>& names, const std::vector<std::string>& known) {
-  std::vector<std::string> missing;
-  for (const auto& n : names)
-    if (!io::has(known, n)) missing.push_back(n);
-  return fmt::format("--{}{}", fmt::join(names, " --"),
-                     missing.empty() ? "" : fmt::format(" (missing {})", fmt::join(missing, ", ")));
+void FramePath::declare(io::Spec& spec) {
+  for (std::size_t k = 0; k < frame_angle_names.size(); ++k)
+    if (io::has(angles, std::string(frame_angle_names[k]))) in_[k] = spec.input(angle_in(std::string(frame_angle_names[k])));
 }
 
-namespace {
-const std::array<std::string, 8> frame_angle_names = {"psi", "theta", "phi", "chi", "gamma", "mu", "alpha", "beta"};
-}
-
-FrameAngles FramePath::read(const double* in) const {
+FrameAngles FramePath::read(io::RowRef r) const {
   FrameAngles fa;
-  if (slot[0] >= 0) fa.attitude = Attitude{in[slot[0]], in[slot[1]], in[slot[2]]};
-  if (slot[3] >= 0) fa.path = Path{in[slot[3]], in[slot[4]], in[slot[5]]};
-  if (slot[6] >= 0) fa.alpha = in[slot[6]];
-  if (slot[7] >= 0) fa.beta = in[slot[7]];
+  if (in_[0]) fa.attitude = Attitude{r[*in_[0]], r[*in_[1]], r[*in_[2]]};
+  if (in_[3]) fa.path = Path{r[*in_[3]], r[*in_[4]], r[*in_[5]]};
+  if (in_[6]) fa.alpha = r[*in_[6]];
+  if (in_[7]) fa.beta = r[*in_[7]];
   return fa;
 }
 
-FramePath plan_frames(Frame to, Frame from, const std::vector<std::string>& known, const std::string& what) {
+FramePath plan_frames(Frame to, Frame from, const io::Known& known, const std::string& what) {
   FramePath fp;
   fp.to = to;
   fp.from = from;
   const auto ways = transfer_needs(to, from);
+  std::vector<std::vector<std::string>> names;
   bool any = ways.empty();
-  std::vector<std::string> names;
+  std::vector<std::string> taken;
   for (const auto& way : ways) {
-    bool all = true;
-    for (auto n : way) all = all && io::has(known, n);
-    if (!all) continue;
+    std::vector<std::string> w(way.begin(), way.end());
+    names.push_back(w);
+    if (!io::all_known(w, known)) continue;
     any = true;
-    for (auto n : way)
-      if (!io::has(names, n)) names.emplace_back(n);
+    for (const auto& n : w)
+      if (!io::has(taken, n)) taken.push_back(n);
   }
-  if (!any) {
-    std::string msg = what + " needs ";
-    for (std::size_t w = 0; w < ways.size(); ++w) {
-      std::vector<std::string> way(ways[w].begin(), ways[w].end());
-      msg += (w ? "; or " : "") + needs(way, known);
-    }
-    throw io::MissingInputs(msg);
-  }
-  for (std::size_t k = 0; k < frame_angle_names.size(); ++k) {
-    fp.slot[k] = -1;
-    if (io::has(names, frame_angle_names[k])) {
-      fp.slot[k] = static_cast<int>(fp.angles.size());
-      fp.angles.push_back(frame_angle_names[k]);
-    }
-  }
+  if (!any) io::throw_missing(what, names, known);
+  for (auto n : frame_angle_names)
+    if (io::has(taken, std::string(n))) fp.angles.emplace_back(n);
   return fp;
 }
 
@@ -147,21 +135,17 @@ Approximation approximation(bool approx, bool compare) {
   return approx ? Approximation::approx : compare ? Approximation::compare : Approximation::exact;
 }
 
-io::Spec approximated(std::vector<io::Field> inputs, std::vector<io::Field> outputs, Kernel exact, Kernel approx,
-                      Approximation mode) {
-  io::Spec spec;
-  spec.inputs = std::move(inputs);
+io::Spec approximated(io::Spec spec, io::Kernel exact, io::Kernel approx, Approximation mode) {
   if (mode != Approximation::compare) {
-    spec.outputs = std::move(outputs);
     spec.kernel = mode == Approximation::exact ? std::move(exact) : std::move(approx);
     return spec;
   }
+  const std::vector<io::Field> outputs = spec.outputs();
   const std::size_t n = outputs.size();
-  spec.outputs = outputs;
   for (const auto& f : outputs) {
     io::Field a = f;
     a.name += "_approx";
-    spec.outputs.push_back(a);
+    spec.output(a);
   }
   std::vector<bool> angular(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -169,27 +153,19 @@ io::Spec approximated(std::vector<io::Field> inputs, std::vector<io::Field> outp
     d.name += "_diff";
     angular[k] = d.unit == io::Unit::angle;
     d.wrap = io::Wrap::none;
-    spec.outputs.push_back(d);
+    spec.output(d);
   }
-  spec.kernel = [=](const double* in, double* out) {
-    exact(in, out);
-    approx(in, out + n);
+  // the approximate kernel writes the same handles, n places further on
+  spec.kernel = [=](io::RowRef r) {
+    exact(r);
+    approx(io::RowRef(r.inputs(), r.outputs() + n));
+    double* out = r.outputs();
     for (std::size_t k = 0; k < n; ++k) {
       const double d = out[n + k] - out[k];
       out[2 * n + k] = angular[k] ? wrap180(d) : d;
     }
   };
   return spec;
-}
-
-Command& new_command(CLI::App& root, std::vector<Command*>& all, const std::string& name,
-                     const std::string& description) {
-  static std::vector<std::unique_ptr<Command>> storage;  // the program's lifetime
-  storage.push_back(std::make_unique<Command>());
-  Command& c = *storage.back();
-  c.app = root.add_subcommand(name, description);
-  all.push_back(&c);
-  return c;
 }
 
 void finish_help(CLI::App& app) {
@@ -250,6 +226,105 @@ std::vector<std::string> rearrange(CLI::App& root, const std::vector<std::string
   return out;
 }
 
+
+// The cores this process may run on (its CPU affinity mask), at least 1.
+int available_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency()) > 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : 1;
+}
+
+// The directory of the running executable ("" when unknown).
+std::string executable_dir() {
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) return {};
+  std::string p(buf, static_cast<std::size_t>(n));
+  return p.substr(0, p.rfind('/'));
+}
+
+// --map-file: a path, or the bare name of a shipped map, looked up in the
+// data directory next to the executable (PREFIX/share/aeroframe/maps for
+// PREFIX/bin/aeroframe, so an install under any prefix works), then in the
+// build tree's copy (build/share/aeroframe/maps for build/aeroframe).
+io::ColumnMap load_map_file(const std::string& spec) {
+  std::vector<std::string> tried;
+  if (spec.find('/') == std::string::npos && spec.find('.') == std::string::npos) {
+    const std::string dir = executable_dir();
+    for (const std::string& d : {dir + "/../share/aeroframe/maps", dir + "/share/aeroframe/maps"})
+      tried.push_back(d + "/" + spec + ".map");
+  } else {
+    tried.push_back(spec);
+  }
+  for (const auto& path : tried) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) continue;
+    std::string text;
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+    std::fclose(f);
+    return io::parse_map_file(text, spec);
+  }
+  if (tried.size() > 1)
+    throw io::UsageError(fmt::format("--map-file {}: no such map (a shipped one: nesc, nesc-si; or a path to a file)", spec));
+  throw io::UsageError(fmt::format("--map-file {}: {}", spec, std::strerror(errno)));
+}
+
+// How a library error reads in a row's message: with the option that sets
+// the parameter it is about.
+std::string describe_error(const Error& e) {
+  switch (e.parameter()) {
+    case Error::Parameter::tolerance: return std::string(e.what()) + " (--tol)";
+    case Error::Parameter::via: return std::string(e.what()) + " (--via)";
+    default: return e.what();
+  }
+}
+
+// The engine's options from the global ones.
+io::RunOptions run_options(const Globals& g) {
+  io::RunOptions opt;
+  opt.format = g.format == "auto" ? io::OutputFormat::automatic : io::parse_output_format(g.format);
+  opt.sink.precision = g.precision;
+  opt.sink.header = !g.no_header;
+  opt.fields = split_list(g.fields);
+  opt.on_error = g.on_error == "skip" ? io::OnError::skip : g.on_error == "abort" ? io::OnError::abort : io::OnError::record;
+  const bool rad = g.units == "rad";
+  opt.units.input_radians = g.input_units.empty() ? rad : g.input_units == "rad";
+  opt.units.output_radians = g.output_units.empty() ? rad : g.output_units == "rad";
+  opt.units.heading360 = g.heading == "360";
+  opt.describe_error = describe_error;
+  opt.input = g.input;
+  opt.input_format = io::parse_input_format(g.input_format);
+  for (const auto& col : split_list(g.columns)) opt.columns.push_back(io::normalise_name(col));
+  if (!g.map_file.empty()) {
+    const io::ColumnMap m = load_map_file(g.map_file);
+    opt.map = m.entries;
+    if (m.input_radians && g.input_units.empty()) opt.units.input_radians = *m.input_radians;
+  }
+  for (const auto& text : g.map) {
+    const auto entries = io::parse_map_option(text);
+    opt.map.insert(opt.map.end(), entries.begin(), entries.end());
+  }
+  if (!g.keep.empty()) {
+    // a kept column may hold a blank: split at commas only
+    std::string cur;
+    for (char ch : g.keep + ",") {
+      if (ch != ',') {
+        cur += ch;
+        continue;
+      }
+      if (!cur.empty()) opt.keep.push_back(cur);
+      cur.clear();
+    }
+  }
+  opt.stdin_is_terminal = ::isatty(0) != 0;
+  opt.line_offset = g.line_offset;
+  opt.threads = g.threads > 0 ? g.threads : available_cores();
+  return opt;
+}
+
 }  // namespace
 
 int run(int argc, const char* const* argv) {
@@ -285,8 +360,13 @@ int run(int argc, const char* const* argv) {
       ->check(CLI::IsMember({"auto", "csv", "tsv", "ws", "ndjson", "json"}))
       ->group(batch_g);
   root.add_option("--columns", g.columns, "names of the columns of a headerless input: a,b,c")->group(batch_g);
-  root.add_option("--threads", g.threads, "1: one thread; 2: parse batch input in a second thread, computing shared (default: 2 on 2+ cores)")
-      ->check(CLI::Range(1, 2))
+  root.add_option("--map", g.map, "take input NAME from COLUMN: NAME=COLUMN (a header name as written, a JSON key, or #N); repeatable")
+      ->group(batch_g);
+  root.add_option("--map-file", g.map_file, "NAME = COLUMN lines from FILE, or a shipped map by name (nesc, nesc-si)")->group(batch_g);
+  root.add_option("--keep", g.keep, "copy input columns to the output as they are: COLUMNS (first), or all (the row, then the results)")
+      ->group(batch_g);
+  root.add_option("--threads", g.threads, "worker threads for batch input and sweeps (default: the cores available)")
+      ->check(CLI::Range(1, 1024))
       ->group(batch_g);
   root.add_option("--line-offset", g.line_offset, "add N to the line numbers of messages (a chunk's place in its file)")
       ->group(batch_g);
@@ -296,6 +376,14 @@ int run(int argc, const char* const* argv) {
   root.add_option("--units", g.units, "deg|rad for every angle and angular rate, in and out (default deg)")
       ->check(CLI::IsMember({"deg", "rad"}))
       ->group(conv_g);
+  root.add_option("--input-units", g.input_units, "deg|rad for the angles and rates read (default --units)")
+      ->check(CLI::IsMember({"deg", "rad"}))
+      ->group(conv_g);
+  root.add_option("--output-units", g.output_units, "deg|rad for the angles and rates written (default --units)")
+      ->check(CLI::IsMember({"deg", "rad"}))
+      ->group(conv_g);
+  root.add_flag("--normalize", g.normalize, "accept any non-zero quaternion and make it unit (default: within --tol of unit norm)")
+      ->group(conv_g);
   root.add_option("--tol", g.tol, "tolerance of checks: rotation matrices, gimbal lock, consistency (default 1e-9)")
       ->check(CLI::PositiveNumber)
       ->group(conv_g);
@@ -303,7 +391,7 @@ int run(int argc, const char* const* argv) {
       ->check(CLI::IsMember({"zero-last", "zero-first"}))
       ->group(conv_g);
 
-  std::vector<Command*> commands;
+  Commands commands;
   add_matrix(root, g, commands);
   add_angles(root, g, commands);
   add_rates(root, g, commands);
@@ -366,31 +454,14 @@ int run(int argc, const char* const* argv) {
         auto extra = c->extra_values();
         values.insert(values.begin(), extra.begin(), extra.end());
       }
-      io::RunOptions opt;
-      opt.format = g.format == "auto" ? io::OutputFormat::automatic : io::parse_output_format(g.format);
-      opt.sink.precision = g.precision;
-      opt.sink.header = !g.no_header;
-      opt.fields = split_list(g.fields);
-      opt.on_error = g.on_error == "skip" ? io::OnError::skip : g.on_error == "abort" ? io::OnError::abort
-                                                                                    : io::OnError::record;
-      opt.radians = g.units == "rad";
-      opt.heading360 = g.heading == "360";
-      opt.input = g.input;
-      opt.input_format = io::parse_input_format(g.input_format);
-      for (const auto& col : split_list(g.columns)) opt.columns.push_back(io::normalise_name(col));
-      opt.stdin_is_terminal = ::isatty(0) != 0;
-      opt.line_offset = g.line_offset;
-      opt.threads = g.threads > 0 ? g.threads : std::thread::hardware_concurrency() >= 2 ? 2 : 1;
+      io::RunOptions opt = run_options(g);
       if (!g.plot.empty() || !g.plot_x.empty() || !g.plot_output.empty()) {
         if (g.plot.empty()) throw io::UsageError("--plot-x and --plot-output go with --plot FIELDS");
         return run_plot(c->planner(g), values, opt, g, "aeroframe " + command_line);
       }
       return io::run(c->planner(g), values, opt);
-    } catch (const io::UsageError& e) {
-      std::fprintf(stderr, "aeroframe: %s\n", e.what());
-      return 2;
-    } catch (const Error& e) {
-      std::fprintf(stderr, "aeroframe: %s\n", e.what());
+    } catch (const Error& e) {  // a usage error, or a bad choice the library found: before any row
+      std::fprintf(stderr, "aeroframe: %s\n", describe_error(e).c_str());
       return 2;
     }
   }

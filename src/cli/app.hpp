@@ -27,10 +27,15 @@ struct Globals {
   std::string fields;
   std::string on_error = "record";
   std::string units = "deg";
+  std::string input_units, output_units;  ///< empty: --units
   std::string heading = "180";
   std::string input;
   std::string input_format = "auto";
   std::string columns;
+  std::vector<std::string> map;  ///< --map NAME=COLUMN, repeated
+  std::string map_file;          ///< --map-file FILE or a shipped map's name
+  std::string keep;              ///< --keep COLUMNS|all
+  bool normalize = false;        ///< --normalize: any non-zero quaternion is made unit
   bool no_header = false;
   double tol = 1e-9;
   std::string gimbal = "zero-last";
@@ -42,8 +47,11 @@ struct Globals {
 /// --gimbal as the library's policy.
 GimbalPolicy gimbal_policy(const Globals& g);
 
-/// One subcommand: its numeric options and how it makes its spec.
+/// One subcommand: its numeric options and how it makes its spec.  A
+/// command's own options live in a struct derived from this one, owned by
+/// the program's list of commands (no statics).
 struct Command {
+  virtual ~Command() = default;
   CLI::App* app = nullptr;
   std::map<const CLI::Option*, std::string> value_names;  ///< option -> input name
   std::map<std::string, std::string> storage;             ///< input name -> text
@@ -65,6 +73,18 @@ struct Command {
   std::function<io::Planner(const Globals&)> planner;
 };
 
+using Commands = std::vector<std::unique_ptr<Command>>;
+
+/// A command of type C (derived from Command), kept in `all`.
+template <class C>
+C& new_command(CLI::App& root, Commands& all, const std::string& name, const std::string& description) {
+  auto c = std::make_unique<C>();
+  C& ref = *c;
+  ref.app = root.add_subcommand(name, description);
+  all.push_back(std::move(c));
+  return ref;
+}
+
 /// Adds --NAME (a number, or START:STOP:STEP) to the "Inputs" group.  The
 /// input is called NAME with '-' turned into '_'.
 CLI::Option* add_value(Command& cmd, const std::string& option, const std::string& help);
@@ -75,11 +95,11 @@ CLI::Option* add_vector(Command& cmd, const std::string& option, std::vector<std
                         const std::string& help);
 
 /// Registers each command; defined in the command's own file.
-Command& add_matrix(CLI::App& root, Globals& g, std::vector<Command*>& all);
-Command& add_angles(CLI::App& root, Globals& g, std::vector<Command*>& all);
-Command& add_rates(CLI::App& root, Globals& g, std::vector<Command*>& all);
-Command& add_resolve(CLI::App& root, Globals& g, std::vector<Command*>& all);
-Command& add_fin(CLI::App& root, Globals& g, std::vector<Command*>& all);
+Command& add_matrix(CLI::App& root, Globals& g, Commands& all);
+Command& add_angles(CLI::App& root, Globals& g, Commands& all);
+Command& add_rates(CLI::App& root, Globals& g, Commands& all);
+Command& add_resolve(CLI::App& root, Globals& g, Commands& all);
+Command& add_fin(CLI::App& root, Globals& g, Commands& all);
 
 /// An angle input named as the reference does; theta, gamma and beta must
 /// lie in [-90, 90] degrees.
@@ -88,22 +108,21 @@ io::Field angle_in(const std::string& name);
 /// phi, mu and alpha to (-180, 180]; theta, gamma, beta are in [-90, 90].
 io::Field angle_out(const std::string& name);
 
-/// "--a --b (missing b)" for the names not in known.
-std::string needs(const std::vector<std::string>& names, const std::vector<std::string>& known);
-/// True when every name is known.
-bool all_known(const std::vector<std::string>& names, const std::vector<std::string>& known);
-
 /// The angles that a transfer between two frames takes from each row: the
 /// way round the frame cycle whose angles are all known, or both ways when
 /// both are (transfer() then checks that they agree).
 struct FramePath {
   Frame to = Frame::body, from = Frame::earth;
-  std::vector<std::string> angles;  ///< input names, in the reference's order
-  std::array<int, 8> slot{};        ///< psi theta phi chi gamma mu alpha beta -> index in angles, or -1
-  FrameAngles read(const double* in) const;
+  std::vector<std::string> angles;  ///< input names, in the order of frame_angle_names
+  /// Declares the angles as inputs of spec; read() then takes them from a row.
+  void declare(io::Spec& spec);
+  FrameAngles read(io::RowRef r) const;
+
+ private:
+  std::array<std::optional<io::In>, frame_angle_names.size()> in_;
 };
 /// Throws MissingInputs, starting with `what`, when no way is known.
-FramePath plan_frames(Frame to, Frame from, const std::vector<std::string>& known, const std::string& what);
+FramePath plan_frames(Frame to, Frame from, const io::Known& known, const std::string& what);
 
 /// What matrix's first positional names, told by its shape: nothing, an
 /// axis (x|y|z, any case), a frame pair TO/FROM, or else an Euler sequence.
@@ -119,16 +138,11 @@ MatrixSubject matrix_subject(const std::string& what);
 enum class Approximation { exact, approx, compare };
 Approximation approximation(bool approx, bool compare);  // throws UsageError for both
 
-/// The spec for `mode`: `exact` and `approx` fill the same outputs; compare
-/// writes NAME, NAME_approx and NAME_diff (approx - exact, angles wrapped
-/// to (-180, 180]) for each output.
-using Kernel = std::function<void(const double*, double*)>;
-io::Spec approximated(std::vector<io::Field> inputs, std::vector<io::Field> outputs, Kernel exact, Kernel approx,
-                      Approximation mode);
-
-/// A Command with its storage, made once and kept for the program's life.
-Command& new_command(CLI::App& root, std::vector<Command*>& all, const std::string& name,
-                     const std::string& description);
+/// The spec whose inputs and outputs are declared, with its kernel for
+/// `mode`: `exact` and `approx` write the same outputs; compare adds
+/// NAME_approx and NAME_diff (approx - exact, angles wrapped to
+/// (-180, 180]) for each output.
+io::Spec approximated(io::Spec spec, io::Kernel exact, io::Kernel approx, Approximation mode);
 
 /// Appends the line on the options common to all commands to a command's help.
 void finish_help(CLI::App& app);
@@ -144,5 +158,8 @@ int run(int argc, const char* const* argv);
 
 /// Splits "a,b c" into its non-empty parts (commas or blanks).
 std::vector<std::string> split_list(const std::string& text);
+
+/// The frame names, for help and completion (from the library's table).
+std::vector<std::string> frame_choices();
 
 }  // namespace aeroframe::cli

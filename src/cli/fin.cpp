@@ -5,40 +5,44 @@
 #include "aeroframe/forces.hpp"
 #include "app.hpp"
 
+#include <cmath>
+
 namespace aeroframe::cli {
 
 namespace {
 
-struct Fin {
+struct Fin : Command {
   std::string per = "rad";
-
-  io::Planner planner(const Globals&) const {
-    const bool per_degree = per == "deg";
-    return [=](const std::vector<std::string>& known) -> io::Spec {
-      const std::vector<std::string> in = {"cy_beta", "cx0", "k", "beta"};
-      if (!all_known(in, known)) throw io::MissingInputs("fin needs " + needs(in, known));
-      io::Spec s;
-      s.inputs = {io::plain("cy_beta"), io::plain("cx0"), io::plain("k"), angle_in("beta")};
-      io::Field other = io::plain("cy_a_other");
-      other.optional = true;
-      s.outputs = {io::plain("cy_a"), io::plain("cx"),   io::plain("cy"),  io::plain("discriminant"),
-                   io::plain("fx_b"), io::plain("fy_b"), other};
-      s.kernel = [per_degree](const double* i, double* o) {
-        const FinResult r = fin(i[0], i[1], i[2], i[3], per_degree);
-        o[0] = r.cy_a, o[1] = r.cx, o[2] = r.cy, o[3] = r.discriminant;
-        o[4] = r.fx_b, o[5] = r.fy_b;
-        o[6] = r.other_root ? *r.other_root : std::nan("");  // absent: the equation is linear
-      };
-      return s;
-    };
-  }
 };
+
+io::Planner planner(const Fin& fin_cmd) {
+  const bool per_degree = fin_cmd.per == "deg";
+  return [=](const io::Known& known) -> io::Spec {
+    const std::vector<std::string> in = {"cy_beta", "cx0", "k", "beta"};
+    if (!io::all_known(in, known)) io::throw_missing("fin", {in}, known);
+    io::Spec s;
+    const io::In cy_beta = s.input(io::plain("cy_beta")), cx0 = s.input(io::plain("cx0")), k = s.input(io::plain("k")),
+                 beta = s.input(angle_in("beta"));
+    io::Field other = io::plain("cy_a_other");
+    other.optional = true;
+    const io::Out cy_a = s.output(io::plain("cy_a")), cx = s.output(io::plain("cx")), cy = s.output(io::plain("cy")),
+                  disc = s.output(io::plain("discriminant")), fx_b = s.output(io::plain("fx_b")),
+                  fy_b = s.output(io::plain("fy_b")), cy_a_other = s.output(other);
+    s.kernel = [=](io::RowRef r) {
+      const FinResult f = fin(r[cy_beta], r[cx0], r[k], r[beta], per_degree);
+      r[cy_a] = f.cy_a, r[cx] = f.cx, r[cy] = f.cy, r[disc] = f.discriminant;
+      r[fx_b] = f.fx_b, r[fy_b] = f.fy_b;
+      r[cy_a_other] = f.other_root ? *f.other_root : std::nan("");  // absent: the equation is linear
+    };
+    return s;
+  };
+}
 
 }  // namespace
 
-Command& add_fin(CLI::App& root, Globals&, std::vector<Command*>& all) {
-  static Fin f;
-  Command& c = new_command(root, all, "fin", "fin in sideslip (alpha = 0 only): lateral lift Cy_a and drag Cx");
+Command& add_fin(CLI::App& root, Globals&, Commands& all) {
+  Fin& c = new_command<Fin>(root, all, "fin", "fin in sideslip (alpha = 0 only): lateral lift Cy_a and drag Cx");
+  Fin& f = c;
   c.app->footer(
       "Solves k sin(beta) Cy_a^2 - cos(beta) Cy_a + (Cy_beta beta + Cx0 sin(beta)) = 0 for the root that\n"
       "goes to 0 with beta (the other goes to infinity); Cx = Cx0 + k Cy_a^2.  Outputs cy_a, cx, cy = Cy_beta beta,\n"
@@ -53,7 +57,7 @@ Command& add_fin(CLI::App& root, Globals&, std::vector<Command*>& all) {
   c.app->add_option("--cy-beta-per", f.per, "rad|deg: the unit Cy_beta is per (default rad)")
       ->check(CLI::IsMember({"rad", "deg"}))
       ->group("Inputs");
-  c.planner = [](const Globals& g) { return f.planner(g); };
+  c.planner = [&f](const Globals&) { return planner(f); };
   return c;
 }
 

@@ -18,78 +18,84 @@ namespace aeroframe::cli {
 
 namespace {
 
-struct Matrix {
+struct Matrix : Command {
   std::string what;
   std::vector<std::string> positional;
   std::string as = "matrix";
   bool symbolic = false;
   std::string notation, via;
-
-  io::Planner planner(const Globals& g) const {
-    const auto reps = parse_representations(as);
-    const double tol = g.tol;
-    const GimbalPolicy policy = gimbal_policy(g);
-    const std::string what_ = what;
-    const MatrixSubject subject = matrix_subject(what);  // with none, the rows give the rotation itself
-    const bool pair = subject.kind == MatrixSubject::Kind::pair;
-    // the spec with the attitude as psi theta phi (the only form a frame pair
-    // sees: with_attitude_forms below turns the other forms into it)
-    io::Planner base = [=](const std::vector<std::string>& known) {
-      io::Spec spec;
-      Sequence seq{};
-      Frame to = Frame::body, from = Frame::earth;
-      std::optional<RotationInput> rot;
-      if (!pair) rot = plan_rotation(known);
-      if (subject.kind == MatrixSubject::Kind::none) {
-        if (!rot)
-          throw io::MissingInputs(
-              "matrix needs an axis (x|y|z), a sequence (zyx ...), a frame pair (b/0 ...), or the rotation as "
-              "--quat, --dcm, --axis-angle or --rotvec");
-      } else if (rot) {
-        throw io::UsageError(fmt::format(
-            "--{} is the rotation itself: give it without {} (with a frame pair it is the attitude, T_b0)",
-            rotation_option(rot->form), what_));
-      } else if (pair) {
-        to = parse_frame(subject.to);
-        from = parse_frame(subject.from);
-      } else if (subject.kind == MatrixSubject::Kind::sequence) {
-        seq = Sequence::parse(what_);
-      }
-      FramePath frames;
-      switch (subject.kind) {
-        case MatrixSubject::Kind::axis: spec.inputs.push_back(io::angle("angle")); break;
-        case MatrixSubject::Kind::sequence:
-          for (const char* n : {"a1", "a2", "a3"}) spec.inputs.push_back(io::angle(n));
-          break;
-        case MatrixSubject::Kind::none: spec.inputs = rot->fields; break;
-        case MatrixSubject::Kind::pair:
-          frames = plan_frames(to, from, known, "matrix " + what_);
-          for (const auto& n : frames.angles) spec.inputs.push_back(angle_in(n));
-      }
-      spec.outputs = representation_fields(reps, policy);
-      const std::optional<RotationInput> r = rot;
-      spec.kernel = [=](const double* in, double* out) {
-        Rotation R;
-        switch (subject.kind) {
-          case MatrixSubject::Kind::axis: R.T = T_axis(subject.axis, in[0]); break;
-          case MatrixSubject::Kind::sequence: R.T = euler_matrix(seq, in[0], in[1], in[2]); break;
-          case MatrixSubject::Kind::none: R = r->read(in, tol); break;
-          case MatrixSubject::Kind::pair: R.T = transfer(to, from, frames.read(in), tol);
-        }
-        write_representations(reps, R, policy, tol, out);
-      };
-      return spec;
-    };
-    if (!pair) return base;
-    return [=](const std::vector<std::string>& known) { return with_attitude_forms(known, base, tol, policy); };
-  }
 };
+
+io::Planner planner(const Matrix& m, const Globals& g) {
+  const auto reps = parse_representations(m.as);
+  const double tol = g.tol;
+  const GimbalPolicy policy = gimbal_policy(g);
+  const bool normalize = g.normalize;
+  const std::string what = m.what;
+  const MatrixSubject subject = matrix_subject(what);  // with none, the rows give the rotation itself
+  const bool pair = subject.kind == MatrixSubject::Kind::pair;
+  // the spec with the attitude as psi theta phi (the only form a frame pair
+  // sees: with_attitude_forms below turns the other forms into it)
+  io::Planner base = [=](const io::Known& known) {
+    io::Spec spec;
+    Sequence seq{};
+    Frame to = Frame::body, from = Frame::earth;
+    std::optional<RotationInput> rot;
+    if (!pair) rot = plan_rotation(known);
+    if (subject.kind == MatrixSubject::Kind::none) {
+      if (!rot)
+        throw io::MissingInputs(
+            "matrix needs an axis (x|y|z), a sequence (zyx ...), a frame pair (b/0 ...), or the rotation as "
+            "--quat, --dcm, --axis-angle or --rotvec");
+    } else if (rot) {
+      throw io::UsageError(fmt::format(
+          "--{} is the rotation itself: give it without {} (with a frame pair it is the attitude, T_b0)",
+          rotation_option(rot->form), what));
+    } else if (pair) {
+      to = parse_frame(subject.to);
+      from = parse_frame(subject.from);
+    } else if (subject.kind == MatrixSubject::Kind::sequence) {
+      seq = Sequence::parse(what);
+    }
+    FramePath frames;
+    std::optional<io::In> first;  // the angle, the first of a1 a2 a3, or the rotation's first field
+    switch (subject.kind) {
+      case MatrixSubject::Kind::axis: first = spec.input(io::angle("angle")); break;
+      case MatrixSubject::Kind::sequence:
+        for (const char* n : {"a1", "a2", "a3"}) {
+          const io::In in = spec.input(io::angle(n));
+          if (!first) first = in;
+        }
+        break;
+      case MatrixSubject::Kind::none: first = rot->declare(spec); break;
+      case MatrixSubject::Kind::pair:
+        frames = plan_frames(to, from, known, "matrix " + what);
+        frames.declare(spec);
+    }
+    const io::Out out = declare_representations(spec, reps, policy);
+    const std::optional<RotationInput> r = rot;
+    spec.kernel = [=](io::RowRef row) {
+      Rotation R;
+      const double* in = first ? row.inputs() + first->slot : nullptr;
+      switch (subject.kind) {
+        case MatrixSubject::Kind::axis: R.T = T_axis(subject.axis, in[0]); break;
+        case MatrixSubject::Kind::sequence: R.T = euler_matrix(seq, in[0], in[1], in[2]); break;
+        case MatrixSubject::Kind::none: R = r->read(in, tol, normalize); break;
+        case MatrixSubject::Kind::pair: R.T = transfer(to, from, frames.read(row), tol);
+      }
+      write_representations(reps, R, policy, tol, &row[out]);
+    };
+    return spec;
+  };
+  if (!pair) return base;
+  return [=](const io::Known& known) { return with_attitude_forms(known, base, tol, policy, normalize); };
+}
 
 }  // namespace
 
-Command& add_matrix(CLI::App& root, Globals&, std::vector<Command*>& all) {
-  static Matrix m;  // lives as long as the program
-  Command& c = new_command(root, all, "matrix", "transfer matrices: elementary, Euler sequences, named frames, DCM");
+Command& add_matrix(CLI::App& root, Globals&, Commands& all) {
+  Matrix& c = new_command<Matrix>(root, all, "matrix", "transfer matrices: elementary, Euler sequences, named frames, DCM");
+  Matrix& m = c;
   CLI::App* app = c.app;
   app->footer(
       "Examples:\n"
@@ -126,7 +132,7 @@ Command& add_matrix(CLI::App& root, Globals&, std::vector<Command*>& all) {
   CLI::Option* via = app->add_option("--via", m.via, "--symbolic a/0 --via b: the way round the frames through b")
                          ->group("Output");
   add_completion_choices(via, {"0", "b", "a", "i"});
-  c.run_instead = [](const Globals& g, const std::vector<std::pair<std::string, std::string>>& values)
+  c.run_instead = [&m](const Globals& g, const std::vector<std::pair<std::string, std::string>>& values)
       -> std::optional<int> {
     if (!m.symbolic) {
       if (!m.notation.empty() || !m.via.empty()) throw io::UsageError("--notation and --via go with --symbolic");
@@ -134,7 +140,7 @@ Command& add_matrix(CLI::App& root, Globals&, std::vector<Command*>& all) {
     }
     return run_symbolic({m.what, m.positional, m.via, m.notation, m.as}, g, values);
   };
-  c.extra_values = [] {
+  c.extra_values = [&m] {
     std::vector<std::pair<std::string, std::string>> v;
     const MatrixSubject::Kind kind = matrix_subject(m.what).kind;
     const bool axis = kind == MatrixSubject::Kind::axis;
@@ -147,7 +153,7 @@ Command& add_matrix(CLI::App& root, Globals&, std::vector<Command*>& all) {
       v.emplace_back(axis ? std::string("angle") : fmt::format("a{}", k + 1), m.positional[k]);
     return v;
   };
-  c.planner = [](const Globals& g) { return m.planner(g); };
+  c.planner = [&m](const Globals& g) { return planner(m, g); };
   return c;
 }
 

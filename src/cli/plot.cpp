@@ -14,8 +14,8 @@
 #include <cstring>
 #include <fmt/format.h>
 
-#include "aeroframe/io/sink.hpp"
-#include "aeroframe/io/source.hpp"
+#include "aeroframe/io/buffer.hpp"
+#include "aeroframe/io/names.hpp"
 #include "aeroframe/io/sweep.hpp"
 
 extern char** environ;
@@ -194,7 +194,7 @@ int run_plot(const io::Planner& plan, const std::vector<std::pair<std::string, s
   opt.fields = {x};
   opt.fields.insert(opt.fields.end(), ys.begin(), ys.end());
   opt.out_fd = gp.fd();
-  const bool radians = opt.radians;
+  const bool radians = opt.units.output_radians;
   bool started = false;
   std::vector<std::string> keys;
   opt.on_fields = [&](const std::vector<std::pair<std::string, io::Unit>>& fields) {

@@ -7,105 +7,111 @@
 #include "aeroframe/rates.hpp"
 #include "app.hpp"
 #include "representations.hpp"
+#include "slots.hpp"
 
 namespace aeroframe::cli {
 
 namespace {
 
-using Names = std::vector<std::string>;
-
-std::vector<io::Field> fields(const Names& angles, const Names& rates) {
-  std::vector<io::Field> f;
-  for (const auto& n : angles) f.push_back(angle_in(n));
-  for (const auto& n : rates) f.push_back(io::rate(n));
-  return f;
-}
-
-std::vector<io::Field> rate_fields(const Names& rates) { return fields({}, rates); }
-
-struct Rates {
+struct Rates : Command {
   std::string to;
   bool approx = false, compare = false;
-
-  io::Planner planner(const Globals& g) const {
-    const Approximation mode = approximation(approx, compare);
-    const double tol = g.tol;
-    const std::string to_ = to;
-    return [=](const Names& known) -> io::Spec {
-      auto exact_only = [&] {
-        if (mode != Approximation::exact)
-          throw io::UsageError("--approx and --compare: the reference's small-angle forms are for --to aero from "
-                               "body rates");
-      };
-      auto spec = [](std::vector<io::Field> in, std::vector<io::Field> out, Kernel k) {
-        io::Spec s;
-        s.inputs = std::move(in);
-        s.outputs = std::move(out);
-        s.kernel = std::move(k);
-        return s;
-      };
-      if (to_ == "body") {
-        const Names in = {"phi", "theta", "phidot", "thetadot", "psidot"};
-        if (!all_known(in, known)) throw io::MissingInputs("rates --to body needs " + needs(in, known));
-        exact_only();
-        return spec(fields({"phi", "theta"}, {"phidot", "thetadot", "psidot"}), rate_fields({"p", "q", "r"}),
-                    [](const double* i, double* o) {
-                      const BodyRates b = body_rates(i[0], i[1], {i[2], i[3], i[4]});
-                      o[0] = b.p, o[1] = b.q, o[2] = b.r;
-                    });
-      }
-      if (to_ == "euler") {
-        const Names in = {"phi", "theta", "p", "q", "r"};
-        if (!all_known(in, known)) throw io::MissingInputs("rates --to euler needs " + needs(in, known));
-        exact_only();
-        return spec(fields({"phi", "theta"}, {"p", "q", "r"}), rate_fields({"phidot", "thetadot", "psidot"}),
-                    [tol](const double* i, double* o) {
-                      const EulerRates e = euler_rates(i[0], i[1], {i[2], i[3], i[4]}, tol, "theta");
-                      o[0] = e.phidot, o[1] = e.thetadot, o[2] = e.psidot;
-                    });
-      }
-      if (to_ == "path") {
-        const Names in = {"mu", "gamma", "pa", "qa", "ra"};
-        if (!all_known(in, known)) throw io::MissingInputs("rates --to path needs " + needs(in, known));
-        exact_only();
-        return spec(fields({"mu", "gamma"}, {"pa", "qa", "ra"}), rate_fields({"mudot", "gammadot", "chidot"}),
-                    [tol](const double* i, double* o) {
-                      const EulerRates e = euler_rates(i[0], i[1], {i[2], i[3], i[4]}, tol, "gamma");
-                      o[0] = e.phidot, o[1] = e.thetadot, o[2] = e.psidot;
-                    });
-      }
-      // aero: from body rates and incidence rates, or from the path rates
-      const Names from_body = {"alpha", "beta", "alphadot", "betadot", "p", "q", "r"};
-      const Names from_path = {"mu", "gamma", "mudot", "gammadot", "chidot"};
-      if (all_known(from_path, known) && !all_known(from_body, known)) {
-        exact_only();
-        return spec(fields({"mu", "gamma"}, {"mudot", "gammadot", "chidot"}), rate_fields({"pa", "qa", "ra"}),
-                    [](const double* i, double* o) {
-                      const BodyRates b = body_rates(i[0], i[1], {i[2], i[3], i[4]});
-                      o[0] = b.p, o[1] = b.q, o[2] = b.r;
-                    });
-      }
-      if (!all_known(from_body, known))
-        throw io::MissingInputs("rates --to aero needs " + needs(from_body, known) + "; or " + needs(from_path, known));
-      Kernel exact = [](const double* i, double* o) {
-        const BodyRates a = aero_rates(i[0], i[1], i[2], i[3], {i[4], i[5], i[6]});
-        o[0] = a.p, o[1] = a.q, o[2] = a.r;
-      };
-      Kernel approx_k = [](const double* i, double* o) {
-        const BodyRates a = aero_rates_approx(i[0], i[1], i[2], i[3], {i[4], i[5], i[6]});
-        o[0] = a.p, o[1] = a.q, o[2] = a.r;
-      };
-      return approximated(fields({"alpha", "beta"}, {"alphadot", "betadot", "p", "q", "r"}),
-                          rate_fields({"pa", "qa", "ra"}), exact, approx_k, mode);
-    };
-  }
 };
+
+// Three rates in, or out, by name.
+struct RatesIn {
+  io::In a, b, c;
+  RatesIn(io::Spec& s, const Names& n) : a(s.input(io::rate(n[0]))), b(s.input(io::rate(n[1]))), c(s.input(io::rate(n[2]))) {}
+};
+struct RatesOut {
+  io::Out a, b, c;
+  RatesOut(io::Spec& s, const Names& n)
+      : a(s.output(io::rate(n[0]))), b(s.output(io::rate(n[1]))), c(s.output(io::rate(n[2]))) {}
+  void operator()(io::RowRef r, double x, double y, double z) const { r[a] = x, r[b] = y, r[c] = z; }
+};
+
+// The Euler-rate relations, for the attitude (phi theta; p q r) or the path
+// set (mu gamma; pa qa ra): from the two angles and the three rates in.
+io::Spec euler_to_body(const Names& angles, const Names& in, const Names& out, const EulerNames& names) {
+  io::Spec s;
+  const io::In roll = s.input(angle_in(angles[0])), pitch = s.input(angle_in(angles[1]));
+  const RatesIn e(s, in);
+  const RatesOut o(s, out);
+  s.kernel = [=](io::RowRef r) {
+    const BodyRates b = body_rates(r[roll], r[pitch], {r[e.a], r[e.b], r[e.c]}, names);
+    o(r, b.p, b.q, b.r);
+  };
+  return s;
+}
+
+io::Spec body_to_euler(const Names& angles, const Names& in, const Names& out, const EulerNames& names, double tol) {
+  io::Spec s;
+  const io::In roll = s.input(angle_in(angles[0])), pitch = s.input(angle_in(angles[1]));
+  const RatesIn b(s, in);
+  const RatesOut o(s, out);
+  s.kernel = [=](io::RowRef r) {
+    const EulerRates e = euler_rates(r[roll], r[pitch], {r[b.a], r[b.b], r[b.c]}, tol, names);
+    o(r, e.phidot, e.thetadot, e.psidot);
+  };
+  return s;
+}
+
+io::Planner planner(const Rates& rt, const Globals& g) {
+  const Approximation mode = approximation(rt.approx, rt.compare);
+  const double tol = g.tol;
+  const std::string to = rt.to;
+  return [=](const io::Known& known) -> io::Spec {
+    auto exact_only = [&] {
+      if (mode != Approximation::exact)
+        throw io::UsageError("--approx and --compare: the reference's small-angle forms are for --to aero from "
+                             "body rates");
+    };
+    auto require = [&](const char* what, const Names& in) {
+      if (!io::all_known(in, known)) io::throw_missing(what, {in}, known);
+    };
+    if (to == "body") {
+      require("rates --to body", {"phi", "theta", "phidot", "thetadot", "psidot"});
+      exact_only();
+      return euler_to_body({"phi", "theta"}, {"phidot", "thetadot", "psidot"}, {"p", "q", "r"}, attitude_euler_names);
+    }
+    if (to == "euler") {
+      require("rates --to euler", {"phi", "theta", "p", "q", "r"});
+      exact_only();
+      return body_to_euler({"phi", "theta"}, {"p", "q", "r"}, {"phidot", "thetadot", "psidot"}, attitude_euler_names, tol);
+    }
+    if (to == "path") {
+      require("rates --to path", {"mu", "gamma", "pa", "qa", "ra"});
+      exact_only();
+      return body_to_euler({"mu", "gamma"}, {"pa", "qa", "ra"}, {"mudot", "gammadot", "chidot"}, path_euler_names, tol);
+    }
+    // aero: from body rates and incidence rates, or from the path rates
+    const Names from_body = {"alpha", "beta", "alphadot", "betadot", "p", "q", "r"};
+    const Names from_path = {"mu", "gamma", "mudot", "gammadot", "chidot"};
+    if (io::all_known(from_path, known) && !io::all_known(from_body, known)) {
+      exact_only();
+      return euler_to_body({"mu", "gamma"}, {"mudot", "gammadot", "chidot"}, {"pa", "qa", "ra"}, path_euler_names);
+    }
+    if (!io::all_known(from_body, known)) io::throw_missing("rates --to aero", {from_body, from_path}, known);
+    io::Spec s;
+    const IncidenceIn inc(s);
+    const io::In alphadot = s.input(io::rate("alphadot")), betadot = s.input(io::rate("betadot"));
+    const RatesIn body(s, {"p", "q", "r"});
+    const RatesOut o(s, {"pa", "qa", "ra"});
+    auto kernel = [=](auto rates) {
+      return [=](io::RowRef r) {
+        const BodyRates a = rates(r[inc.alpha], r[inc.beta], r[alphadot], r[betadot], {r[body.a], r[body.b], r[body.c]});
+        o(r, a.p, a.q, a.r);
+      };
+    };
+    return approximated(s, kernel(aero_rates), kernel(aero_rates_approx), mode);
+  };
+}
 
 }  // namespace
 
-Command& add_rates(CLI::App& root, Globals&, std::vector<Command*>& all) {
-  static Rates r;
-  Command& c = new_command(root, all, "rates", "angular rates: Euler <-> body, path <-> aerodynamic, body -> aerodynamic");
+Command& add_rates(CLI::App& root, Globals&, Commands& all) {
+  Rates& c = new_command<Rates>(root, all, "rates", "angular rates: Euler <-> body, path <-> aerodynamic, body -> aerodynamic");
+  Rates& r = c;
   CLI::App* app = c.app;
   app->footer(
       "--to body:  --phi --theta --phidot --thetadot --psidot -> p q r\n"
@@ -134,7 +140,7 @@ Command& add_rates(CLI::App& root, Globals&, std::vector<Command*>& all) {
   app->add_flag("--approx", r.approx, "small-angle forms: pa ~ p + r alpha, qa ~ q - alphadot, ra ~ r - p alpha + betadot")
       ->group("Output");
   app->add_flag("--compare", r.compare, "exact, approximate and their difference")->group("Output");
-  c.planner = [](const Globals& g) { return with_attitude_forms(r.planner(g), g); };
+  c.planner = [&r](const Globals& g) { return with_attitude_forms(planner(r, g), g); };
   return c;
 }
 

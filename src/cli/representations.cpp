@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "aeroframe/degrees.hpp"
+#include "slots.hpp"
 
 namespace aeroframe::cli {
 
@@ -62,10 +63,30 @@ std::vector<io::Field> rotation_fields(RotationForm f) {
 
 }  // namespace
 
-Rotation RotationInput::read(const double* in, double tol) const {
+namespace {
+// TEMPORARY until the library's unit() lands
+Quaternion unit_stub(const Quaternion& q) {
+  const double n = std::sqrt(q.q0 * q.q0 + q.q1 * q.q1 + q.q2 * q.q2 + q.q3 * q.q3);
+  if (!(n > 0)) throw Error("quaternion (0, 0, 0, 0) has no direction");
+  return normalised({q.q0 / n, q.q1 / n, q.q2 / n, q.q3 / n}, 1);
+}
+}  // namespace
+
+io::In RotationInput::declare(io::Spec& spec) const {
+  std::optional<io::In> first;
+  for (const auto& f : fields) {
+    const io::In in = spec.input(f);
+    if (!first) first = in;
+  }
+  return *first;
+}
+
+Rotation RotationInput::read(const double* in, double tol, bool normalize) const {
   Quaternion q;
   switch (form) {
-    case RotationForm::quat: q = normalised({in[0], in[1], in[2], in[3]}, tol); break;
+    case RotationForm::quat:
+      q = normalize ? unit_stub({in[0], in[1], in[2], in[3]}) : normalised({in[0], in[1], in[2], in[3]}, tol);
+      break;
     case RotationForm::dcm: {
       Mat3 T;
       for (int k = 0; k < 9; ++k) T(k / 3, k % 3) = in[k];
@@ -87,7 +108,7 @@ std::optional<RotationInput> plan_rotation(const std::vector<std::string>& known
     // "angle" alone is matrix x's input, not a partial axis-angle
     if (f == RotationForm::axis_angle) any = any && (io::has(known, "ax") || io::has(known, "ay") || io::has(known, "az"));
     if (!any) continue;
-    if (!all_known(names, known)) {
+    if (!io::all_known(names, known)) {
       std::vector<std::string> missing;
       for (const auto& n : names)
         if (!io::has(known, n)) missing.push_back(n);
@@ -111,54 +132,50 @@ void add_rotation_options(Command& c, const std::string& subject) {
   add_vector(c, "rotvec", rotation_names(RotationForm::rotvec), subject + " as a rotation vector, angle x axis [angle]");
 }
 
-io::Spec with_attitude_forms(const std::vector<std::string>& known, const io::Planner& inner, double tol,
-                             GimbalPolicy policy) {
+io::Spec with_attitude_forms(const io::Known& known, const io::Planner& inner, double tol, GimbalPolicy policy,
+                             bool normalize) {
   const auto rot = plan_rotation(known);
   if (!rot) return inner(known);
-  const std::array<std::string, 3> attitude = {"psi", "theta", "phi"};
-  for (const auto& n : attitude)
+  for (const auto& n : attitude_names)
     if (io::has(known, n))
       throw io::UsageError(fmt::format("the attitude is given twice: as {} and as {}", n, describe(rot->form)));
-  std::vector<std::string> known2;
+  io::Known known2;
   for (const auto& n : known)
     if (!io::has(rotation_names(rot->form), n)) known2.push_back(n);
-  known2.insert(known2.end(), attitude.begin(), attitude.end());
-  io::Spec spec = inner(known2);
+  known2.insert(known2.end(), attitude_names.begin(), attitude_names.end());
+  const io::Spec in = inner(known2);
 
-  // the inner inputs: each either an attitude angle (0 1 2) or a slot of the new inputs
-  std::vector<io::Field> inputs;
-  std::vector<int> angle_of, slot_of;
-  int first = -1;  // where the rotation's fields start among the new inputs
-  for (const auto& f : spec.inputs) {
-    const auto a = std::find(attitude.begin(), attitude.end(), f.name);
-    if (a == attitude.end()) {
-      angle_of.push_back(-1);
-      slot_of.push_back(static_cast<int>(inputs.size()));
-      inputs.push_back(f);
+  // the same inputs, the attitude angles replaced by the rotation's fields
+  // where the first of them stood; each inner input is a slot of the new
+  // spec, or attitude angle k (coded -1 - k)
+  io::Spec spec;
+  std::vector<int> from;
+  std::optional<io::In> rotation;
+  for (const auto& f : in.inputs()) {
+    const auto a = std::find(attitude_names.begin(), attitude_names.end(), f.name);
+    if (a == attitude_names.end()) {
+      from.push_back(static_cast<int>(spec.input(f).slot));
       continue;
     }
-    if (first < 0) {
-      first = static_cast<int>(inputs.size());
-      inputs.insert(inputs.end(), rot->fields.begin(), rot->fields.end());
-    }
-    angle_of.push_back(static_cast<int>(a - attitude.begin()));
-    slot_of.push_back(-1);
+    if (!rotation) rotation = rot->declare(spec);
+    from.push_back(-1 - static_cast<int>(a - attitude_names.begin()));
   }
-  if (first < 0)
+  if (!rotation)
     throw io::UsageError(
         fmt::format("{} stands for the attitude (psi theta phi), and this needs none", describe(rot->form)));
-  const std::size_t n = spec.inputs.size();
+  for (const auto& f : in.outputs()) spec.output(f);  // the same order: the inner kernel's handles hold
+  const std::size_t n = from.size();
   if (n > 32) throw Error("internal: too many inputs");
-  auto kernel = std::move(spec.kernel);
+  const io::Kernel kernel = in.kernel;
   const RotationInput r = *rot;
-  spec.inputs = std::move(inputs);
-  spec.kernel = [=](const double* in, double* out) {
+  const std::uint32_t first = rotation->slot;
+  spec.kernel = [=](io::RowRef row) {
     static const Sequence zyx = Sequence::parse("zyx");
-    const EulerAngles e = euler_angles(r.read(in + first, tol).T, zyx, policy, tol);
+    const EulerAngles e = euler_angles(r.read(row.inputs() + first, tol, normalize).T, zyx, policy, tol);
     const double att[3] = {e.angle1, e.angle2, e.angle3};
     double buf[32];
-    for (std::size_t k = 0; k < n; ++k) buf[k] = angle_of[k] >= 0 ? att[angle_of[k]] : in[slot_of[k]];
-    kernel(buf, out);
+    for (std::size_t k = 0; k < n; ++k) buf[k] = from[k] >= 0 ? row.inputs()[from[k]] : att[-1 - from[k]];
+    kernel(io::RowRef(buf, row.outputs()));
   };
   return spec;
 }
@@ -166,7 +183,8 @@ io::Spec with_attitude_forms(const std::vector<std::string>& known, const io::Pl
 io::Planner with_attitude_forms(io::Planner inner, const Globals& g) {
   const double tol = g.tol;
   const GimbalPolicy policy = gimbal_policy(g);
-  return [=](const std::vector<std::string>& known) { return with_attitude_forms(known, inner, tol, policy); };
+  const bool normalize = g.normalize;
+  return [=](const io::Known& known) { return with_attitude_forms(known, inner, tol, policy, normalize); };
 }
 
 std::vector<Representation> parse_representations(const std::string& text) {
@@ -214,7 +232,7 @@ RotationForm form_of(Representation::Kind k) {
 
 }  // namespace
 
-std::vector<io::Field> representation_fields(const std::vector<Representation>& reps, GimbalPolicy policy) {
+io::Out declare_representations(io::Spec& spec, const std::vector<Representation>& reps, GimbalPolicy policy) {
   std::vector<io::Field> out;
   for (const auto& r : reps) {
     switch (r.kind) {
@@ -235,11 +253,16 @@ std::vector<io::Field> representation_fields(const std::vector<Representation>& 
                                        policy == GimbalPolicy::zero_last ? "zero-last" : "zero-first")));
     }
   }
-  return out;
+  std::optional<io::Out> first;
+  for (auto& f : out) {
+    const io::Out o = spec.output(std::move(f));
+    if (!first) first = o;
+  }
+  return *first;
 }
 
-double* write_representations(const std::vector<Representation>& reps, const Rotation& rot, GimbalPolicy policy,
-                              double tol, double* o) {
+void write_representations(const std::vector<Representation>& reps, const Rotation& rot, GimbalPolicy policy,
+                           double tol, double* o) {
   const Mat3& T = rot.T;
   std::optional<Quaternion> known = rot.q;  // from the matrix once, when first wanted
   auto quat = [&] {
@@ -272,7 +295,6 @@ double* write_representations(const std::vector<Representation>& reps, const Rot
       }
     }
   }
-  return o;
 }
 
 }  // namespace aeroframe::cli

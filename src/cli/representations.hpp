@@ -32,9 +32,13 @@ struct Rotation {
 struct RotationInput {
   RotationForm form;
   std::vector<io::Field> fields;
-  /// The rotation of the row; throws Error for a quaternion off unit norm
-  /// by more than tol, a matrix that is no rotation within tol, a zero axis.
-  Rotation read(const double* in, double tol) const;
+  /// Declares the fields as inputs of spec, one after the other; the first's handle.
+  io::In declare(io::Spec& spec) const;
+  /// The rotation of the row from its fields (in[0] the first); throws
+  /// Error for a quaternion off unit norm by more than tol (any non-zero
+  /// one with `normalize`), a matrix that is no rotation within tol, a zero
+  /// axis.
+  Rotation read(const double* in, double tol, bool normalize) const;
 };
 
 /// The names of a form, and the option that gives them.
@@ -55,8 +59,8 @@ void add_rotation_options(Command& c, const std::string& subject);
 /// psi theta phi: T_b0 of the row is read as its zyx angles (at theta = ±90
 /// the free angle follows `policy`), which `inner`'s kernel then sees as
 /// psi, theta and phi.  Without a rotation form, inner(known) as it is.
-io::Spec with_attitude_forms(const std::vector<std::string>& known, const io::Planner& inner, double tol,
-                             GimbalPolicy policy);
+io::Spec with_attitude_forms(const io::Known& known, const io::Planner& inner, double tol, GimbalPolicy policy,
+                             bool normalize);
 
 /// A planner that takes any rotation form for the attitude (above), with
 /// --tol and --gimbal from the command line.
@@ -71,10 +75,11 @@ struct Representation {
 std::vector<Representation> parse_representations(const std::string& text);
 /// The names --as completes to.
 std::vector<std::string> representation_names();
-/// The output fields of each representation, in order.
-std::vector<io::Field> representation_fields(const std::vector<Representation>& reps, GimbalPolicy policy);
-/// Writes the outputs of representation_fields for r; returns the end of out.
-double* write_representations(const std::vector<Representation>& reps, const Rotation& r, GimbalPolicy policy,
-                              double tol, double* out);
+/// Declares the output fields of each representation, in order, on spec;
+/// the first's handle.
+io::Out declare_representations(io::Spec& spec, const std::vector<Representation>& reps, GimbalPolicy policy);
+/// Writes the outputs that declare_representations declared, from out[0] on.
+void write_representations(const std::vector<Representation>& reps, const Rotation& r, GimbalPolicy policy,
+                           double tol, double* out);
 
 }  // namespace aeroframe::cli

@@ -71,7 +71,7 @@ psi,theta,phi,alpha,beta,chi,gamma,mu
 $ aeroframe angles --to path --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2 --chi 30.2 --gamma 4.61850122621366 --mu 19.93466192874472 -f csv --precision 6
 psi,theta,phi,alpha,beta,chi,gamma,mu
 30,10,20,5,2,30.2,4.6185,19.9347
-2> aeroframe: attitude, path and incidence disagree: T_0a T_ai T_ib T_b0 differs from I by 0.000477, more than the tolerance 1e-09
+2> aeroframe: attitude, path and incidence disagree: T_0a T_ai T_ib T_b0 differs from I by 0.000477, more than the tolerance 1e-09 (--tol)
 [1]
 
 # Domain errors: one row each, exit 1, the row kept in place.
@@ -105,8 +105,13 @@ $ aeroframe angles --to path --psi 30 --theta 10
 [2]
 
 $ aeroframe angles --to path --vn 1 --ve 2 --vd 3 --wn 1
-2> aeroframe: the wind needs all of --wn --we --wd (missing we, wd) (and standard input has no rows)
-[2]
+vn     1
+ve     2
+vd     3
+wn     1
+V      3.605551275463989
+chi    90
+gamma  -56.309932474020215
 
 $ aeroframe angles --to attitude --chi 1 --gamma 2 --mu 3 --alpha 4 --beta 5 --approx
 2> aeroframe: --approx and --compare: the reference has no small-angle form for --to attitude

@@ -97,20 +97,23 @@ psi,m11
 2> aeroframe: line 2: expected 3 fields (psi,theta,phi), got 4
 [1]
 
+# A repeated header name is fine; here theta is missing (a usage error).
 $ printf 'psi,psi,phi\n1,2,3\n' | aeroframe matrix b/0 -f csv
-2> aeroframe: line 1: column "psi" appears twice in the header
-[1]
+2> aeroframe: matrix b/0 needs --psi --theta --phi (missing theta); or --chi --gamma --mu --beta --alpha (missing chi, gamma, mu, beta, alpha)
+[2]
 
 $ printf 'psi,theta,phi\n' | aeroframe matrix b/0 -f csv --fields psi,m11
 psi,m11
 
+# A header of numbers is data: a header problem is a usage error (2).
 $ printf '30,10,20\n1,2,3\n' | aeroframe matrix b/0 -f csv
-2> aeroframe: line 1: "30" is not a column name (no header row? name the columns with --columns)
-[1]
-
-$ printf 'psi,theta,phi,zeta\n1,2,3,4\n' | aeroframe matrix b/0 -f csv
-2> aeroframe: unknown column zeta (this command takes psi, theta, phi)
+2> aeroframe: line 1: "30,10,20" is not a header row but data: name the columns with --columns
 [2]
+
+# Columns the command does not use are ignored.
+$ printf 'psi,theta,phi,zeta\n1,2,3,4\n' | aeroframe matrix b/0 -f csv
+psi,theta,phi,m11,m12,m13,m21,m22,m23,m31,m32,m33
+1,2,3,0.9992386149554826,0.017441774902830158,-0.03489949670250097,-0.015602268173062627,0.9985093154342031,0.05230407459247085,0.03575974845695518,-0.05171973974565148,0.9980211966240684
 
 $ printf 'psi,theta,phi\n1,2,3\n' | aeroframe matrix b/0 --psi 5 -f csv
 2> aeroframe: psi is given both as a column and as --psi
@@ -215,11 +218,10 @@ $ printf '{"psi":1,"theta":2,"phi":3}\n{"psi":1,"theta":2}\n' | aeroframe matrix
 2> aeroframe: line 2: missing key phi
 [1]
 
+# So are keys.
 $ printf '{"psi":1,"theta":2,"phi":3}\n{"psi":1,"theta":2,"phi":3,"chi":4}\n' | aeroframe matrix b/0 --as quat --precision 3
 {"psi":1,"theta":2,"phi":3,"q0":0.999,"q1":0.026,"q2":0.0177,"q3":0.00827}
-{"line":2,"error":"unknown key \"chi\" (the first object has psi,theta,phi)"}
-2> aeroframe: line 2: unknown key "chi" (the first object has psi,theta,phi)
-[1]
+{"psi":1,"theta":2,"phi":3,"q0":0.999,"q1":0.026,"q2":0.0177,"q3":0.00827}
 
 $ printf '{"psi":1,"theta":2,"phi":3}\n{"psi":1,"psi":1,"theta":2,"phi":3}\n' | aeroframe matrix b/0 --as quat --precision 3
 {"psi":1,"theta":2,"phi":3,"q0":0.999,"q1":0.026,"q2":0.0177,"q3":0.00827}
@@ -241,8 +243,8 @@ $ printf '{"psi":1,"theta":2,"phi":3}\n[1,2,3]\n' | aeroframe matrix b/0 --as qu
 
 $ printf '{"psi":1,"theta":2,"phi":3}\n{"psi":1,"theta":2,"phi":3} extra\n' | aeroframe matrix b/0 --as quat --precision 3
 {"psi":1,"theta":2,"phi":3,"q0":0.999,"q1":0.026,"q2":0.0177,"q3":0.00827}
-{"line":2,"error":"not valid JSON (JSON document ended early in the middle of an object or array.)"}
-2> aeroframe: line 2: not valid JSON (JSON document ended early in the middle of an object or array.)
+{"line":2,"error":"not valid JSON"}
+2> aeroframe: line 2: not valid JSON
 [1]
 
 # --- JSON arrays
@@ -269,8 +271,8 @@ $ printf '[{"psi":1,"theta":2,"phi":3}] [1]' | aeroframe matrix b/0 --as quat --
 [1]
 
 $ printf '[]' | aeroframe matrix b/0 --as quat
-2> aeroframe: the JSON array has no elements
-[1]
+2> aeroframe: matrix b/0 needs --psi --theta --phi (missing psi, theta, phi); or --chi --gamma --mu --beta --alpha (missing chi, gamma, mu, beta, alpha) (and standard input has no rows)
+[2]
 
 $ printf '[{"psi":1,"theta":2,"phi":3}, 7]' | aeroframe matrix b/0 --as quat --precision 3
 [
@@ -314,19 +316,19 @@ u,v,w,V,alpha,beta
 $ aeroframe rates --to euler --phi 0 --theta 90 --p 1 --q 2 --r 3 -f csv
 phi,theta,p,q,r,phidot,thetadot,psidot
 0,90,1,2,3,,,
-2> aeroframe: theta = 90: the rates are singular at cos theta = 0 (gimbal lock), |cos theta| = 0 is not above the tolerance 1e-09
+2> aeroframe: theta = 90: the rates are singular at cos theta = 0 (gimbal lock), |cos theta| = 0 is not above the tolerance 1e-09 (--tol)
 [1]
 
 $ aeroframe rates --to path --mu 0 --gamma -90 --pa 1 --qa 2 --ra 3 -f csv
 mu,gamma,pa,qa,ra,mudot,gammadot,chidot
 0,-90,1,2,3,,,
-2> aeroframe: gamma = -90: the rates are singular at cos gamma = 0 (gimbal lock), |cos gamma| = 0 is not above the tolerance 1e-09
+2> aeroframe: gamma = -90: the rates are singular at cos gamma = 0 (gimbal lock), |cos gamma| = 0 is not above the tolerance 1e-09 (--tol)
 [1]
 
 $ aeroframe matrix --dcm "1 0 0 0 1 0 0 0 1.1" --as quat -f csv
 m11,m12,m13,m21,m22,m23,m31,m32,m33,q0,q1,q2,q3
 1,0,0,0,1,0,0,0,1.1,,,,
-2> aeroframe: matrix is not a rotation: max |T^T T - I| = 0.21 exceeds the tolerance 1e-09
+2> aeroframe: matrix is not a rotation: max |T^T T - I| = 0.21 exceeds the tolerance 1e-09 (--tol)
 [1]
 
 $ aeroframe matrix --dcm "1 0 0 0 1 0 0 0 -1" --as quat -f csv
@@ -348,7 +350,7 @@ cy_beta,cx0,k,beta,cy_a,cx,cy,discriminant,fx_b,fy_b,cy_a_other
 $ aeroframe angles --to path --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2 --chi 30 --gamma 4.6 --mu 20 -f csv
 psi,theta,phi,alpha,beta,chi,gamma,mu
 30,10,20,5,2,30,4.6,20
-2> aeroframe: attitude, path and incidence disagree: T_0a T_ai T_ib T_b0 differs from I by 0.00311, more than the tolerance 1e-09
+2> aeroframe: attitude, path and incidence disagree: T_0a T_ai T_ib T_b0 differs from I by 0.00311, more than the tolerance 1e-09 (--tol)
 [1]
 
 $ aeroframe angles --to path --vn 0 --ve 0 --vd 10 -f csv

@@ -98,7 +98,7 @@ q3   -
 $ aeroframe matrix --dcm "1 0 0 0 1 0 0 0 1.001" --as quat -f csv
 m11,m12,m13,m21,m22,m23,m31,m32,m33,q0,q1,q2,q3
 1,0,0,0,1,0,0,0,1.001,,,,
-2> aeroframe: matrix is not a rotation: max |T^T T - I| = 0.002 exceeds the tolerance 1e-09
+2> aeroframe: matrix is not a rotation: max |T^T T - I| = 0.002 exceeds the tolerance 1e-09 (--tol)
 [1]
 
 $ aeroframe matrix --dcm "1 0 0 0 1 0 0 0 1.001" --as quat -f csv --tol 1e-2

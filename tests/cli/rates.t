@@ -26,13 +26,13 @@ phi,theta,p,q,r,phidot,thetadot,psidot
 10,20,1,2,3,2.2017276615237407,1.4486709730236251,3.5136166245608096
 0,90,1,2,3,,,
 30,-89.99,0,0,1,-4961.960008410274,-0.5,4961.960083985247
-2> aeroframe: line 3: theta = 90: the rates are singular at cos theta = 0 (gimbal lock), |cos theta| = 0 is not above the tolerance 1e-09
+2> aeroframe: line 3: theta = 90: the rates are singular at cos theta = 0 (gimbal lock), |cos theta| = 0 is not above the tolerance 1e-09 (--tol)
 [1]
 
 $ aeroframe rates --to path --mu 0 --gamma 90 --pa 1 --qa 2 --ra 3 -f csv
 mu,gamma,pa,qa,ra,mudot,gammadot,chidot
 0,90,1,2,3,,,
-2> aeroframe: gamma = 90: the rates are singular at cos gamma = 0 (gimbal lock), |cos gamma| = 0 is not above the tolerance 1e-09
+2> aeroframe: gamma = 90: the rates are singular at cos gamma = 0 (gimbal lock), |cos gamma| = 0 is not above the tolerance 1e-09 (--tol)
 [1]
 
 $ aeroframe rates --to path --mu 10 --gamma 5 --pa 1 --qa 2 --ra 3 -f csv --precision 8

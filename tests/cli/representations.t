@@ -58,7 +58,7 @@ q0,q1,q2,q3,angle1,angle2,angle3,gimbal_lock
 $ aeroframe matrix --quat 0.9227,-0.0191,0.0462,0.3822 --as euler:zyx -f csv
 q0,q1,q2,q3,angle1,angle2,angle3,gimbal_lock
 0.9227,-0.0191,0.0462,0.3822,,,,
-2> aeroframe: quaternion is not a unit quaternion: |q| = 0.9999756897, off by -2.43e-05, more than the tolerance 1e-09
+2> aeroframe: quaternion is not a unit quaternion: |q| = 0.9999756897, off by -2.43e-05, more than the tolerance 1e-09 (--tol)
 [1]
 
 # ... and accepted, normalised, with a looser --tol.  python3 from the normalised q: yaw atan2(2(q1q2+q0q3), q0²+q1²-q2²-q3²)
@@ -127,7 +127,7 @@ m23  -
 m31  -
 m32  -
 m33  -
-2> aeroframe: quaternion is not a unit quaternion: |q| = 1.414213562, off by 0.414, more than the tolerance 1e-09
+2> aeroframe: quaternion is not a unit quaternion: |q| = 1.414213562, off by 0.414, more than the tolerance 1e-09 (--tol)
 [1]
 
 $ aeroframe matrix --axis-angle 0,0,0,30 --as quat

@@ -96,7 +96,7 @@ $ aeroframe matrix b/0 psi --symbolic
 [2]
 
 $ aeroframe matrix a/0 --via a --symbolic
-2> aeroframe: via a: the way between two frames is through another one
+2> aeroframe: via a: the way between two frames is through another one (--via)
 [2]
 
 $ aeroframe matrix zyx --via b --symbolic

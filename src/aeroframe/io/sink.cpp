@@ -3,87 +3,14 @@
 #include "aeroframe/io/sink.hpp"
 
 #include <fmt/format.h>
-#include <pthread.h>
-#include <unistd.h>
-
-#include <csignal>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
 
-#include "aeroframe/error.hpp"
 #include "aeroframe/io/number.hpp"
 
 namespace aeroframe::io {
-
-OutputFormat parse_output_format(std::string_view n) {
-  if (n == "table") return OutputFormat::table;
-  if (n == "csv") return OutputFormat::csv;
-  if (n == "tsv") return OutputFormat::tsv;
-  if (n == "json") return OutputFormat::json;
-  if (n == "ndjson" || n == "jsonl") return OutputFormat::ndjson;
-  throw Error("unknown output format \"" + std::string(n) + "\" (table, csv, tsv, json, ndjson)");
-}
-
-// -------------------------------------------------------------------- Writer
-
-Writer::Writer(int fd, std::size_t capacity) : fd_(fd), buf_(capacity), pos_(buf_.data()) {}
-
-void Writer::put(std::string_view s) {
-  char* p = reserve(s.size());
-  std::memcpy(p, s.data(), s.size());
-  pos_ = p + s.size();
-}
-
-void Writer::make_room(std::size_t n) {
-  // Write out the complete lines only and keep the partial last one, so
-  // that whatever stops the process (SIGINT, a kill) leaves whole rows.
-  const std::size_t used = static_cast<std::size_t>(pos_ - buf_.data());
-  const char* nl = static_cast<const char*>(memrchr(buf_.data(), '\n', used));
-  const std::size_t whole = nl ? static_cast<std::size_t>(nl - buf_.data()) + 1 : 0;
-  const std::size_t rest = used - whole;
-  if (whole > 0) {
-    pos_ = buf_.data() + whole;
-    flush();
-    std::memmove(buf_.data(), buf_.data() + whole, rest);
-    pos_ = buf_.data() + rest;
-  }
-  if (buf_.size() - rest < n) {  // a line longer than the buffer: grow it
-    buf_.resize(std::max(2 * buf_.size(), rest + n));
-    pos_ = buf_.data() + rest;
-  }
-}
-
-void Writer::flush() {
-  // Linux cuts a large write(2) short when a fatal signal arrives during it;
-  // with the usual stop signals held until the buffer is out, SIGINT or
-  // SIGTERM kills the process between writes, which end on whole lines.
-  sigset_t stop, old;
-  sigemptyset(&stop);
-  sigaddset(&stop, SIGINT);
-  sigaddset(&stop, SIGTERM);
-  sigaddset(&stop, SIGHUP);
-  pthread_sigmask(SIG_BLOCK, &stop, &old);
-  const char* p = buf_.data();
-  int error = 0;
-  while (p < pos_) {
-    const ssize_t w = ::write(fd_, p, static_cast<std::size_t>(pos_ - p));
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      error = errno;
-      break;
-    }
-    p += w;
-  }
-  pos_ = buf_.data();
-  pthread_sigmask(SIG_SETMASK, &old, nullptr);  // a held signal is delivered here
-  if (error == EPIPE) throw BrokenPipe{};
-  if (error) throw WriteError(std::string("write error: ") + std::strerror(error));
-}
-
-// ---------------------------------------------------------------- helpers
 
 std::string json_string(std::string_view s) {
   std::string o = "\"";
@@ -120,10 +47,162 @@ std::string json_string(std::string_view s) {
   return o + "\"";
 }
 
+bool is_json_number(std::string_view s) {
+  std::size_t i = 0;
+  auto digits = [&] {
+    const std::size_t b = i;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i;
+    return i > b;
+  };
+  if (i < s.size() && s[i] == '-') ++i;
+  if (i < s.size() && s[i] == '0') {
+    ++i;
+  } else if (!digits()) {
+    return false;
+  }
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    if (!digits()) return false;
+  }
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (!digits()) return false;
+  }
+  return i == s.size();
+}
+
 namespace {
 
-// Appends one value as text.
-inline void put_value(Writer& out, double v, bool flag, bool json, int precision) {
+// The text of a quoted CSV field: "a ""b""" -> a "b".  Junk after the
+// closing quote is kept (it was part of the field).
+std::string unquote_csv(std::string_view raw) {
+  std::string s;
+  std::size_t i = raw.find('"');
+  if (i == std::string_view::npos) return std::string(raw);
+  for (++i; i < raw.size(); ++i) {
+    if (raw[i] == '"') {
+      if (i + 1 < raw.size() && raw[i + 1] == '"') {
+        s += '"';
+        ++i;
+        continue;
+      }
+      s.append(raw.substr(i + 1));
+      break;
+    }
+    s += raw[i];
+  }
+  return s;
+}
+
+// The text of a JSON string token ("a\"b" -> a"b); other tokens as written.
+std::string json_text(std::string_view raw) {
+  if (raw.empty() || raw.front() != '"') return std::string(raw);
+  std::string s;
+  for (std::size_t i = 1; i + 1 < raw.size(); ++i) {
+    if (raw[i] != '\\' || i + 2 >= raw.size()) {
+      s += raw[i];
+      continue;
+    }
+    const char e = raw[++i];
+    switch (e) {
+      case 'n': s += '\n'; break;
+      case 't': s += '\t'; break;
+      case 'r': s += '\r'; break;
+      case 'b': s += '\b'; break;
+      case 'f': s += '\f'; break;
+      case 'u': {  // \uXXXX as UTF-8 (surrogate pairs joined)
+        unsigned cp = 0;
+        if (i + 4 < raw.size() && std::sscanf(std::string(raw.substr(i + 1, 4)).c_str(), "%4x", &cp) == 1) {
+          i += 4;
+          if (cp >= 0xD800 && cp < 0xDC00 && i + 6 < raw.size() && raw[i + 1] == '\\' && raw[i + 2] == 'u') {
+            unsigned lo = 0;
+            if (std::sscanf(std::string(raw.substr(i + 3, 4)).c_str(), "%4x", &lo) == 1 && lo >= 0xDC00 && lo < 0xE000) {
+              cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
+              i += 6;
+            }
+          }
+          if (cp < 0x80) {
+            s += static_cast<char>(cp);
+          } else if (cp < 0x800) {
+            s += static_cast<char>(0xC0 | (cp >> 6));
+            s += static_cast<char>(0x80 | (cp & 0x3F));
+          } else if (cp < 0x10000) {
+            s += static_cast<char>(0xE0 | (cp >> 12));
+            s += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+            s += static_cast<char>(0x80 | (cp & 0x3F));
+          } else {
+            s += static_cast<char>(0xF0 | (cp >> 18));
+            s += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
+            s += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+            s += static_cast<char>(0x80 | (cp & 0x3F));
+          }
+        }
+        break;
+      }
+      default: s += e;  // \" \\ \/
+    }
+  }
+  return s;
+}
+
+std::string csv_quoted(std::string_view s) {
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"') q += '"';
+    q += c;
+  }
+  return q + "\"";
+}
+
+bool needs_csv_quotes(std::string_view s) { return s.find_first_of(",\"\n\r") != std::string_view::npos; }
+
+void put_csv_text(Buffer& out, std::string_view s) {
+  if (needs_csv_quotes(s)) out.put(csv_quoted(s));
+  else out.put(s);
+}
+
+// A cell's text as a person reads it (TSV, table): quotes and escapes removed.
+std::string plain_text(const Cell& c) {
+  switch (c.kind) {
+    case Cell::Kind::csv_quoted: return unquote_csv(c.text);
+    case Cell::Kind::json: return json_text(c.text);
+    default: return std::string(c.text);
+  }
+}
+
+}  // namespace
+
+void write_cell(Buffer& out, const Cell& c, OutputFormat format) {
+  if (c.kind == Cell::Kind::absent) {
+    if (format == OutputFormat::json || format == OutputFormat::ndjson) out.put("null");
+    return;
+  }
+  switch (format) {
+    case OutputFormat::csv:
+      if (c.kind == Cell::Kind::csv_quoted) out.put(c.text);  // a CSV field into CSV, as it was
+      else put_csv_text(out, c.kind == Cell::Kind::json ? json_text(c.text) : std::string(c.text));
+      return;
+    case OutputFormat::json:
+    case OutputFormat::ndjson: {
+      if (c.kind == Cell::Kind::json) {  // a JSON value into JSON, as it was
+        out.put(c.text);
+        return;
+      }
+      const std::string t = c.kind == Cell::Kind::csv_quoted ? unquote_csv(c.text) : std::string(c.text);
+      if (t.empty()) out.put("null");
+      else if (is_json_number(t)) out.put(t);  // the number's own digits: 7.155591674745665E-9 stays so
+      else out.put(json_string(t));
+      return;
+    }
+    default: out.put(plain_text(c));
+  }
+}
+
+namespace {
+
+// One number, or a flag, as text.
+inline void put_value(Buffer& out, double v, bool flag, bool json, int precision) {
   if (std::isnan(v)) {  // an absent optional value (the engine lets no other NaN through)
     if (json) out.put("null");
     return;
@@ -139,104 +218,152 @@ inline void put_value(Writer& out, double v, bool flag, bool json, int precision
 
 class DelimitedSink final : public Sink {
  public:
-  DelimitedSink(char delim, std::vector<OutField> f, Writer& out, const SinkOptions& o)
-      : delim_(delim), fields_(std::move(f)), out_(out), precision_(o.precision) {
-    if (!o.header) return;
-    for (std::size_t k = 0; k < fields_.size(); ++k) {
-      if (k) out_.put(delim_);
-      out_.put(fields_[k].name);
+  DelimitedSink(OutputFormat format, std::vector<OutColumn> c, const SinkOptions& o)
+      : format_(format), delim_(format == OutputFormat::tsv ? '\t' : ','), cols_(std::move(c)), opt_(o) {
+    for (const auto& col : cols_) {
+      numbers_only_ = numbers_only_ && (col.kind == OutColumn::Kind::value || col.kind == OutColumn::Kind::flag);
+      numbers_.emplace_back(col.index, col.kind == OutColumn::Kind::flag);
     }
-    out_.put('\n');
   }
 
-  void record(const double* v) override {
-    const std::size_t n = fields_.size();
-    for (std::size_t k = 0; k < n; ++k) {
-      if (k) out_.put(delim_);
-      put_value(out_, v[k], fields_[k].flag, false, precision_);
+  void begin(Buffer& out) override {
+    if (!opt_.header) return;
+    const std::size_t start = out.size();
+    for (std::size_t k = 0; k < cols_.size(); ++k) {
+      if (k) out.put(delim_);
+      if (delim_ == ',') put_csv_text(out, cols_[k].name);
+      else out.put(cols_[k].name);
     }
-    out_.put('\n');
+    if (out.size() == start) out.put("\"\"");  // never an empty line: a reader would skip it
+    out.put('\n');
   }
 
-  void error_record(const double* v, const bool* present, std::string_view, std::uint64_t, std::string_view) override {
-    for (std::size_t k = 0; k < fields_.size(); ++k) {
-      if (k) out_.put(delim_);
-      if (present[k]) put_value(out_, v[k], fields_[k].flag, false, precision_);
+  void record(Buffer& out, const Record& r) override {
+    const std::size_t start = out.size();
+    const bool good = r.error.empty();
+    if (good && numbers_only_ && !cols_.empty()) {  // the common case: numbers only, one reservation
+      char* p = out.reserve(numbers_.size() * (max_number_chars + 1) + 1);
+      for (std::size_t k = 0; k < numbers_.size(); ++k) {
+        if (k) *p++ = delim_;
+        const auto [index, flag] = numbers_[k];
+        const double v = r.values[index];
+        if (flag) *p++ = v != 0 ? '1' : '0';
+        else if (!std::isnan(v)) p = format_number(p, v, opt_.precision);  // NaN: an absent optional result
+      }
+      *p++ = '\n';
+      out.commit(p);
+      return;
     }
-    out_.put('\n');
+    for (std::size_t k = 0; k < cols_.size(); ++k) {
+      if (k) out.put(delim_);
+      const OutColumn& c = cols_[k];
+      switch (c.kind) {
+        case OutColumn::Kind::text: write_cell(out, r.kept[c.index], format_); break;
+        case OutColumn::Kind::error:
+          if (!good) {
+            if (delim_ == ',') put_csv_text(out, r.error);
+            else out.put(r.error);
+          }
+          break;
+        default: {
+          const std::size_t i = good ? c.index : c.error_index;
+          if (r.present[i]) put_value(out, r.values[i], c.kind == OutColumn::Kind::flag, false, opt_.precision);
+        }
+      }
+    }
+    // a record with nothing in it is "" (RFC 4180's empty field): CSV
+    // readers skip an empty line, which would shift every row after it
+    if (out.size() == start) out.put("\"\"");
+    out.put('\n');
   }
 
-  void finish() override {}
+  void finish(Buffer&, bool) override {}
+  std::unique_ptr<Sink> clone() const override { return std::make_unique<DelimitedSink>(*this); }
 
  private:
+  OutputFormat format_;
   char delim_;
-  std::vector<OutField> fields_;
-  Writer& out_;
-  int precision_;
+  std::vector<OutColumn> cols_;
+  SinkOptions opt_;
+  bool numbers_only_ = true;  // no kept text, no error column: a good row is numbers only
+  std::vector<std::pair<std::size_t, bool>> numbers_;  // (value index, flag) of each column
 };
 
 class JsonSink final : public Sink {
  public:
-  JsonSink(bool array, std::vector<OutField> f, Writer& out, const SinkOptions& o)
-      : array_(array), fields_(std::move(f)), out_(out), precision_(o.precision) {
+  JsonSink(bool array, std::vector<OutColumn> c, const SinkOptions& o)
+      : array_(array), format_(array ? OutputFormat::json : OutputFormat::ndjson), cols_(std::move(c)), opt_(o) {
     // m11 ... m33 in a row, in order, are one field: "matrix": [[m11, m12, m13], [...], [...]]
-    for (std::size_t k = 0; k + 9 <= fields_.size() && matrix_at_ == npos; ++k) {
+    for (std::size_t k = 0; k + 9 <= cols_.size() && matrix_at_ == npos; ++k) {
       bool run = true;
-      for (std::size_t e = 0; e < 9; ++e) run = run && fields_[k + e].name == matrix_names[e];
+      for (std::size_t e = 0; e < 9; ++e)
+        run = run && cols_[k + e].name == matrix_names[e] && cols_[k + e].kind == OutColumn::Kind::value;
       if (run) matrix_at_ = k;
     }
-    for (std::size_t k = 0; k < fields_.size(); ++k)
-      keys_.push_back((k ? "," : "{") + json_string(k == matrix_at_ ? "matrix" : fields_[k].name) + ":");
-    if (array_) out_.put('[');
+    for (std::size_t k = 0; k < cols_.size(); ++k)
+      keys_.push_back(json_string(k == matrix_at_ ? "matrix" : cols_[k].name) + ":");
   }
 
-  void record(const double* v) override {
-    begin();
-    for (std::size_t k = 0; k < fields_.size(); ++k) {
-      out_.put(keys_[k]);
+  void begin(Buffer& out) override {
+    if (array_) out.put('[');
+  }
+
+  void record(Buffer& out, const Record& r) override {
+    out.put(array_ ? ",\n{" : "{");
+    bool first = true;
+    auto key = [&](std::size_t k) {
+      if (!first) out.put(',');
+      first = false;
+      out.put(keys_[k]);
+    };
+    const bool good = r.error.empty();
+    for (std::size_t k = 0; k < cols_.size(); ++k) {
+      const OutColumn& c = cols_[k];
+      if (c.kind == OutColumn::Kind::text) {
+        if (r.kept[c.index].kind == Cell::Kind::absent) continue;  // a key the row does not have
+        key(k);
+        write_cell(out, r.kept[c.index], format_);
+        continue;
+      }
+      if (!good) continue;  // a failed row: its kept columns, then line and error
+      if (c.kind == OutColumn::Kind::error) {
+        key(k);
+        out.put("null");
+        continue;
+      }
+      key(k);
       if (k == matrix_at_) {
         for (std::size_t e = 0; e < 9; ++e) {
-          out_.put(e == 0 ? "[[" : e % 3 == 0 ? "],[" : ",");
-          put_value(out_, v[k + e], false, true, precision_);
+          out.put(e == 0 ? "[[" : e % 3 == 0 ? "],[" : ",");
+          put_value(out, r.values[cols_[k + e].index], false, true, opt_.precision);
         }
-        out_.put("]]");
+        out.put("]]");
         k += 8;
         continue;
       }
-      put_value(out_, v[k], fields_[k].flag, true, precision_);
+      put_value(out, r.values[c.index], c.kind == OutColumn::Kind::flag, true, opt_.precision);
     }
-    if (fields_.empty()) out_.put('{');
-    out_.put('}');
-    end();
+    if (!good) {
+      if (!first) out.put(',');
+      out.put(fmt::format("\"{}\":{},\"error\":{}", r.unit, r.line, json_string(r.error)));
+    }
+    out.put(array_ ? "}" : "}\n");
   }
 
-  void error_record(const double*, const bool*, std::string_view unit, std::uint64_t line,
-                    std::string_view message) override {
-    begin();
-    out_.put(fmt::format("{{\"{}\":{},\"error\":{}}}", unit, line, json_string(message)));
-    end();
+  void finish(Buffer& out, bool any) override {
+    if (array_) out.put(any ? "\n]\n" : "]\n");
   }
-
-  void finish() override {
-    if (array_) out_.put(count_ ? "\n]\n" : "]\n");
-  }
+  std::size_t separator() const override { return array_ ? 1 : 0; }
+  std::unique_ptr<Sink> clone() const override { return std::make_unique<JsonSink>(*this); }
 
  private:
-  void begin() {
-    if (array_) out_.put(count_ ? ",\n" : "\n");
-    ++count_;
-  }
-  void end() {
-    if (!array_) out_.put('\n');
-  }
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
   bool array_;
+  OutputFormat format_;
+  std::vector<OutColumn> cols_;
+  SinkOptions opt_;
   std::size_t matrix_at_ = npos;  // where m11 ... m33 start, when they are together
-  std::vector<OutField> fields_;
   std::vector<std::string> keys_;
-  Writer& out_;
-  int precision_;
-  std::uint64_t count_ = 0;
 };
 
 // For people: right-aligned columns.  Widths come from the first
@@ -244,86 +371,81 @@ class JsonSink final : public Sink {
 // widens its line).  A single record prints as a "name  value" list.
 class TableSink final : public Sink {
  public:
-  TableSink(std::vector<OutField> f, Writer& out, const SinkOptions& o)
-      : fields_(std::move(f)), out_(out), opt_(o), width_(fields_.size()) {
-    for (std::size_t k = 0; k < fields_.size(); ++k) width_[k] = fields_[k].name.size();
+  TableSink(std::vector<OutColumn> c, const SinkOptions& o) : cols_(std::move(c)), opt_(o), width_(cols_.size()) {
+    for (std::size_t k = 0; k < cols_.size(); ++k) width_[k] = cols_[k].name.size();
   }
 
-  void record(const double* v) override { cells(v, nullptr); }
+  void begin(Buffer&) override {}
 
-  void error_record(const double* v, const bool* present, std::string_view, std::uint64_t,
-                    std::string_view) override {
-    cells(v, present);
-  }
-
-  void finish() override {
-    if (streaming_) return;
-    if (rows_.size() == 1) {
-      std::size_t w = 0;
-      for (const auto& f : fields_) w = std::max(w, f.name.size());
-      for (std::size_t k = 0; k < fields_.size(); ++k)
-        out_.put(fmt::format("{:<{}}  {}\n", fields_[k].name, w, rows_[0][k]));
-      return;
-    }
-    start_streaming();
-  }
-
- private:
-  static constexpr std::size_t buffered = 256;
-
-  // One row of cells; an absent value (NaN, or not present) is "-".
-  void cells(const double* v, const bool* present) {
-    std::vector<std::string> c(fields_.size());
-    for (std::size_t k = 0; k < fields_.size(); ++k) {
+  void record(Buffer& out, const Record& r) override {
+    std::vector<std::string> cells(cols_.size());
+    for (std::size_t k = 0; k < cols_.size(); ++k) {
+      const OutColumn& c = cols_[k];
       char buf[max_number_chars];
-      if ((present && !present[k]) || std::isnan(v[k])) c[k] = "-";
-      else if (fields_[k].flag) c[k] = v[k] != 0 ? "true" : "false";
-      else c[k].assign(buf, format_number(buf, v[k], opt_.precision));
+      if (c.kind == OutColumn::Kind::text) {
+        cells[k] = r.kept[c.index].kind == Cell::Kind::absent ? "-" : plain_text(r.kept[c.index]);
+      } else if (c.kind == OutColumn::Kind::error) {
+        cells[k] = r.error.empty() ? "-" : std::string(r.error);
+      } else {
+        const std::size_t i = r.error.empty() ? c.index : c.error_index;
+        if (!r.present[i] || std::isnan(r.values[i])) cells[k] = "-";
+        else if (c.kind == OutColumn::Kind::flag) cells[k] = r.values[i] != 0 ? "true" : "false";
+        else cells[k].assign(buf, format_number(buf, r.values[i], opt_.precision));
+      }
     }
-    add(std::move(c));
-  }
-
-  bool hidden(std::size_t k) const { return k < opt_.constant.size() && opt_.constant[k]; }
-
-  void add(std::vector<std::string> cells) {
     if (streaming_) {
-      line(cells);
+      line(out, cells);
       return;
     }
     for (std::size_t k = 0; k < cells.size(); ++k) width_[k] = std::max(width_[k], cells[k].size());
     rows_.push_back(std::move(cells));
-    if (rows_.size() == buffered) start_streaming();
+    if (rows_.size() == buffered) start_streaming(out);
   }
 
-  void start_streaming() {
+  void finish(Buffer& out, bool) override {
+    if (streaming_) return;
+    if (rows_.size() == 1) {
+      std::size_t w = 0;
+      for (const auto& f : cols_) w = std::max(w, f.name.size());
+      for (std::size_t k = 0; k < cols_.size(); ++k) out.put(fmt::format("{:<{}}  {}\n", cols_[k].name, w, rows_[0][k]));
+      return;
+    }
+    start_streaming(out);
+  }
+
+  std::unique_ptr<Sink> clone() const override { return nullptr; }
+
+ private:
+  static constexpr std::size_t buffered = 256;
+
+  void start_streaming(Buffer& out) {
     streaming_ = true;
     if (!rows_.empty()) {  // the constants, once
       std::string pre;
-      for (std::size_t k = 0; k < fields_.size(); ++k)
-        if (hidden(k)) pre += fmt::format("{}{} = {}", pre.empty() ? "# " : ", ", fields_[k].name, rows_[0][k]);
-      if (!pre.empty()) out_.put(pre + "\n");
+      for (std::size_t k = 0; k < cols_.size(); ++k)
+        if (cols_[k].constant) pre += fmt::format("{}{} = {}", pre.empty() ? "# " : ", ", cols_[k].name, rows_[0][k]);
+      if (!pre.empty()) out.put(pre + "\n");
     }
     std::vector<std::string> head;
-    for (const auto& f : fields_) head.push_back(f.name);
-    line(head);
-    for (const auto& r : rows_) line(r);
+    for (const auto& f : cols_) head.push_back(f.name);
+    line(out, head);
+    for (const auto& r : rows_) line(out, r);
     rows_.clear();
   }
 
-  void line(const std::vector<std::string>& cells) {
+  void line(Buffer& out, const std::vector<std::string>& cells) {
     std::string s;
     for (std::size_t k = 0; k < cells.size(); ++k) {
-      if (hidden(k)) continue;
+      if (cols_[k].constant) continue;
       if (!s.empty()) s += "  ";
       s.append(width_[k] > cells[k].size() ? width_[k] - cells[k].size() : 0, ' ');
       s += cells[k];
     }
     s += '\n';
-    out_.put(s);
+    out.put(s);
   }
 
-  std::vector<OutField> fields_;
-  Writer& out_;
+  std::vector<OutColumn> cols_;
   SinkOptions opt_;
   std::vector<std::size_t> width_;
   std::vector<std::vector<std::string>> rows_;
@@ -332,14 +454,13 @@ class TableSink final : public Sink {
 
 }  // namespace
 
-std::unique_ptr<Sink> make_sink(OutputFormat format, std::vector<OutField> fields, Writer& out,
-                                const SinkOptions& options) {
+std::unique_ptr<Sink> make_sink(OutputFormat format, std::vector<OutColumn> columns, const SinkOptions& options) {
   switch (format) {
-    case OutputFormat::csv: return std::make_unique<DelimitedSink>(',', std::move(fields), out, options);
-    case OutputFormat::tsv: return std::make_unique<DelimitedSink>('\t', std::move(fields), out, options);
-    case OutputFormat::json: return std::make_unique<JsonSink>(true, std::move(fields), out, options);
-    case OutputFormat::ndjson: return std::make_unique<JsonSink>(false, std::move(fields), out, options);
-    default: return std::make_unique<TableSink>(std::move(fields), out, options);
+    case OutputFormat::csv:
+    case OutputFormat::tsv: return std::make_unique<DelimitedSink>(format, std::move(columns), options);
+    case OutputFormat::json: return std::make_unique<JsonSink>(true, std::move(columns), options);
+    case OutputFormat::ndjson: return std::make_unique<JsonSink>(false, std::move(columns), options);
+    default: return std::make_unique<TableSink>(std::move(columns), options);
   }
 }
 

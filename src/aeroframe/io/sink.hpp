@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the aeroframe authors
-// Where records go: table, CSV, TSV, JSON (an array), NDJSON, through one
-// buffered writer.
+// Where records go: table, CSV, TSV, JSON (an array), NDJSON.
 //
-// A record is a fixed array of doubles, one per output field, named once
-// when the sink is made.  Numbers are shortest round-trip (or N significant
-// digits); -0 prints as 0; flags print as true/false in JSON and 1/0
-// elsewhere.  Nothing non-finite reaches a sink: the engine rejects it.
+// A record's layout is fixed when the sink is made: a list of columns, each
+// a number (an input or a result), a flag, the text of a kept input column,
+// or the row's error message.  Numbers are shortest round-trip (or N
+// significant digits); -0 prints as 0; flags print as true/false in JSON
+// and 1/0 elsewhere; a kept column keeps its bytes where the output format
+// allows (see write_cell).  Sinks format into a Buffer; they hold no state
+// between records except the table, which is for people and runs alone.
 #pragma once
 
 #include <array>
@@ -16,41 +18,11 @@
 #include <string_view>
 #include <vector>
 
-#include "aeroframe/error.hpp"
+#include "aeroframe/io/buffer.hpp"
+#include "aeroframe/io/format.hpp"
+#include "aeroframe/io/row.hpp"
 
 namespace aeroframe::io {
-
-enum class OutputFormat { automatic, table, csv, tsv, json, ndjson };
-OutputFormat parse_output_format(std::string_view name);  // throws Error
-
-/// Thrown by Writer when the reader of a pipe has gone away.
-struct BrokenPipe {};
-/// Thrown by Writer when a write fails for any other reason (a full disk).
-struct WriteError : Error {
-  using Error::Error;
-};
-
-/// Buffered write(2) to a file descriptor; one system call per 64 KiB.
-class Writer {
- public:
-  explicit Writer(int fd, std::size_t capacity = std::size_t{1} << 16);
-  /// Room for n bytes; write them, then commit(end).
-  char* reserve(std::size_t n) {
-    if (static_cast<std::size_t>(buf_.data() + buf_.size() - pos_) < n) make_room(n);
-    return pos_;
-  }
-  void commit(char* end) { pos_ = end; }
-  void put(std::string_view s);
-  void put(char c) { *reserve(1) = c; ++pos_; }
-  /// Writes everything out; throws BrokenPipe, or Error on a write error.
-  void flush();
-
- private:
-  void make_room(std::size_t n);
-  int fd_;
-  std::vector<char> buf_;
-  char* pos_;
-};
 
 /// The fields of a matrix in a record, row by row.  JSON output writes them
 /// together as one key, "matrix": [[m11, m12, m13], [...], [...]], and JSON
@@ -58,38 +30,68 @@ class Writer {
 inline constexpr std::array<std::string_view, 9> matrix_names = {"m11", "m12", "m13", "m21", "m22",
                                                                 "m23", "m31", "m32", "m33"};
 
-struct OutField {
+struct OutColumn {
+  enum class Kind { value, flag, text, error };
   std::string name;
-  bool flag = false;  ///< 0/1 value shown as a boolean
+  Kind kind = Kind::value;
+  std::size_t index = 0;  ///< value, flag: into Record::values; text: into Record::kept
+  /// value: the value shown for a failed row (a result named as an input,
+  /// --quat in and --as quat out, shows the input as it came)
+  std::size_t error_index = 0;
+  bool constant = false;  ///< table only: the same on every row, shown once above the columns
 };
 
-class Sink {
- public:
-  virtual ~Sink() = default;
-  /// One good record: values[k] for field k.
-  virtual void record(const double* values) = 0;
-  /// A failed row, in its place: the fields that are known (present[k])
-  /// are written, the others left empty; JSON gets {"<unit>":N,"error":...}.
-  virtual void error_record(const double* values, const bool* present, std::string_view unit,
-                            std::uint64_t line, std::string_view message) = 0;
-  /// After the last record (closes a JSON array, prints a buffered table).
-  virtual void finish() = 0;
+/// One record for a sink.  values[k] is valid where present[k]; NaN in a
+/// present value means an absent optional result (empty, or null in JSON).
+struct Record {
+  const double* values = nullptr;
+  const char* present = nullptr;
+  const Cell* kept = nullptr;
+  std::uint64_t line = 0;
+  std::string_view unit = "line";  ///< "line" for batch input, "row" for sweeps
+  std::string_view error;          ///< empty for a good row
 };
 
 struct SinkOptions {
   int precision = 0;   ///< 0: shortest round-trip
   bool header = true;  ///< CSV/TSV header row
-  /// table only: fields that hold the same value on every row (constants of
-  /// the command line); with several rows they are shown once, above the
-  /// columns, as "# name = value".
-  std::vector<bool> constant;
 };
 
-std::unique_ptr<Sink> make_sink(OutputFormat format, std::vector<OutField> fields, Writer& out,
-                                const SinkOptions& options);
+class Sink {
+ public:
+  virtual ~Sink() = default;
+  /// What comes before the first record: a CSV/TSV header row, '[' of a JSON array.
+  virtual void begin(Buffer& out) = 0;
+  /// A good record, or a failed row in its place: the known values and the
+  /// kept text are written, the results left empty (JSON: {"line":N,"error":...}
+  /// with the kept columns).
+  virtual void record(Buffer& out, const Record& r) = 0;
+  /// After the last record: closes a JSON array, prints a buffered table.
+  virtual void finish(Buffer& out, bool any_record) = 0;
+  /// Bytes at the start of the first record that go only between records
+  /// (the ',' of a JSON array: every record starts ",\n"): the writer drops
+  /// them from the first record of the output.
+  virtual std::size_t separator() const { return 0; }
+  /// A copy for another thread; null when the sink keeps state across
+  /// records (the table).
+  virtual std::unique_ptr<Sink> clone() const = 0;
+};
+
+std::unique_ptr<Sink> make_sink(OutputFormat format, std::vector<OutColumn> columns, const SinkOptions& options);
 
 /// s as a JSON string (quotes included), control characters escaped and
 /// invalid UTF-8 replaced by U+FFFD, so the output is always valid JSON.
 std::string json_string(std::string_view s);
+
+/// True when s is a number as JSON writes it (no '+', no leading zeros,
+/// digits on both sides of a '.').
+bool is_json_number(std::string_view s);
+
+/// A kept cell written in `format` (csv, tsv, json, ndjson, table): the
+/// input's bytes where that format can hold them (a CSV field into CSV as
+/// it was; a JSON value into JSON as it was; a number into JSON as a
+/// number), converted only where it must be (a CSV field with a comma is
+/// quoted, a JSON string into CSV is its text).
+void write_cell(Buffer& out, const Cell& cell, OutputFormat format);
 
 }  // namespace aeroframe::io

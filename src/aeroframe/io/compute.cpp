@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
+#include "aeroframe/io/compute.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "aeroframe/degrees.hpp"
+
+namespace aeroframe::io {
+
+namespace {
+bool angular(Unit u) { return u == Unit::angle || u == Unit::rate; }
+}  // namespace
+
+ComputeStage::ComputeStage(Spec spec, std::vector<SlotSource> sources, const Units& units, DescribeError describe)
+    : spec_(std::move(spec)), sources_(std::move(sources)), nin_(spec_.inputs().size()),
+      nout_(spec_.outputs().size()), input_radians_(units.input_radians), heading360_(units.heading360),
+      describe_(std::move(describe)) {
+  in_.assign(nin_, 0.0);
+  for (std::size_t k = 0; k < nin_; ++k)
+    if (sources_[k].kind == SlotSource::Kind::row) row_slots_.push_back(k);
+  out_.assign(nout_ + 1, 0.0);
+  // what each slot needs, decided once: the row loop only moves doubles
+  for (const auto& f : spec_.inputs()) {
+    in_rad_.push_back(units.input_radians && angular(f.unit));
+    // the slack of 1e-9: pi/2 rad is 90.00000000000001 degrees
+    in_limit_.push_back(f.limit > 0 ? f.limit + 1e-9 : HUGE_VAL);
+  }
+  for (std::size_t k = 0; k < nout_; ++k) {
+    const Field& f = spec_.outputs()[k];
+    out_wrap_.push_back(f.wrap == Wrap::heading && !heading360_ ? Wrap::pm180 : f.wrap);
+    out_scale_.push_back(units.output_radians && angular(f.unit) ? degree : 1.0);
+    if (f.unit == Unit::flag && !f.warning.empty()) warnings_.emplace_back(k, f.warning);
+  }
+}
+
+void ComputeStage::init(double* rec, char* present) const {
+  for (std::size_t s = 0; s < nin_; ++s) {
+    rec[s] = sources_[s].constant;
+    present[s] = 1;
+  }
+}
+
+void ComputeStage::apply(RowData& row, double* rec, char* present) {
+  for (const std::size_t s : row_slots_) {
+    rec[s] = row.value[s];
+    present[s] = row.present[s];
+  }
+  std::string& err = row.error;
+  if (err.empty()) {
+    for (std::size_t s = 0; s < nin_; ++s) {
+      in_[s] = in_rad_[s] ? to_degrees(rec[s]) : rec[s];
+      if (!(std::fabs(in_[s]) <= in_limit_[s])) {
+        const Field& f = spec_.inputs()[s];
+        err = fmt::format("{}: {} is out of range: |{}| must be at most {}", f.name, rec[s], f.name,
+                          input_radians_ ? "pi/2 rad" : fmt::format("{} degrees", f.limit));
+        break;
+      }
+    }
+  }
+  if (err.empty()) {
+    try {
+      spec_.kernel(RowRef(in_.data(), out_.data()));
+      for (std::size_t k = 0; k < nout_; ++k) {
+        double v = out_[k];
+        if (!std::isfinite(v) && !(spec_.outputs()[k].optional && std::isnan(v)))
+          throw Error(spec_.outputs()[k].name + ": the result is not finite");
+        if (out_wrap_[k] == Wrap::pm180) v = wrap180(v);
+        else if (out_wrap_[k] == Wrap::heading) v = wrap360(v);
+        rec[nin_ + k] = v * out_scale_[k];
+      }
+    } catch (const Error& e) {
+      err = describe_ ? describe_(e) : std::string(e.what());
+    }
+  }
+  const char ok = err.empty();
+  for (std::size_t k = 0; k < nout_; ++k) present[nin_ + k] = ok;
+}
+
+}  // namespace aeroframe::io

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
+// A row's inputs through the command's kernel: the values of the columns and
+// the command-line constants, converted from the user's unit to degrees,
+// checked against their ranges, the kernel, then each result checked
+// (finite), wrapped to its documented range and converted to the user's
+// unit.  One ComputeStage per thread.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "aeroframe/io/row.hpp"
+#include "aeroframe/io/spec.hpp"
+
+namespace aeroframe::io {
+
+/// The angle unit of each side (--input-units, --output-units).
+struct Units {
+  bool input_radians = false;
+  bool output_radians = false;
+  bool heading360 = false;  ///< --heading 360: psi and chi in [0, 360)
+};
+
+/// Where an input slot's value comes from.
+struct SlotSource {
+  enum class Kind { row, constant } kind = Kind::row;  ///< row: a column, or a sweep, fills RowData
+  double constant = 0;
+};
+
+/// How a library error reads in a row's message: a program may name its own
+/// way of setting the parameter the error is about (the CLI adds "--tol").
+using DescribeError = std::function<std::string(const Error&)>;
+
+class ComputeStage {
+ public:
+  ComputeStage(Spec spec, std::vector<SlotSource> sources, const Units& units, DescribeError describe = {});
+
+  /// Writes the constants into a record buffer, once: apply() then fills
+  /// only what the rows give.
+  void init(double* rec, char* present) const;
+  /// The record of a row: rec[0, n_in) the inputs as given (user units),
+  /// rec[n_in, n_in + n_out) the results (user units); present[k] says
+  /// which are known.  A row that fails gets row.error and no results.
+  void apply(RowData& row, double* rec, char* present);
+
+  std::size_t inputs() const { return nin_; }
+  std::size_t width() const { return nin_ + nout_; }
+  const Spec& spec() const { return spec_; }
+  /// Flag outputs that warn when set: (index among outputs, message).
+  const std::vector<std::pair<std::size_t, std::string>>& warnings() const { return warnings_; }
+
+ private:
+  Spec spec_;
+  std::vector<SlotSource> sources_;
+  std::vector<std::size_t> row_slots_;  // the slots the rows fill (columns, sweeps)
+  std::size_t nin_, nout_;
+  bool input_radians_;
+  std::vector<double> in_, out_, in_limit_, out_scale_;
+  std::vector<char> in_rad_;
+  std::vector<Wrap> out_wrap_;  // none, pm180, or heading as pm180 / wrap360
+  bool heading360_;
+  std::vector<std::pair<std::size_t, std::string>> warnings_;
+  DescribeError describe_;
+};
+
+}  // namespace aeroframe::io

@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
+// Reading the input in chunks: whole lines (delimited text, NDJSON) or
+// whole elements (a JSON array), each chunk handed to a worker as it is.
+//
+// The reader owns no row: it only cuts.  The start of the input can be
+// looked at before anything is cut (peek), which is how the header and the
+// keys of the first good JSON records are found before planning.
+#pragma once
+
+#include <simdjson.h>
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "aeroframe/io/buffer.hpp"
+#include "aeroframe/io/json_array.hpp"
+
+namespace aeroframe::io {
+
+/// A piece of the input and what became of it.
+struct Chunk {
+  std::uint64_t seq = 0;
+  /// Input bytes, whole lines or elements; readable SIMDJSON_PADDING past size.
+  std::vector<char> bytes;
+  std::size_t offset = 0;  ///< where the chunk's text starts in bytes
+  std::size_t size = 0;
+  std::uint64_t first_line = 1;   ///< the line number of bytes[0]
+  std::vector<Element> elements;  ///< JSON array: the elements, at offsets into bytes
+  std::string fatal;              ///< the input cannot go on after this chunk: why ("line N: ...")
+  std::uint64_t sweep_begin = 0, sweep_end = 0;  ///< sweeps: the row indexes [begin, end)
+  // what the worker made of it
+  Buffer out, err;
+  std::uint64_t lines = 0;  ///< lines seen (delimited and NDJSON)
+  bool failed = false;      ///< a row failed
+  bool stop = false;        ///< --on-error abort stopped in this chunk
+  bool records = false;     ///< out holds a record
+
+  std::string_view text() const { return {bytes.data() + offset, size}; }
+  void reset() {
+    offset = size = 0;
+    elements.clear();
+    fatal.clear();
+    out.clear();
+    err.clear();
+    lines = 0;
+    failed = stop = records = false;
+  }
+};
+
+class InputReader {
+ public:
+  /// `chunk`: the bytes one read(2) asks for.
+  explicit InputReader(int fd, std::size_t chunk = std::size_t{1} << 18);
+
+  /// The input from the current position on, at least n bytes unless it
+  /// ends first; nothing is consumed.  Throws Error on a read error.
+  std::string_view peek(std::size_t n);
+  /// What is read and not consumed; reads once when that is nothing.
+  std::string_view pending() { return peek(1); }
+  /// One more read(2) onto what is pending (it may wait for a pipe); false
+  /// at the end of the input.
+  bool read_more() { return fill(); }
+  /// True when nothing is left to read.
+  bool at_end();
+  /// Consumes the first `bytes` of what peek shows, holding `lines` lines.
+  void skip(std::size_t bytes, std::uint64_t lines);
+  /// The line number of the next byte.
+  std::uint64_t line() const { return line_; }
+  /// Sets the line number of the next byte (after a chunk's lines were
+  /// counted by the worker that handled it).
+  void set_line(std::uint64_t l) { line_ = l; }
+
+  /// Cuts the next chunk of whole lines (the last line of the input may
+  /// lack its newline): one read(2), more only for a line longer than that.
+  /// With count_lines, the lines are counted here and line() moves on
+  /// (threads); else the caller counts them.  False at the end.
+  bool next_lines(Chunk& c, bool count_lines);
+  /// Cuts the next chunk of whole JSON array elements.  False at the end;
+  /// c.fatal is set when the array is broken (its earlier elements are in c).
+  bool next_elements(Chunk& c);
+
+ private:
+  bool fill();  // one read(2) into pending_; false at the end
+  int fd_;
+  std::size_t chunk_;
+  std::vector<char> pending_;  // read and not yet handed out
+  std::size_t begin_ = 0, end_ = 0;
+  bool eof_ = false, broken_ = false;
+  std::uint64_t line_ = 1;
+  JsonArrayFramer framer_;
+  std::size_t framed_ = 0;  // pending_ bytes [begin_, framed_) are already fed to the framer
+};
+
+/// The next line of `text` from `pos` (without '\n' and a final '\r'); pos
+/// moves past it.  False at the end.
+inline bool next_line(std::string_view text, std::size_t& pos, std::string_view& line) {
+  if (pos >= text.size()) return false;
+  const std::size_t nl = text.find('\n', pos);
+  const std::size_t e = nl == std::string_view::npos ? text.size() : nl;
+  line = text.substr(pos, e - pos);
+  pos = nl == std::string_view::npos ? text.size() : nl + 1;
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  return true;
+}
+
+/// A line that holds no row: blank, or a # comment.
+inline bool skippable(std::string_view line) {
+  std::size_t i = 0;
+  while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+  return i == line.size() || line[i] == '#';
+}
+
+}  // namespace aeroframe::io

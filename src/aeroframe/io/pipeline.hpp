@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
+// The ordered pipeline: one reader cuts the input into chunks, workers turn
+// each chunk into output bytes, and the caller's thread writes the chunks in
+// input order as soon as each one and all before it are done.
+//
+//   reader thread:  cut chunk k (whole lines, whole JSON elements, or a
+//                   range of sweep rows) -> work queue
+//   N workers:      parse, compute, format chunk k into its own buffers
+//   this thread:    write chunk k's records to stdout, its messages to
+//                   stderr, then chunk k+1 ...
+//
+// A fixed set of chunks circulates (2 N + 2), so memory stays flat whatever
+// the row count.  The first chunk is handled on this thread alone: an input
+// that fits in one chunk (a one-liner, a few rows) starts no thread.  With
+// --on-error abort the first bad row in input order ends the output: later
+// chunks, done or not, are dropped.
+#pragma once
+
+#include <functional>
+#include <memory>
+
+#include "aeroframe/io/input.hpp"
+#include "aeroframe/io/sink.hpp"
+
+namespace aeroframe::io {
+
+/// Where chunks come from.
+class ChunkSource {
+ public:
+  virtual ~ChunkSource() = default;
+  /// Cuts the next chunk; false at the end.  `threaded`: the lines of a
+  /// chunk must be counted here (a worker elsewhere needs its first line).
+  virtual bool next(Chunk& c, bool threaded) = 0;
+  /// After this thread handled chunk c itself (no threads yet).
+  virtual void handled(const Chunk&) {}
+  /// True when the next read may block forever (a pipe, a terminal): a
+  /// reader stopped early is then left behind, not joined.
+  virtual bool may_block() const { return false; }
+};
+
+/// Handles one chunk; false when the run must stop after it (abort).
+using ChunkHandler = std::function<bool(Chunk&)>;
+
+struct PipelineOutput {
+  int out_fd = 1, err_fd = 2;
+  std::size_t separator = 0;  ///< Sink::separator(): dropped from the first record
+};
+
+struct PipelineResult {
+  bool failed = false;       ///< a row failed, or the input broke off
+  bool any_record = false;   ///< a record was written
+  bool broken_pipe = false;  ///< the reader of our output went away
+};
+
+/// Runs every chunk of `source` through a handler made by `make_handler`
+/// (one per thread) and writes them in order.  threads <= 1: all on this
+/// thread.  Throws WriteError, or Error from the source (a read error).
+PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source,
+                            const std::function<ChunkHandler()>& make_handler, int threads,
+                            const PipelineOutput& output);
+
+}  // namespace aeroframe::io

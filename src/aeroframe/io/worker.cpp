@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
+#include "aeroframe/io/worker.hpp"
+
+#include <fmt/format.h>
+
+namespace aeroframe::io {
+
+Worker::Worker(const Plan& plan, Sink& sink)
+    : plan_(plan), sink_(sink), stage_(plan.spec, plan.sources, plan.units, plan.describe_error), unit_(plan.kind == RowKind::sweeps ? "row" : "line") {
+  if (plan.kind == RowKind::delimited) delimited_.emplace(plan.input_format, plan.column_targets, plan.column_labels);
+  if (plan.kind == RowKind::ndjson || plan.kind == RowKind::json_array) json_.emplace(plan.keys);
+  row_.value.assign(stage_.inputs(), 0.0);
+  row_.present.assign(stage_.inputs(), 0);
+  row_.kept.assign(plan.kept, Cell{});
+  rec_.assign(stage_.width() + 1, 0.0);
+  present_.assign(stage_.width() + 1, 0);
+  stage_.init(rec_.data(), present_.data());
+}
+
+// One parsed row (in row_) through the stage and the sink.  False: stop.
+bool Worker::handle(Chunk& c, std::uint64_t line) {
+  stage_.apply(row_, rec_.data(), present_.data());
+  line += plan_.line_offset;
+  // "line N: ", made only for a diagnostic (not on every good row)
+  auto diag = [&](std::string_view msg) {
+    c.err.put(plan_.one_liner ? fmt::format("aeroframe: {}\n", msg) : fmt::format("aeroframe: {} {}: {}\n", unit_, line, msg));
+  };
+  Record r{rec_.data(), present_.data(), row_.kept.data(), line, unit_, row_.error};
+  if (row_.error.empty()) {
+    for (const auto& [k, warning] : stage_.warnings())
+      if (rec_[stage_.inputs() + k] != 0) diag("warning: " + warning);
+    sink_.record(c.out, r);
+    c.records = true;
+    return true;
+  }
+  c.failed = true;
+  diag(row_.error);
+  if (plan_.on_error == OnError::abort) {
+    c.stop = true;
+    return false;
+  }
+  if (plan_.on_error == OnError::record) {
+    sink_.record(c.out, r);
+    c.records = true;
+  }
+  return true;
+}
+
+bool Worker::process(Chunk& c) {
+  switch (plan_.kind) {
+    case RowKind::delimited:
+    case RowKind::ndjson: {
+      const std::string_view text = c.text();
+      std::size_t pos = 0;
+      std::string_view line;
+      std::uint64_t n = c.first_line;
+      for (; next_line(text, pos, line); ++n) {
+        ++c.lines;
+        if (skippable(line)) continue;
+        row_.line = n;
+        if (delimited_) {
+          delimited_->parse(line, row_);
+        } else {
+          const std::size_t at = static_cast<std::size_t>(line.data() - c.bytes.data());
+          json_->parse(line.data(), line.size(), c.bytes.size() - at, row_);
+        }
+        if (!handle(c, n)) return false;
+      }
+      break;
+    }
+    case RowKind::json_array:
+      for (const Element& e : c.elements) {
+        row_.line = e.line;
+        json_->parse(c.bytes.data() + e.offset, e.length, c.bytes.size() - e.offset, row_);
+        if (!handle(c, e.line)) return false;
+      }
+      break;
+    case RowKind::sweeps:
+      for (std::uint64_t i = c.sweep_begin; i < c.sweep_end; ++i) {
+        // the odometer of the sweeps at row i, last fastest
+        std::uint64_t rest = i;
+        for (std::size_t k = plan_.sweeps.size(); k-- > 0;) {
+          const auto& [slot, sweep] = plan_.sweeps[k];
+          row_.value[slot] = sweep.at(rest % sweep.count);
+          row_.present[slot] = 1;
+          rest /= sweep.count;
+        }
+        row_.error.clear();
+        if (!handle(c, i + 1)) return false;
+      }
+      break;
+  }
+  if (!c.fatal.empty()) {  // the input cannot go on: said after the rows before it
+    c.failed = true;
+    c.err.put("aeroframe: " + c.fatal + "\n");
+  }
+  return true;
+}
+
+}  // namespace aeroframe::io

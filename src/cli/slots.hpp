@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
+// The angle sets of the reference as named slots of a spec: declared once
+// at plan time, read and written by name in a kernel.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aeroframe/angles.hpp"
+#include "aeroframe/io/spec.hpp"
+#include "aeroframe/rotation.hpp"
+#include "app.hpp"
+
+namespace aeroframe::cli {
+
+using Names = std::vector<std::string>;
+inline const Names attitude_names = {"psi", "theta", "phi"};
+inline const Names path_names = {"chi", "gamma", "mu"};
+inline const Names incidence_names = {"alpha", "beta"};
+
+struct AttitudeIn {
+  io::In psi, theta, phi;
+  explicit AttitudeIn(io::Spec& s)
+      : psi(s.input(angle_in("psi"))), theta(s.input(angle_in("theta"))), phi(s.input(angle_in("phi"))) {}
+  Attitude operator()(io::RowRef r) const { return {r[psi], r[theta], r[phi]}; }
+};
+
+struct PathIn {
+  io::In chi, gamma, mu;
+  explicit PathIn(io::Spec& s)
+      : chi(s.input(angle_in("chi"))), gamma(s.input(angle_in("gamma"))), mu(s.input(angle_in("mu"))) {}
+  Path operator()(io::RowRef r) const { return {r[chi], r[gamma], r[mu]}; }
+};
+
+struct IncidenceIn {
+  io::In alpha, beta;
+  explicit IncidenceIn(io::Spec& s) : alpha(s.input(angle_in("alpha"))), beta(s.input(angle_in("beta"))) {}
+  Incidence operator()(io::RowRef r) const { return {r[alpha], r[beta]}; }
+};
+
+/// Three plain inputs as a vector (u v w, vn ve vd, x y z).  With
+/// `optional`, names that are not known are left out and read as 0 (the
+/// wind: any of wn we wd given, the others are zero).
+struct VectorIn {
+  std::optional<io::In> c[3];
+  VectorIn(io::Spec& s, const Names& names, const io::Known* optional = nullptr) {
+    for (int k = 0; k < 3; ++k)
+      if (!optional || io::has(*optional, names[static_cast<std::size_t>(k)]))
+        c[k] = s.input(io::plain(names[static_cast<std::size_t>(k)]));
+  }
+  Vec3 operator()(io::RowRef r) const {
+    return {c[0] ? r[*c[0]] : 0.0, c[1] ? r[*c[1]] : 0.0, c[2] ? r[*c[2]] : 0.0};
+  }
+};
+
+struct AttitudeOut {
+  io::Out psi, theta, phi;
+  explicit AttitudeOut(io::Spec& s)
+      : psi(s.output(angle_out("psi"))), theta(s.output(angle_out("theta"))), phi(s.output(angle_out("phi"))) {}
+  void operator()(io::RowRef r, const Attitude& a) const { r[psi] = a.psi, r[theta] = a.theta, r[phi] = a.phi; }
+};
+
+struct PathOut {
+  io::Out chi, gamma, mu;
+  explicit PathOut(io::Spec& s)
+      : chi(s.output(angle_out("chi"))), gamma(s.output(angle_out("gamma"))), mu(s.output(angle_out("mu"))) {}
+  void operator()(io::RowRef r, const Path& p) const { r[chi] = p.chi, r[gamma] = p.gamma, r[mu] = p.mu; }
+};
+
+}  // namespace aeroframe::cli
