@@ -11,16 +11,23 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(AEROFRAME_WERROR "Treat warnings as errors (CI)" OFF)
-option(AEROFRAME_TESTS "Build the tests" ON)
+option(AEROFRAME_LIBRARY_ONLY "Build and install the library alone: no tool, no row engine, no CLI11, fmt or simdjson" OFF)
+if(AEROFRAME_LIBRARY_ONLY)
+  option(AEROFRAME_TESTS "Build the tests" OFF)
+else()
+  option(AEROFRAME_TESTS "Build the tests" ON)
+endif()
 option(AEROFRAME_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 
 include(GNUInstallDirs)
 
 # Dependencies: Debian packages, found through their CMake packages.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(fmt 9 REQUIRED)
-find_package(CLI11 2 REQUIRED)
-find_package(simdjson REQUIRED)
+if(NOT AEROFRAME_LIBRARY_ONLY)
+  find_package(fmt 9 REQUIRED)
+  find_package(CLI11 2 REQUIRED)
+  find_package(simdjson REQUIRED)
+endif()
 
 # Warnings on every target of ours (a function, not an interface target, so
 # that nothing of it reaches the exported package).
@@ -55,56 +62,65 @@ target_include_directories(aeroframe PUBLIC
 target_link_libraries(aeroframe PUBLIC Eigen3::Eigen)
 aeroframe_warnings(aeroframe)
 target_compile_features(aeroframe PUBLIC cxx_std_20)
-set_target_properties(aeroframe PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(aeroframe PROPERTIES POSITION_INDEPENDENT_CODE ON
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 
-# The row engine: parsing rows, formatting records (testable without the CLI).
-add_library(aeroframe_io STATIC
-  src/aeroframe/io/number.cpp
-  src/aeroframe/io/sweep.cpp
-  src/aeroframe/io/spec.cpp
-  src/aeroframe/io/format.cpp
-  src/aeroframe/io/names.cpp
-  src/aeroframe/io/map.cpp
-  src/aeroframe/io/buffer.cpp
-  src/aeroframe/io/delimited.cpp
-  src/aeroframe/io/json_object.cpp
-  src/aeroframe/io/json_array.cpp
-  src/aeroframe/io/input.cpp
-  src/aeroframe/io/compute.cpp
-  src/aeroframe/io/sink.cpp
-  src/aeroframe/io/worker.cpp
-  src/aeroframe/io/pipeline.cpp
-  src/aeroframe/io/plan.cpp
-  src/aeroframe/io/engine.cpp)
-find_package(Threads REQUIRED)
-target_link_libraries(aeroframe_io PUBLIC aeroframe fmt::fmt simdjson::simdjson Threads::Threads)
-aeroframe_warnings(aeroframe_io)
+if(NOT AEROFRAME_LIBRARY_ONLY)
+  # The row engine: parsing rows, formatting records (testable without the CLI).
+  add_library(aeroframe_io STATIC
+    src/aeroframe/io/number.cpp
+    src/aeroframe/io/sweep.cpp
+    src/aeroframe/io/spec.cpp
+    src/aeroframe/io/format.cpp
+    src/aeroframe/io/names.cpp
+    src/aeroframe/io/map.cpp
+    src/aeroframe/io/buffer.cpp
+    src/aeroframe/io/delimited.cpp
+    src/aeroframe/io/json_object.cpp
+    src/aeroframe/io/json_array.cpp
+    src/aeroframe/io/input.cpp
+    src/aeroframe/io/compute.cpp
+    src/aeroframe/io/sink.cpp
+    src/aeroframe/io/worker.cpp
+    src/aeroframe/io/pipeline.cpp
+    src/aeroframe/io/plan.cpp
+    src/aeroframe/io/engine.cpp)
+  find_package(Threads REQUIRED)
+  target_link_libraries(aeroframe_io PUBLIC aeroframe fmt::fmt simdjson::simdjson Threads::Threads)
+  aeroframe_warnings(aeroframe_io)
 
-# The command-line tool: one file per command over the two libraries.
-add_executable(aeroframe_cli
-  src/cli/main.cpp
-  src/cli/app.cpp
-  src/cli/representations.cpp
-  src/cli/matrix.cpp
-  src/cli/angles.cpp
-  src/cli/rates.cpp
-  src/cli/resolve.cpp
-  src/cli/fin.cpp
-  src/cli/plot.cpp
-  src/cli/symbolic.cpp
-  src/cli/completion.cpp)
-set_target_properties(aeroframe_cli PROPERTIES OUTPUT_NAME aeroframe)
-target_link_libraries(aeroframe_cli PRIVATE aeroframe_io CLI11::CLI11)
-aeroframe_warnings(aeroframe_cli)
+  # The command-line tool: one file per command over the two libraries.
+  add_executable(aeroframe_cli
+    src/cli/main.cpp
+    src/cli/app.cpp
+    src/cli/representations.cpp
+    src/cli/matrix.cpp
+    src/cli/angles.cpp
+    src/cli/rates.cpp
+    src/cli/resolve.cpp
+    src/cli/fin.cpp
+    src/cli/plot.cpp
+    src/cli/symbolic.cpp
+    src/cli/completion.cpp)
+  set_target_properties(aeroframe_cli PROPERTIES OUTPUT_NAME aeroframe)
+  target_link_libraries(aeroframe_cli PRIVATE aeroframe_io CLI11::CLI11)
+  aeroframe_warnings(aeroframe_cli)
 
-# Installation: the tool, its man page and completions, and the library as
-# a CMake package: find_package(aeroframe) + aeroframe::aeroframe.
-install(TARGETS aeroframe_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES man/aeroframe.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
-install(FILES completions/aeroframe.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
-  RENAME aeroframe)
-install(FILES completions/_aeroframe DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
-install(FILES completions/aeroframe.fish DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
+  # Installation: the tool, its man page and completions, and the library as
+  # a CMake package: find_package(aeroframe) + aeroframe::aeroframe.
+  install(TARGETS aeroframe_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES man/aeroframe.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  install(FILES completions/aeroframe.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+    RENAME aeroframe)
+  # Column maps for --map-file NAME: installed under share/aeroframe/maps, and
+  # copied into the build tree (build/share/aeroframe/maps) so that the
+  # built binary finds them the same way, next to itself.
+  file(GLOB aeroframe_maps CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/maps/*.map)
+  file(COPY ${aeroframe_maps} DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/share/aeroframe/maps)
+  install(FILES ${aeroframe_maps} DESTINATION ${CMAKE_INSTALL_DATADIR}/aeroframe/maps)
+  install(FILES completions/_aeroframe DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
+  install(FILES completions/aeroframe.fish DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
+endif()
 
 install(TARGETS aeroframe EXPORT aeroframeTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -133,6 +149,8 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/aeroframeConfigVers
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/aeroframeConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/aeroframeConfigVersion.cmake
   DESTINATION ${AEROFRAME_CMAKE_DIR})
+# MIT: the licence goes with every install, the library alone included.
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 if(AEROFRAME_TESTS)
   enable_testing()

@@ -47,6 +47,9 @@ endforeach()
 # The installed package, used by a small project of its own ({fmt}'s find-package test).
 add_test(NAME install.consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run ${PROJECT_BINARY_DIR})
+# The library alone (-DAEROFRAME_LIBRARY_ONLY=ON): found without CLI11, fmt, simdjson; shared, versioned.
+add_test(NAME install.library_only
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/library_only ${PROJECT_SOURCE_DIR})
 
 # Scale-out: GNU parallel --pipe over chunks gives the bytes of one run.
 add_test(NAME scaleout.parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scaleout.sh $<TARGET_FILE:aeroframe_cli>)

@@ -52,7 +52,7 @@ TEST_CASE("T_b0, T_a0 and T_ba match the reference's expanded matrices") {
   const double phi = GENERATE(take(3, random(-180.0, 180.0)));
   const double cps = cosd(psi), sps = sind(psi), ct = cosd(theta), st = sind(theta), cph = cosd(phi),
                sph = sind(phi);
-  // T_b0 as written in the reference, §3
+  // T_b0 as written in doc/conventions.md, §3
   const Mat3 ref = rows({ct * cps, ct * sps, -st,
                          sph * st * cps - cph * sps, sph * st * sps + cph * cps, sph * ct,
                          cph * st * cps + sph * sps, cph * st * sps - sph * cps, cph * ct});

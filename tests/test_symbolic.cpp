@@ -24,7 +24,7 @@ std::vector<std::string> entries(const sym::Matrix& M, sym::Notation n = sym::No
 }  // namespace
 
 TEST_CASE("T_b0, T_a0 and T_ba expand to the reference's written matrices, entry by entry") {
-  // flight-mechanics.md §3, "Expanded" (with spaces between the factors)
+  // doc/conventions.md §3, T_b0 written out (with spaces between the factors)
   const std::vector<std::string> b0 = {"cθ cψ",           "cθ sψ",           "−sθ",
                                        "sφ sθ cψ − cφ sψ", "sφ sθ sψ + cφ cψ", "sφ cθ",
                                        "cφ sθ cψ + sφ sψ", "cφ sθ sψ − sφ cψ", "cφ cθ"};

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the aeroframe authors
-// The three angle sets of flight mechanics (reference §3), in degrees.
+// The three angle sets of flight mechanics (doc/conventions.md §3), in degrees.
 //
 //   Attitude  (psi, theta, phi)  body Euler angles,        T_b0 = Tx(phi) Ty(theta) Tz(psi)
 //   Path      (chi, gamma, mu)   air-path angles,          T_a0 = Tx(mu)  Ty(gamma) Tz(chi)

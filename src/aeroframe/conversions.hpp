@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the aeroframe authors
 // Conversions between the attitude, incidence and path angle sets, and
-// from velocities (reference §3 and §4).  Angles in degrees.
+// from velocities (doc/conventions.md §3 and §4).  Angles in degrees.
 //
 // The exact conversions come from the matrices, T_a0 = T_ab T_b0 and its
 // siblings, so they hold at any attitude; the small-angle forms are the

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the aeroframe authors
-// Force resolution between frames and the fin sideslip problem (reference §6).
+// Force resolution between frames and the fin sideslip problem (doc/conventions.md §6).
 //
 // A force, a coefficient vector or a moment resolves between frames with
 // the transfer matrices: F_b = T_ba F_a.  In Ra the aerodynamic force is

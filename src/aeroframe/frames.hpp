@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the aeroframe authors
 // The named frames and the transfer matrix between any two of them
-// (reference §1 and §3).
+// (doc/conventions.md §1 and §3).
 //
 // The four frames form one cycle of elementary transfers:
 //

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the aeroframe authors
-// Angular rates (reference §5), in degrees per second, angles in degrees.
+// Angular rates (doc/conventions.md §5), in degrees per second, angles in degrees.
 //
 // Body rates Omega_b0 = (p, q, r) in Rb from the Euler rates of the
 // attitude; the same relations give the aerodynamic rates (p_a, q_a, r_a)

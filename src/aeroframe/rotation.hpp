@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the aeroframe authors
-// Transfer matrices (reference §2): elementary rotations, the twelve Euler
+// Transfer matrices (doc/conventions.md §2): elementary rotations, the twelve Euler
 // sequences, angle extraction with a gimbal-lock policy, DCM validation.
 // Quaternions, axis-angle and rotation vectors: representations.hpp.
 //

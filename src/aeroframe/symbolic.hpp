@@ -2,7 +2,7 @@
 // Copyright (c) 2026 the aeroframe authors
 // Transfer matrices as formulas: products of elementary rotations expanded
 // into sums of products of sines and cosines of named angles, as the
-// reference writes T_b0 (reference §2 and §3).
+// reference writes T_b0 (doc/conventions.md §2 and §3).
 //
 // An Expression is a polynomial in sin and cos of the angles with integer
 // coefficients -- exactly what a product of elementary matrices gives, so

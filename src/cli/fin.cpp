@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the aeroframe authors
 // aeroframe fin: the fin in sideslip (alpha = 0), lateral lift Cy_a and
-// drag Cx from the quadratic of the reference, §6.
+// drag Cx from the quadratic of doc/conventions.md, §6.
 #include "aeroframe/forces.hpp"
 #include "app.hpp"
 

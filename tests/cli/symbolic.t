@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Copyright (c) 2026 the aeroframe authors
 # matrix --symbolic: the matrices as formulas.  T_b0, T_a0 and T_ba are those written in
-# ../shared/reference/flight-mechanics.md §3 (tests/test_symbolic.cpp states them as written and checks every
+# doc/conventions.md §3 (tests/test_symbolic.cpp states them as written and checks every
 # sequence and pair numerically); the other cases follow from them by hand, as each comment says.
 $ aeroframe matrix b/0 --symbolic
 T_b0 = Tx(φ) Ty(θ) Tz(ψ)
