@@ -195,3 +195,128 @@ TEST_CASE("bad inputs are errors that say what is wrong") {
   CHECK_THROWS_WITH(quaternion(AxisAngle{Vec3(1, 0, 0), INFINITY}), "axis-angle has a non-finite component");
   CHECK_THROWS_WITH(quaternion(RotationVector{Vec3(1, std::nan(""), 0)}), "rotation vector has a non-finite component");
 }
+
+// Expected values below are from Python: fractions for exact norms,
+// decimal (100 digits) for the trigonometry of the exact inputs.
+namespace {
+constexpr double tiny = std::numeric_limits<double>::denorm_min();  // 4.9e-324
+}  // namespace
+
+TEST_CASE("unit: any non-zero finite quaternion is a direction, of any size") {
+  using Catch::Matchers::WithinULP;
+  const double r2 = 0.7071067811865476;  // 1/sqrt 2, correctly rounded
+  // (1e-200, 0, 0, 1e-200): q0 = cos(a/2), q3 = sin(a/2): 90 degrees about z
+  const Quaternion a = unit({1e-200, 0, 0, 1e-200});
+  CHECK_THAT(a.q0, WithinULP(r2, 1));
+  CHECK(a.q1 == 0);
+  CHECK(a.q2 == 0);
+  CHECK_THAT(a.q3, WithinULP(r2, 1));
+  const AxisAngle aa = axis_angle(a);
+  CHECK_THAT(aa.angle, WithinAbs(90, 1e-13));
+  CHECK_THAT(aa.axis.z(), WithinULP(1.0, 1));
+  // (1e200, 1e200, 0, 0): 90 degrees about x
+  const Quaternion b = unit({1e200, 1e200, 0, 0});
+  CHECK_THAT(b.q0, WithinULP(r2, 1));
+  CHECK_THAT(b.q1, WithinULP(r2, 1));
+  CHECK(b.q2 == 0);
+  CHECK(b.q3 == 0);
+  // subnormal: 3 and 4 times the smallest double scale exactly, 3/5 and 4/5
+  const Quaternion c = unit({0, 0, 3 * tiny, -4 * tiny});
+  CHECK(c.q0 == 0);  // a half turn, canonical: the largest |q_i| positive
+  CHECK(c.q2 == -0.6);
+  CHECK(c.q3 == 0.8);
+  CHECK(unit({tiny, 0, 0, 0}).q0 == 1);
+  // the largest doubles: |q| = 2 * 1.8e308 would overflow unscaled
+  const Quaternion d = unit({-1.7976931348623157e308, 0, 0, -1.7976931348623157e308});
+  CHECK_THAT(d.q0, WithinULP(r2, 1));
+  CHECK_THAT(d.q3, WithinULP(r2, 1));
+  // an ordinary quaternion: what normalised gives, to the bit
+  const Quaternion e = unit({0.5, -0.5, 0.5, 0.5000000001});
+  const Quaternion f = normalised({0.5, -0.5, 0.5, 0.5000000001}, 1e-9);
+  CHECK((e.q0 == f.q0 && e.q1 == f.q1 && e.q2 == f.q2 && e.q3 == f.q3));
+  // no tolerance: (2, 0, 0, 0) is the identity
+  CHECK(unit({2, 0, 0, 0}).q0 == 1);
+  CHECK_THROWS_WITH(unit({0, 0, 0, 0}), Catch::Matchers::Equals("quaternion (0, 0, 0, 0) has no direction"));
+  CHECK_THROWS_WITH(unit({0, -0.0, 0, 0}), Contains("has no direction"));
+  CHECK_THROWS_WITH(unit({NAN, 1, 0, 0}), Contains("non-finite"));
+  CHECK_THROWS_WITH(unit({1, INFINITY, 0, 0}), Contains("non-finite"));
+}
+
+TEST_CASE("normalised and matrix form |q| without overflow or underflow") {
+  // |q| = 1e155 and 1e-170: the message gives them, not inf or 0
+  CHECK_THROWS_WITH(normalised({1e155, 0, 0, 0}, 1e-9), Contains("|q| = 1e+155"));
+  CHECK_THROWS_WITH(normalised({0, 1e-170, 0, 0}, 1e-9), Contains("|q| = 1e-170"));
+  CHECK_THROWS_WITH(normalised({1e308, 1e308, 0, 0}, 1e-9), Contains("|q| = 1.414213562e+308"));
+  CHECK_THROWS_WITH(normalised({1.5e308, 1.5e308, 0, 0}, 1e-9), Contains("|q| = inf"));  // 2.1e308: beyond
+  CHECK_THROWS_WITH(normalised({NAN, 0, 0, 0}, 1e-9), Contains("non-finite"));
+  // T does not depend on |q|: 2^k q gives the same matrix
+  const Mat3 Tx90 = (Mat3() << 1, 0, 0, 0, 0, 1, 0, -1, 0).finished();
+  CHECK(max_diff(matrix({1e200, 1e200, 0, 0}), Tx90) <= 2 * eps);
+  CHECK(max_diff(matrix({1e-200, 1e-200, 0, 0}), Tx90) <= 2 * eps);
+  CHECK(max_diff(matrix({3 * tiny, 3 * tiny, 0, 0}), Tx90) <= 2 * eps);
+  CHECK_THROWS_WITH(matrix({0, 0, 0, 0}), Contains("has no direction"));
+  CHECK_THROWS_WITH(matrix({1, 0, NAN, 0}), Contains("non-finite"));
+}
+
+TEST_CASE("axis-angle: an axis of any non-zero length is a direction") {
+  const double c15 = 0.9659258262890683, s15 = 0.25881904510252074, s15r2 = 0.18301270189221933;  // sin 15 / sqrt 2
+  const Quaternion a = quaternion(AxisAngle{{1e155, 1e155, 0}, 30});  // |axis|^2 = 2e310 overflows unscaled
+  CHECK_THAT(a.q0, WithinAbs(c15, 2e-16));
+  CHECK_THAT(a.q1, WithinAbs(s15r2, 2e-16));
+  CHECK_THAT(a.q2, WithinAbs(s15r2, 2e-16));
+  CHECK(a.q3 == 0);
+  const double axes[] = {2e-162, 1e-170, 1e-300, 5 * tiny, 1.7976931348623157e308};
+  for (double x : axes) {
+    const Quaternion q = quaternion(AxisAngle{{x, 0, 0}, 30});
+    CHECK_THAT(q.q0, WithinAbs(c15, 2e-16));
+    CHECK_THAT(q.q1, WithinAbs(s15, 2e-16));  // 0.2329 for 2e-162 before: its square is subnormal
+  }
+  CHECK_THROWS_WITH(quaternion(AxisAngle{{0, 0, 0}, 30}), Contains("the axis (0, 0, 0) has no direction"));
+  CHECK_THROWS_WITH(quaternion(AxisAngle{{0, -0.0, 0}, 30}), Contains("the axis (0, 0, 0) has no direction"));
+}
+
+TEST_CASE("rotation vectors of tiny and huge components") {
+  using Catch::Matchers::WithinRel;
+  using Catch::Matchers::WithinULP;
+  // 1e-300 degrees about x: q1 = sin(0.5e-300 degrees), representable
+  const Quaternion a = quaternion(RotationVector{{1e-300, 0, 0}});
+  CHECK(a.q0 == 1);
+  CHECK_THAT(a.q1, WithinRel(8.726646259971648e-303, 4 * eps));
+  // (3e-200, 0, 4e-200): 5e-200 degrees about (0.6, 0, 0.8)
+  const Quaternion b = quaternion(RotationVector{{3e-200, 0, 4e-200}});
+  CHECK(b.q0 == 1);
+  CHECK_THAT(b.q1, WithinRel(2.617993877991494e-202, 4 * eps));
+  CHECK(b.q2 == 0);
+  CHECK_THAT(b.q3, WithinRel(3.490658503988659e-202, 4 * eps));
+  // 1e-310 degrees: subnormal; q1 = 1e-310 pi / 360, on the subnormal grid
+  CHECK_THAT(quaternion(RotationVector{{1e-310, 0, 0}}).q1, WithinULP(8.72664625995e-313, 1));
+  // 1e155 degrees about x: a/2 = 5e154 = 152 (mod 360), q = -(cos 152, sin 152, 0, 0)
+  const Quaternion c = quaternion(RotationVector{{1e155, 0, 0}});
+  CHECK_THAT(c.q0, WithinAbs(0.882947592858927, 2e-16));
+  CHECK_THAT(c.q1, WithinAbs(-0.46947156278589075, 2e-16));
+  CHECK_THROWS_WITH(quaternion(RotationVector{{1.5e308, 1.5e308, 0}}), Contains("more than the largest double"));
+}
+
+TEST_CASE("axis_angle and rotation_vector of quaternions with a tiny vector part") {
+  using Catch::Matchers::WithinRel;
+  using Catch::Matchers::WithinULP;
+  const double r2 = 0.7071067811865476;
+  // |v| = sqrt(2) 1e-170, whose square underflows: 2 |v| radians
+  const AxisAngle a = axis_angle({1, 1e-170, 1e-170, 0});
+  CHECK_THAT(a.angle, WithinRel(1.6205693690827908e-168, 4 * eps));
+  CHECK_THAT(a.axis.x(), WithinULP(r2, 1));
+  CHECK_THAT(a.axis.y(), WithinULP(r2, 1));
+  const RotationVector r = rotation_vector({1, 1e-170, 1e-170, 0});
+  CHECK_THAT(r.r.x(), WithinRel(1.1459155902616464e-168, 4 * eps));
+  CHECK_THAT(r.r.y(), WithinRel(1.1459155902616464e-168, 4 * eps));
+  CHECK(r.r.z() == 0);
+  // subnormal vector part (3, 4, 0) tiny: axis (0.6, 0.8, 0), angle 2 * 5 tiny
+  // radians = 2.83e-321 degrees (573 tiny)
+  const AxisAngle b = axis_angle({1, 3 * tiny, 4 * tiny, 0});
+  CHECK(b.angle == 2.83e-321);
+  CHECK(b.axis.x() == 0.6);
+  CHECK(b.axis.y() == 0.8);
+  // and the plain cases stay: identity, half turn
+  CHECK(axis_angle({1, 0, 0, 0}).angle == 0);
+  CHECK(axis_angle({0, 1e-300, 0, 0}).angle == 180);
+}

@@ -49,37 +49,65 @@ struct RotationVector {
 /// @return the canonical unit quaternion.
 Quaternion quaternion(const Mat3& T);
 /// The transfer matrix of a quaternion, divided by |q|² (which for a unit
-/// quaternion removes the rounding of its components).
-/// @param q a non-zero quaternion, unit norm as a rule (see normalised).
-/// @return the passive transfer matrix T = quat2dcm(q).
+/// quaternion removes the rounding of its components).  A quaternion far
+/// from unit size (a component beyond 2^±500) is scaled by a power of two
+/// first, so that |q|² neither overflows nor underflows.
+/// @param q a non-zero finite quaternion of any size, unit norm as a rule
+///   (see normalised).
+/// @return the passive transfer matrix T = quat2dcm(q / |q|).
+/// @throws Error for a non-finite component, and for the zero quaternion
+///   ("quaternion (0, 0, 0, 0) has no direction").
 Mat3 matrix(const Quaternion& q);
 
 /// q unchanged in direction, scaled to unit norm, made canonical: an input
 /// that is not a unit quaternion is a mistake, not something to repair
-/// silently, so only rounding (within tol) is taken out.
-/// @param q the quaternion.  @param tol the largest | |q| - 1 | accepted.
+/// silently, so only rounding (within tol) is taken out.  |q| is formed
+/// without overflow or underflow (as unit() does), so the message gives it
+/// for any finite q.
+/// @param q the quaternion, finite components of any size.
+/// @param tol the largest | |q| - 1 | accepted (1e-9 as a rule; >= 0).
 /// @return the canonical unit quaternion.
 /// @throws Error for a non-finite component; Error (Parameter::tolerance)
-///   when | |q| - 1 | > tol (the message gives |q|).
+///   when | |q| - 1 | > tol (the message gives |q|, "inf" only when |q|
+///   exceeds the largest double).
 Quaternion normalised(const Quaternion& q, double tol);
+/// q scaled to unit norm and made canonical, with no tolerance: any
+/// non-zero quaternion is a direction (as MATLAB's quat2angle and scipy's
+/// Rotation.from_quat take it).  The components are scaled by a power of
+/// two (exact) before |q| is formed, so that nothing overflows or underflows:
+/// (1e-200, 0, 0, 1e-200), (1e200, 1e200, 0, 0) and subnormal components
+/// such as 4.9e-324 are directions like any other.
+/// @param q the quaternion: finite components of any size, not all zero.
+/// @return the canonical unit quaternion q / |q| (or -q / |q|).
+/// @throws Error for a non-finite component, and for the zero quaternion
+///   ("quaternion (0, 0, 0, 0) has no direction").
+Quaternion unit(const Quaternion& q);
 /// @return q or -q, whichever is canonical (the same rotation).
 Quaternion canonical(const Quaternion& q);
 
-/// @param aa any non-zero finite axis; any finite angle, degrees (270 about
-///   n is 90 about -n).
+/// @param aa any non-zero finite axis, of any length (1e155 or 1e-170
+///   components alike: it is scaled by a power of two before |axis| is
+///   formed); any finite angle, degrees (270 about n is 90 about -n).
 /// @return the canonical unit quaternion.
-/// @throws Error when the axis is zero or not finite, or the angle is not finite.
+/// @throws Error when the axis is (0, 0, 0) ("the axis (0, 0, 0) has no
+///   direction") or not finite, or the angle is not finite.
 Quaternion quaternion(const AxisAngle& aa);
-/// @param q a unit quaternion.
+/// @param q a unit quaternion (its vector part v may be tiny: |v| is formed
+///   without underflow, so (1, 1e-170, 1e-170, 0) is a turn by
+///   2 sqrt(2) 1e-170 radians, not the identity).
 /// @return the canonical axis-angle: angle = 2 atan2(|v|, q0) in [0, 180]
-///   degrees, accurate at 0 and at 180 alike.
+///   degrees, accurate at 0 and at 180 alike; axis (1, 0, 0) when v = 0.
 AxisAngle axis_angle(const Quaternion& q);
 
-/// @param rv a rotation vector, degrees; |r| may exceed 180.
-/// @return the canonical unit quaternion.
-/// @throws Error for a non-finite component.
+/// @param rv a rotation vector, degrees, finite components of any size
+///   (|r| is formed without overflow or underflow: (1e-300, 0, 0) is a turn
+///   by 1e-300 degrees about x); |r| may exceed 180.
+/// @return the canonical unit quaternion; (1, 0, 0, 0) for r = 0.
+/// @throws Error for a non-finite component, and when |r| exceeds the
+///   largest double (components near 1e308).
 Quaternion quaternion(const RotationVector& rv);
-/// @param q a unit quaternion.  @return its canonical rotation vector, |r| in [0, 180].
+/// @param q a unit quaternion (as for axis_angle).
+/// @return its canonical rotation vector, |r| in [0, 180]; (0, 0, 0) for the identity.
 RotationVector rotation_vector(const Quaternion& q);
 
 }  // namespace aeroframe
