@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "aeroframe/degrees.hpp"
@@ -216,4 +217,80 @@ TEST_CASE("the conversions check their inputs: domains at 90, 90 + 1e-9 and 90 +
   CHECK_THROWS_WITH(incidence_from_approx({0, 0, NAN}, 0, 0), Equals("phi is not a finite number"));
   // pi/2 rad in degrees, 90.00000000000001, is inside the slack
   CHECK_NOTHROW(attitude_from({0, to_degrees(std::numbers::pi / 2), 0}, {0, 0}));
+}
+
+// Velocities of any size: the expected values are from Python, V by exact
+// integer arithmetic (the correctly rounded norm of the exact components),
+// the angles in decimal (100 digits) from the exact components, which is
+// the same as scaling them by a power of two.
+TEST_CASE("air_data: V and beta of tiny, huge and subnormal components") {
+  using Catch::Matchers::WithinRel;
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  // (30, 5, 2) s: alpha = atan(2/30), beta = atan(5 / sqrt(904)) at every scale
+  const double alpha = 3.8140748342903543, beta = 9.441742419083349;
+  struct Case {
+    double s, V;
+  };
+  const Case cases[] = {
+      {1e-200, 0x1.7549eed7907f7p-660},   // 3.0479501308256338e-199: squares underflow to 0
+      {1e-160, 0x1.56cfc6793ba0dp-527},   // 3.0479501308256343e-159: squares subnormal
+      {1e155, 0x1.c6a72bcddbe12p+519},    // 3.0479501308256342e+156: squares overflow
+      {1e300, 0x1.6c19eb1f16008p+1001},   // 3.047950130825634e+301
+  };
+  for (const Case& c : cases) {
+    const AirData d = air_data({30 * c.s, 5 * c.s, 2 * c.s});
+    CHECK(d.V == c.V);  // correctly rounded
+    CHECK_THAT(d.incidence.alpha, WithinRel(alpha, 2 * eps));
+    CHECK_THAT(d.incidence.beta, WithinRel(beta, 2 * eps));
+  }
+  // subnormal: (30, 5, 2) times 4.9e-324; V = sqrt(929) = 30.48 of them, rounded to 30;
+  // beta from |(u, w)| = sqrt(904) of them, not from its rounding to 30
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  const AirData sub = air_data({30 * tiny, 5 * tiny, 2 * tiny});
+  CHECK(sub.V == 30 * tiny);
+  CHECK_THAT(sub.incidence.alpha, WithinRel(alpha, 2 * eps));
+  CHECK_THAT(sub.incidence.beta, WithinRel(beta, 2 * eps));
+  // the tester's cases
+  const AirData a = air_data({1e-200, 0, 1e-200});
+  CHECK(a.V == 1.414213562373095e-200);
+  CHECK(a.incidence.alpha == 45);
+  CHECK(a.incidence.beta == 0);
+  const AirData b = air_data({1e155, 1e155, 1e155});
+  CHECK(b.V == 1.7320508075688772e+155);
+  CHECK(b.incidence.alpha == 45);
+  CHECK_THAT(b.incidence.beta, WithinRel(35.264389682754654, 2 * eps));
+  // the largest finite components: V = sqrt(3) 1.8e308 is not representable
+  CHECK(air_data({1e308, 1e308, 1e308}).V == 1.7320508075688772e+308);
+  CHECK_THROWS_WITH(air_data({1.5e308, 0, -1.5e308}), Contains("the air velocity is not representable"));
+  // beta at ±90 with u, w subnormal and v huge: the ratio decides
+  CHECK(air_data({tiny, 1e300, 0}).incidence.beta == 90);
+}
+
+TEST_CASE("path_from_velocity: V and gamma of tiny, huge and subnormal components; wind overflow") {
+  using Catch::Matchers::WithinRel;
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  // ground (3, 4, -12) s: V = 13 s, chi = atan2(4, 3), gamma = atan(12/5) (climbing)
+  const double chi = 53.13010235415598, gamma = 67.38013505195957;
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  struct Case {
+    double s, V;
+  };
+  const Case cases[] = {{1e-200, 1.3e-199}, {1e-160, 1.3e-159}, {1e300, 1.3000000000000001e+301}, {tiny, 6.4e-323}};
+  for (const Case& c : cases) {
+    const PathVelocity p = path_from_velocity({3 * c.s, 4 * c.s, -12 * c.s});
+    CHECK(p.V == c.V);
+    CHECK_THAT(p.chi, WithinRel(chi, 2 * eps));
+    CHECK_THAT(p.gamma, WithinRel(gamma, 2 * eps));
+  }
+  // the same through a wind: (3, 4, -12) s = ground - wind
+  const PathVelocity w = path_from_velocity({4e-200, 4e-200, -12e-200}, {1e-200, 0, 0});
+  CHECK_THAT(w.V, WithinRel(1.3e-199, 2 * eps));
+  CHECK_THAT(w.gamma, WithinRel(gamma, 4 * eps));
+  // 1e308 - (-1e308) is beyond the largest double: an error, not inf
+  CHECK_THROWS_WITH(path_from_velocity({1e308, 0, 0}, {-1e308, 0, 0}),
+                    Equals("the air velocity ground - wind is not representable: vn - wn is more than the "
+                           "largest double (1.8e308)"));
+  CHECK_THROWS_WITH(path_from_velocity({1.5e308, 1.5e308, 0}), Contains("the air velocity is not representable"));
+  const AirState s = all_from_ground_velocity({0, 0, 0}, {3e-200, 4e-200, -12e-200});
+  CHECK(s.V == 1.3e-199);
 }

@@ -4,10 +4,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
 #include "aeroframe/frames.hpp"
+#include "aeroframe/norm.hpp"
 #include "aeroframe/validate.hpp"
 
 namespace aeroframe {
@@ -154,25 +156,62 @@ IncidenceBank incidence_from(const Attitude& att, double chi, double gamma, doub
   return r;
 }
 
+namespace {
+
+// atan2d(z, |(x, y)|): the elevation of (x, y, z) above the x-y plane, with
+// |(x, y)| correctly rounded.  Where |(x, y)| would be subnormal (fewer
+// bits) or beyond the largest double, all three are scaled by a power of
+// two first: the angle depends on their ratios only.
+double elevation(double z, double x, double y) {
+  const double m = std::fmax(std::fabs(x), std::fabs(y));
+  if (m == 0) return atan2d(z, 0.0);
+  if (m < 0x1p-1000) {
+    // up: exact, or z overflows, which is an angle of ±90 all the same
+    const int k = -std::ilogb(m);
+    return atan2d(std::ldexp(z, k), detail::norm<2>({std::ldexp(x, k), std::ldexp(y, k)}));
+  }
+  const double h = detail::norm<2>({x, y});
+  if (std::isfinite(h)) return atan2d(z, h);
+  // down by 4: exact for x and y; a z that loses bits is an angle below
+  // 2^-2000 degrees, which is 0 all the same
+  return atan2d(z / 4, detail::norm<2>({x / 4, y / 4}));
+}
+
+// |v|, correctly rounded; an Error when it exceeds the largest double.
+double speed(const Vec3& v, const char* what) {
+  const double V = detail::norm<3>({v.x(), v.y(), v.z()});
+  if (!std::isfinite(V))
+    throw Error(std::string("V = ") + what + " is more than the largest double (1.8e308): the air velocity is not representable");
+  return V;
+}
+
+}  // namespace
+
 AirData air_data(const Vec3& uvw) {
   check(uvw, "u", "v", "w");
-  const double V = uvw.norm();
+  const double V = speed(uvw, "|(u, v, w)|");
   if (V == 0) throw Error("V = 0: alpha and beta are undefined without an air velocity");
   if (uvw.x() == 0 && uvw.z() == 0)
     throw Error("u = w = 0: the air velocity is along y_b, so alpha = atan2(w, u) is undefined");
-  const double cb = std::hypot(uvw.x(), uvw.z());
-  return {V, {atan2d(uvw.z(), uvw.x()), atan2d(uvw.y(), cb)}};
+  // beta = asin(v / V) = atan2(v, |(u, w)|), accurate at ±90 too
+  return {V, {atan2d(uvw.z(), uvw.x()), elevation(uvw.y(), uvw.x(), uvw.z())}};
 }
 
 PathVelocity path_from_velocity(const Vec3& ground_ned, const Vec3& wind_ned) {
   check(ground_ned, "vn", "ve", "vd");
   check(wind_ned, "wn", "we", "wd");
   const Vec3 air = ground_ned - wind_ned;
-  const double V = air.norm();
+  static const char* const names[3] = {"vn - wn", "ve - we", "vd - wd"};
+  for (int i = 0; i < 3; ++i)
+    if (!std::isfinite(air[i]))
+      throw Error(std::string("the air velocity ground - wind is not representable: ") + names[i] +
+                  " is more than the largest double (1.8e308)");
+  const double V = speed(air, "|ground - wind|");
   if (V == 0) throw Error("V = 0: chi and gamma are undefined without an air velocity");
-  const double h = std::hypot(air.x(), air.y());
-  if (h == 0) throw Error("vertical flight (vn = ve = 0 relative to the air): chi = atan2(ve, vn) is undefined");
-  return {V, atan2d(air.y(), air.x()), atan2d(-air.z(), h)};
+  if (air.x() == 0 && air.y() == 0)
+    throw Error("vertical flight (vn = ve = 0 relative to the air): chi = atan2(ve, vn) is undefined");
+  // gamma = -asin(vd / V) = atan2(-vd, |(vn, ve)|)
+  return {V, atan2d(air.y(), air.x()), elevation(-air.z(), air.x(), air.y())};
 }
 
 AirState all_from_ground_velocity(const Attitude& att, const Vec3& ground_ned, const Vec3& wind_ned, double tol) {

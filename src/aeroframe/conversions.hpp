@@ -55,10 +55,15 @@ struct AirData {
   double V;
   Incidence incidence;
 };
-/// @param uvw (u, v, w), any unit of speed, finite.
+/// V and |(u, w)| (the cos beta term of beta = atan2(v, |(u, w)|)) are
+/// correctly rounded and formed without overflow or underflow, so any
+/// finite components work: 1e-200, 1e155, 1e300 or subnormal alike.
+/// @param uvw (u, v, w), any unit of speed, finite, of any size.
 /// @return V in that unit; alpha in [-180, 180], beta in [-90, 90].
 /// @throws Error for V = 0, for u = w = 0 (the air velocity along y_b:
-///   alpha undefined), and for a non-finite component.
+///   alpha undefined), for a non-finite component, and when V exceeds the
+///   largest double (components near 1e308: "the air velocity is not
+///   representable").
 AirData air_data(const Vec3& uvw);
 
 /// Airspeed and path angles from the NED velocity of the air relative to
@@ -67,11 +72,15 @@ AirData air_data(const Vec3& uvw);
 struct PathVelocity {
   double V, chi, gamma;
 };
+/// V and the horizontal speed |(vN, vE)| are correctly rounded and formed
+/// without overflow or underflow, as in air_data.
 /// @param ground_ned (vn, ve, vd), the ground velocity; @param wind_ned
-///   (wn, we, wd), the wind; one unit of speed, finite.
+///   (wn, we, wd), the wind; one unit of speed, finite, of any size.
 /// @return V in that unit; chi in [-180, 180], gamma in [-90, 90].
 /// @throws Error for V = 0, for vertical flight (vN = vE = 0 relative to
-///   the air: chi undefined), and for a non-finite component.
+///   the air: chi undefined), for a non-finite component, and when the air
+///   velocity is not representable: a component of ground - wind (1e308 -
+///   (-1e308)) or V exceeds the largest double.
 PathVelocity path_from_velocity(const Vec3& ground_ned, const Vec3& wind_ned = Vec3::Zero());
 
 /// Everything a ground velocity, a wind and an attitude fix: V, chi and
