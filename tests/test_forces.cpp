@@ -173,3 +173,80 @@ TEST_CASE("forces check their inputs") {
   CHECK_THROWS_WITH(fin(NAN, 0.3, 0.2, 5), Equals("cy_beta is not a finite number"));
   CHECK_THROWS_WITH(fin(-1.5, 0.3, 0.2, 90 + 2e-9), Contains("|beta| must be at most 90 degrees"));
 }
+
+// Expected values from Python's decimal (100 digits) on the exact inputs.
+TEST_CASE("fin: a far root beyond the largest double is absent, and says so") {
+  // beta = 1e-320 degrees (subnormal): the far root d / (2 k sin beta) is
+  // about 1e323; the physical root is c = (cx0 - 1.5) beta in radians
+  const FinResult r = fin(-1.5, 0.3, 0.2, 1e-320);
+  CHECK(!r.other_root);
+  CHECK(r.other_root_overflows);
+  CHECK(r.cx == 0.3);
+  CHECK(r.discriminant == 1);
+  CHECK_THAT(r.cy_a, WithinAbs(-2.08e-322, 3e-323));  // -42.4 subnormal steps; a few of rounding
+  // the ordinary case has its far root, and the linear one none, without the flag
+  const FinResult o = fin(-1.5, 0.3, 0.2, 5);
+  CHECK(o.other_root);
+  CHECK(!o.other_root_overflows);
+  const FinResult lin = fin(-1.5, 0.3, 0, 5);
+  CHECK(!lin.other_root);
+  CHECK(!lin.other_root_overflows);
+}
+
+TEST_CASE("fin: no spurious overflow in 4 k and 2 k; outputs that overflow are errors naming them") {
+  // k = 1e308 at beta = 0: 4 k sin beta was inf * 0 = NaN; the equation is linear, cy_a = 0
+  const FinResult z = fin(-1.5, 0.3, 1e308, 0);
+  CHECK(z.cy_a == 0);
+  CHECK(z.discriminant == 1);
+  CHECK(z.cx == 0.3);
+  CHECK(!z.other_root);
+  // beta = 90, cy_beta = 0, cx0 = 1e-300, k = -1e308: -1e308 y^2 + 1e-300 = 0, roots ±1e-304
+  // (the far root was d / (2 k) = d / -inf = -0)
+  const FinResult h = fin(0, 1e-300, -1e308, 90);
+  CHECK_THAT(h.cy_a, WithinRel(1e-304, 1e-15));
+  REQUIRE(h.other_root);
+  CHECK_THAT(*h.other_root, WithinRel(-1e-304, 1e-15));
+  CHECK(!h.other_root_overflows);
+  // k = 1e308 at beta = 30: 4 k and 2 k overflowed (disc inf, cy_a -0, far root NaN);
+  // 4 (k sin beta c) = 1.27e308 is finite
+  const FinResult b = fin(-1.5, 0.3, 1e308, 30);
+  CHECK_THAT(b.discriminant, WithinRel(1.2707963267948967e+308, 1e-15));
+  CHECK_THAT(b.cy_a, WithinRel(-1.1272960244740051e-154, 1e-15));
+  REQUIRE(b.other_root);
+  CHECK_THAT(*b.other_root, WithinRel(1.1272960244740051e-154, 1e-15));
+  CHECK_THAT(b.cx, WithinRel(1.5707963267948966, 1e-15));
+  // cy = cy_beta beta overflows
+  CHECK_THROWS_WITH(fin(1.7e308, 0, 0, 80), Equals("cy = cy_beta beta is more than the largest double (1.8e308)"));
+  CHECK_THROWS_WITH(fin(1e308, 0, 0, 60, true), Contains("cy = cy_beta beta is more than"));
+  CHECK_THROWS_WITH(fin(1.2e308, 1e308, 0, 60), Contains("c = cy_beta beta + cx0 sin beta is more than"));
+  // 4 k sin beta c = -inf: the discriminant is not representable
+  CHECK_THROWS_WITH(fin(-10, 0.3, 1e308, 60), Contains("the discriminant cos^2 beta - 4 k sin beta c is more than"));
+  // 4 k sin beta c = +inf: no real root, as before
+  CHECK_THROWS_WITH(fin(10, 0.3, 1e308, 60), Contains("is negative"));
+  // cy_a = c / cos beta beyond the largest double (beta 90 - 1e-9, c = 1e300)
+  CHECK_THROWS_WITH(fin(0, 1e300, 0, 90 - 1e-9), Equals("cy_a is more than the largest double (1.8e308)"));
+  // c = -5e307 at beta = 30 (cy_beta per degree), k = 1e-300: cy_a = -1e304, k cy_a^2 = 1e308, cx = 2e308
+  CHECK_THROWS_WITH(fin(-3.34e306, 1e308, 1e-300, 30, true),
+                    Equals("cx = cx0 + k cy_a^2 is more than the largest double (1.8e308)"));
+}
+
+TEST_CASE("fin at and beyond |beta| = 90: the root of the slack, k = 0") {
+  // 90.00000000000001 (pi/2 rad in degrees): cos beta = -2.48e-16; with k = 0
+  // the root is c / cos beta (it was 2c / (cb + |cb|) = 2c / 0 = inf)
+  const FinResult lin = fin(-1.5, 0.3, 0, 90.00000000000001);
+  CHECK_THAT(lin.cy_a, WithinRel(8290230848679862.0, 1e-14));
+  CHECK(!lin.other_root);
+  const FinResult q = fin(-1.5, 0.3, 0.2, 90.00000000000001);
+  CHECK_THAT(q.cy_a, WithinRel(-3.2063955543509803, 1e-14));
+  REQUIRE(q.other_root);
+  CHECK_THAT(*q.other_root, WithinRel(3.206395554350979, 1e-14));
+  CHECK_THAT(q.discriminant, WithinRel(1.6449555921538763, 1e-14));
+  // exactly 90 with k = 0: c = 0 has no root (it was inf)
+  CHECK_THROWS_WITH(fin(-1.5, 0.3, 0, 90), Contains("no root: at |beta| = 90 degrees with k = 0"));
+  CHECK_THROWS_WITH(fin(0, 0, 0, 90), Contains("every cy_a is a root"));
+  // exactly 90, c = 0, k != 0: the double root 0 (it was 0 / 0)
+  const FinResult d = fin(0, 0, 0.2, 90);
+  CHECK(d.cy_a == 0);
+  REQUIRE(d.other_root);
+  CHECK(*d.other_root == 0);
+}

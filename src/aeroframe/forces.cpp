@@ -69,6 +69,26 @@ WindCoefficients wind_from_body(const BodyCoefficients& b, const Incidence& inc)
   return wind_coefficients(T_ba(inc).transpose() * Vec3(b.cx, b.cy, b.cz));
 }
 
+namespace {
+
+// An output of fin that finite inputs made too large for a double.
+void check_representable(double x, const char* what) {
+  if (!std::isfinite(x)) throw Error(std::string(what) + " is more than the largest double (1.8e308)");
+}
+
+[[noreturn]] void throw_no_real_root(double discriminant) {
+  char buf[200];
+  if (discriminant == 0)  // 4 k sin beta c underflowed: the sign is all that is left
+    std::snprintf(buf, sizeof buf, "no real root: the discriminant cos^2 beta - 4 k sin beta c is negative, "
+                                   "of a magnitude below the smallest double");
+  else
+    std::snprintf(buf, sizeof buf, "no real root: the discriminant cos^2 beta - 4 k sin beta c = %.6g is negative",
+                  discriminant);
+  throw Error(buf);
+}
+
+}  // namespace
+
 FinResult fin(double cy_beta, double cx0, double k, double beta, bool per_degree) {
   detail::check_finite(cy_beta, "cy_beta");
   detail::check_finite(cx0, "cx0");
@@ -78,20 +98,57 @@ FinResult fin(double cy_beta, double cx0, double k, double beta, bool per_degree
   sincosd(beta, sb, cb);
   FinResult r{};
   r.cy = cy_beta * (per_degree ? beta : to_radians(beta));
+  check_representable(r.cy, "cy = cy_beta beta");
   const double c = r.cy + cx0 * sb;
-  r.discriminant = cb * cb - 4 * k * sb * c;
-  if (r.discriminant < 0) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "no real root: the discriminant cos^2 beta - 4 k sin beta c = %.6g is negative",
-                  r.discriminant);
-    throw Error(buf);
+  check_representable(c, "c = cy_beta beta + cx0 sin beta");
+  // p y^2 - cb y + c = 0 with p = k sb (|p| <= |k|: finite).  4 p c is
+  // ((4 k) sb) c to the bit where 4 p cannot overflow; beyond, 4 (p c).
+  const double p = k * sb;
+  const double t = std::fabs(p) <= 0x1p1020 ? 4 * p * c : 4 * (p * c);
+  r.discriminant = cb * cb - t;
+  if (r.discriminant < 0) throw_no_real_root(r.discriminant);  // -inf too: 4 p c beyond the largest double
+  check_representable(r.discriminant, "the discriminant cos^2 beta - 4 k sin beta c");
+  const double sq = std::sqrt(r.discriminant);
+  std::optional<double> other;  // none when the equation is linear
+  if (p == 0) {
+    // -cb y + c = 0 (k = 0, or beta = 0 where cb = 1)
+    if (cb == 0)
+      throw Error(c == 0 ? "at |beta| = 90 degrees with k = 0 the equation is 0 = 0: every cy_a is a root"
+                         : "no root: at |beta| = 90 degrees with k = 0 the equation is c = cy_beta beta + cx0 sin beta = 0, "
+                           "which it is not");
+    r.cy_a = c / cb + 0.0;  // = 2c / (cb + |cb|) for cb > 0, to the bit
+  } else if (cb > 0 || (cb == 0 && r.discriminant > 0)) {
+    // 2c / (cb + sqrt(disc)), free of cancellation; halving d is exact
+    const double h = (cb + sq) / 2;
+    r.cy_a = c / h + 0.0;
+    other = h / p;  // product of the roots: c / p
+  } else if (cb < 0) {
+    // beta within the slack beyond ±90: the same root (cb - sqrt(disc)) / 2p,
+    // whose terms now have one sign
+    const double h = (cb - sq) / 2;
+    r.cy_a = h / p + 0.0;
+    other = c / h;
+  } else {
+    // |beta| = 90 and disc = -4 p c = 0: c = 0 (a double root at 0), or
+    // p c underflowed; then p y^2 + c = 0 is solved directly, for the root
+    // of (cb - sqrt(disc)) / 2p
+    const double q = -c / p;
+    if (q < 0) throw_no_real_root(r.discriminant);
+    r.cy_a = -std::copysign(std::sqrt(q), p) + 0.0;
+    other = -r.cy_a + 0.0;
   }
-  const double d = cb + std::sqrt(r.discriminant);  // > 0 for |beta| < 90
-  r.cy_a = 2 * c / d + 0.0;
-  if (k * sb != 0) r.other_root = d / (2 * k * sb);  // product of the roots: c / (k sb)
+  check_representable(r.cy_a, "cy_a");
+  if (other && !std::isfinite(*other)) {
+    other.reset();
+    r.other_root_overflows = true;
+  }
+  r.other_root = other;
   r.cx = cx0 + k * r.cy_a * r.cy_a;
+  check_representable(r.cx, "cx = cx0 + k cy_a^2");
   r.fx_b = -r.cx * cb - r.cy_a * sb + 0.0;
   r.fy_b = -r.cx * sb + r.cy_a * cb + 0.0;
+  check_representable(r.fx_b, "fx_b = -cx cos beta - cy_a sin beta");
+  check_representable(r.fy_b, "fy_b = -cx sin beta + cy_a cos beta");
   return r;
 }
 

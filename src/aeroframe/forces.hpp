@@ -116,18 +116,31 @@ struct FinResult {
   double cy;            ///< Cy_beta beta
   double discriminant;  ///< cb^2 - 4 k sb c, c = Cy_beta beta + Cx0 sb
   double fx_b, fy_b;    ///< body components: -Cx cb - Cy_a sb, -Cx sb + Cy_a cb (= cy)
-  std::optional<double> other_root;  ///< none when the equation is linear (k sb = 0)
+  /// The far root (cb + sqrt(disc)) / (2 k sb).  None when the equation is
+  /// linear (k sb = 0), and when the root exists but its magnitude exceeds
+  /// the largest double (other_root_overflows), as it does for tiny k sb:
+  /// fin(-1.5, 0.3, 0.2, 1e-320).
+  std::optional<double> other_root;
+  /// True when the far root exists (k sb != 0) but is beyond the largest
+  /// double, so other_root is none: a caller leaves it empty and says why.
+  bool other_root_overflows = false;
 };
 
 /// The root is 2c / (cb + sqrt(disc)), free of cancellation, exact at
-/// beta = 0 and k = 0.
+/// beta = 0 and k = 0 (there c / cb); within the slack beyond |beta| = 90,
+/// where cb < 0, the same root is (cb - sqrt(disc)) / (2 k sb).
 /// @param cy_beta lateral force slope, per radian of beta (per degree when
 ///   per_degree), finite.
 /// @param cx0 zero-lift drag, finite.  @param k induced-drag factor, finite.
 /// @param beta sideslip, degrees, |beta| <= 90 (+1e-9).
-/// @return the root, the forces and the discriminant.
+/// @param per_degree cy_beta is per degree, not per radian.
+/// @return the root, the forces and the discriminant; the far root, or
+///   other_root_overflows.
 /// @throws Error when disc < 0 (no real root), for a non-finite input, or
-///   |beta| > 90.
+///   |beta| > 90; at |beta| = 90 with k = 0 (the equation is c = 0: no root,
+///   or every cy_a); and, naming it, when finite inputs make cy, c, the
+///   discriminant, cy_a, cx, fx_b or fy_b exceed the largest double (cy_beta
+///   1e308 at beta = 60: "cy = cy_beta beta is more than the largest double").
 FinResult fin(double cy_beta, double cx0, double k, double beta, bool per_degree = false);
 
 }  // namespace aeroframe
