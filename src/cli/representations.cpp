@@ -63,15 +63,6 @@ std::vector<io::Field> rotation_fields(RotationForm f) {
 
 }  // namespace
 
-namespace {
-// TEMPORARY until the library's unit() lands
-Quaternion unit_stub(const Quaternion& q) {
-  const double n = std::sqrt(q.q0 * q.q0 + q.q1 * q.q1 + q.q2 * q.q2 + q.q3 * q.q3);
-  if (!(n > 0)) throw Error("quaternion (0, 0, 0, 0) has no direction");
-  return normalised({q.q0 / n, q.q1 / n, q.q2 / n, q.q3 / n}, 1);
-}
-}  // namespace
-
 io::In RotationInput::declare(io::Spec& spec) const {
   std::optional<io::In> first;
   for (const auto& f : fields) {
@@ -85,7 +76,7 @@ Rotation RotationInput::read(const double* in, double tol, bool normalize) const
   Quaternion q;
   switch (form) {
     case RotationForm::quat:
-      q = normalize ? unit_stub({in[0], in[1], in[2], in[3]}) : normalised({in[0], in[1], in[2], in[3]}, tol);
+      q = normalize ? unit({in[0], in[1], in[2], in[3]}) : normalised({in[0], in[1], in[2], in[3]}, tol);
       break;
     case RotationForm::dcm: {
       Mat3 T;
