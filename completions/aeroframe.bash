@@ -50,13 +50,13 @@ _aeroframe() {
         --v) COMPREPLY=(); return ;;
         --w) COMPREPLY=(); return ;;
         --vn) COMPREPLY=(); return ;;
-        --ve) COMPREPLY=(); return ;;
-        --vd) COMPREPLY=(); return ;;
         --wn) COMPREPLY=(); return ;;
+        --ve) COMPREPLY=(); return ;;
         --we) COMPREPLY=(); return ;;
+        --vd) COMPREPLY=(); return ;;
         --wd) COMPREPLY=(); return ;;
       esac
-      opts="-h --help --to --psi --theta --phi --quat --dcm --axis-angle --rotvec --chi --gamma --mu --alpha --beta --u --v --w --vn --ve --vd --wn --we --wd --approx --compare"
+      opts="-h --help --to --psi --theta --phi --quat --dcm --axis-angle --rotvec --chi --gamma --mu --alpha --beta --u --v --w --vn --wn --ve --we --vd --wd --approx --compare"
       ;;
     rates)
       case "$prev" in

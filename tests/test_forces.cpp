@@ -138,11 +138,11 @@ TEST_CASE("coefficient sets: their force vectors and back, resolved between fram
   for (std::size_t s = 0; s < coefficient_sets.size(); ++s) CHECK(static_cast<std::size_t>(coefficient_sets[s].set) == s);
   // round trips, and the typed forms
   CHECK(force_vector(CoefficientSet::axial, {0.2, 0.1, 0.7}) == Vec3(-0.2, 0.1, -0.7));
-  CHECK(force_vector(BodyCoefficients::from_axial(0.2, 0.1, 0.7)) == Vec3(-0.2, 0.1, -0.7));
-  CHECK(force_vector(WindCoefficients{0.2, 0.1, 0.7}) == Vec3(-0.2, 0.1, -0.7));
-  CHECK(force_vector(StabilityCoefficients{1, 2, 3}) == Vec3(1, 2, 3));
-  CHECK(stability_coefficients({1, 2, 3}).cz_i == 3);
-  CHECK(body_coefficients({1, 2, 3}).cn() == -3);
+  CHECK(force_vector(CoefficientSet::axial, {0.2, 0.1, 0.7}) == Vec3(-0.2, 0.1, -0.7));
+  CHECK(force_vector(CoefficientSet::wind, {0.2, 0.1, 0.7}) == Vec3(-0.2, 0.1, -0.7));
+  CHECK(force_vector(CoefficientSet::stability, {1, 2, 3}) == Vec3(1, 2, 3));
+  CHECK(coefficients(CoefficientSet::stability, {1, 2, 3}) == Vec3(1, 2, 3));
+  CHECK(coefficients(CoefficientSet::axial, {1, 2, 3}) == Vec3(-1, 2, -3));
   CHECK_THROWS_WITH(resolve_coefficients({0.1, NAN, 0}, CoefficientSet::wind, Frame::body, k, 1e-9),
                     Equals("cy_a is not a finite number"));
 }

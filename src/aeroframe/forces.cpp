@@ -25,16 +25,14 @@ void check(const Vec3& v, const std::array<std::string_view, 3>& names) {
 
 }  // namespace
 
-Vec3 force_vector(const WindCoefficients& w) { return wind_vector(w); }
-Vec3 force_vector(const BodyCoefficients& b) { return {b.cx, b.cy, b.cz}; }
-Vec3 force_vector(const StabilityCoefficients& s) { return {s.cx_i, s.cy_i, s.cz_i}; }
-BodyCoefficients body_coefficients(const Vec3& F_b) { return {F_b.x(), F_b.y(), F_b.z()}; }
-StabilityCoefficients stability_coefficients(const Vec3& F_i) { return {F_i.x(), F_i.y(), F_i.z()}; }
 
 Vec3 force_vector(CoefficientSet set, const Vec3& c) {
   switch (set) {
     case CoefficientSet::wind: return wind_vector({c.x(), c.y(), c.z()});
-    case CoefficientSet::axial: return force_vector(BodyCoefficients::from_axial(c.x(), c.y(), c.z()));
+    case CoefficientSet::axial: {  // (-ca, cy, -cn)
+      const BodyCoefficients b = BodyCoefficients::from_axial(c.x(), c.y(), c.z());
+      return {b.cx, b.cy, b.cz};
+    }
     default: return c;  // body and stability: the components themselves
   }
 }
@@ -46,7 +44,7 @@ Vec3 coefficients(CoefficientSet set, const Vec3& F) {
       return {w.cd, w.cy_a, w.cl};
     }
     case CoefficientSet::axial: {
-      const BodyCoefficients b = body_coefficients(F);
+      const BodyCoefficients b{F.x(), F.y(), F.z()};
       return {b.ca(), b.cy, b.cn()};
     }
     default: return F;

@@ -34,29 +34,11 @@ struct BodyCoefficients {
   static BodyCoefficients from_axial(double ca, double cy, double cn) { return {-ca, cy, -cn}; }
 };
 
-/// Stability-axis force coefficients: the plain components along x_i, y_i, z_i.
-struct StabilityCoefficients {
-  double cx_i, cy_i, cz_i;
-};
-
-/// The force vector of each set in its own frame, and back.  No checks:
-/// only signs change (NaN stays NaN).  The "back" functions of wind add
-/// +0.0 (no -0 escapes); those of body and stability return the components
-/// as they are (a -0 stays -0), which callers that compare bits rely on.
-/// @return (-cd, cy_a, -cl) in Ra.
+/// The force vector of wind coefficients in Ra, (-cd, cy_a, -cl), and back,
+/// (-F_x, F_y, -F_z) + 0.0 (no -0 escapes).  No checks: only signs change.
+/// The other sets: force_vector and coefficients with a CoefficientSet below.
 Vec3 wind_vector(const WindCoefficients& w);
-/// @return wind_vector(w).
-Vec3 force_vector(const WindCoefficients& w);
-/// @param F_a a force (coefficient) vector in Ra.  @return (-F_x, F_y, -F_z) + 0.0.
 WindCoefficients wind_coefficients(const Vec3& F_a);
-/// @return (cx, cy, cz) in Rb.
-Vec3 force_vector(const BodyCoefficients& b);
-/// @param F_b a vector in Rb.  @return its components as cx, cy, cz (ca(), cn() give the axial form).
-BodyCoefficients body_coefficients(const Vec3& F_b);
-/// @return (cx_i, cy_i, cz_i) in Ri.
-Vec3 force_vector(const StabilityCoefficients& s);
-/// @param F_i a vector in Ri.  @return its components.
-StabilityCoefficients stability_coefficients(const Vec3& F_i);
 
 /// The named coefficient sets, for code that handles them uniformly.
 enum class CoefficientSet { wind, body, axial, stability };

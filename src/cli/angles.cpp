@@ -147,10 +147,7 @@ io::Spec to_all(const io::Known& known, Approximation mode, double tol) {
 }
 
 io::Planner planner(const Angles& a, const Globals& g) {
-  const Approximation mode = approximation(a.approx, a.compare);
-  const double tol = g.tol;
-  const std::string to = a.to;
-  return [=](const io::Known& known) -> io::Spec {
+  return [mode = approximation(a.approx, a.compare), tol = g.tol, to = a.to](const io::Known& known) -> io::Spec {
     if (to == "path") return to_path(known, mode, tol);
     if (to == "attitude") return to_attitude(known, mode, tol);
     if (to == "incidence") return to_incidence(known, mode, tol);
@@ -161,37 +158,34 @@ io::Planner planner(const Angles& a, const Globals& g) {
 }  // namespace
 
 Command& add_angles(CLI::App& root, Globals&, Commands& all) {
-  Angles& c = new_command<Angles>(root, all, "angles", "convert between angle sets: attitude, incidence, path, velocities");
-  Angles& a = c;
-  CLI::App* app = c.app;
-  app->footer(
-      "--to path:      --psi --theta --phi --alpha --beta -> chi gamma mu;  --vn --ve --vd [wind] -> V chi gamma\n"
-      "--to attitude:  --chi --gamma --mu --alpha --beta -> psi theta phi\n"
-      "--to incidence: --psi --theta --phi --chi --gamma -> alpha beta mu;  --u --v --w -> V alpha beta\n"
-      "--to all:       --psi --theta --phi --vn --ve --vd [--wn --we --wd] -> V alpha beta chi gamma mu\n"
-      "Example:\n"
-      "  aeroframe angles --to path --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2 --compare");
+  Angles& a = new_command<Angles>(root, all, "angles", "convert between angle sets: attitude, incidence, path, velocities",
+      R"(--to path:      --psi --theta --phi --alpha --beta -> chi gamma mu;  --vn --ve --vd [wind] -> V chi gamma
+--to attitude:  --chi --gamma --mu --alpha --beta -> psi theta phi
+--to incidence: --psi --theta --phi --chi --gamma -> alpha beta mu;  --u --v --w -> V alpha beta
+--to all:       --psi --theta --phi --vn --ve --vd [--wn --we --wd] -> V alpha beta chi gamma mu
+Example:
+  aeroframe angles --to path --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2 --compare)");
+  CLI::App* app = a.app;
   app->add_option("--to", a.to, "path|attitude|incidence|all: what is wanted")
       ->required()
       ->check(CLI::IsMember({"path", "attitude", "incidence", "all"}))
       ->group("Inputs");
-  for (const char* n : {"psi", "theta", "phi"}) add_value(c, n, std::string("attitude angle ") + n + " [angle]");
-  add_rotation_options(c, "the attitude T_b0");
-  for (const char* n : {"chi", "gamma", "mu"}) add_value(c, n, std::string("path angle ") + n + " [angle]");
-  add_value(c, "alpha", "angle of attack [angle]");
-  add_value(c, "beta", "sideslip, > 0 with wind from the right [angle]");
-  for (const char* n : {"u", "v", "w"}) add_value(c, n, std::string("air velocity along ") + n + " body axis (any unit)");
-  add_value(c, "vn", "ground velocity north (any unit)");
-  add_value(c, "ve", "ground velocity east");
-  add_value(c, "vd", "ground velocity down");
-  add_value(c, "wn", "wind velocity north (air moves with it; air velocity = ground - wind; a component not given is 0)");
-  add_value(c, "we", "wind velocity east");
-  add_value(c, "wd", "wind velocity down");
+  for (const char* n : {"psi", "theta", "phi"}) add_value(a, n, std::string("attitude angle ") + n + " [angle]");
+  add_rotation_options(a, "the attitude T_b0");
+  for (const char* n : {"chi", "gamma", "mu"}) add_value(a, n, std::string("path angle ") + n + " [angle]");
+  add_value(a, "alpha", "angle of attack [angle]");
+  add_value(a, "beta", "sideslip, > 0 with wind from the right [angle]");
+  for (const char* n : {"u", "v", "w"}) add_value(a, n, std::string("air velocity along ") + n + " body axis (any unit)");
+  const char* const axes[] = {"north", "east", "down"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    add_value(a, ned_velocity[k], std::string("ground velocity ") + axes[k] + " (any unit)");
+    add_value(a, wind[k], std::string("wind velocity ") + axes[k] + ": air velocity = ground - wind; 0 when not given");
+  }
   app->add_flag("--approx", a.approx, "the slides' small-angle formulas instead of the exact ones")->group("Output");
   app->add_flag("--compare", a.compare, "exact, approximate and their difference (NAME, NAME_approx, NAME_diff)")
       ->group("Output");
-  c.planner = [&a](const Globals& g) { return with_attitude_forms(planner(a, g), g); };
-  return c;
+  a.planner = [&a](const Globals& g) { return with_attitude_forms(planner(a, g), g); };
+  return a;
 }
 
 }  // namespace aeroframe::cli

@@ -75,12 +75,15 @@ struct Command {
 
 using Commands = std::vector<std::unique_ptr<Command>>;
 
-/// A command of type C (derived from Command), kept in `all`.
+/// A command of type C (derived from Command), kept in `all`; `footer`
+/// ends its help (what it converts, an example).
 template <class C>
-C& new_command(CLI::App& root, Commands& all, const std::string& name, const std::string& description) {
+C& new_command(CLI::App& root, Commands& all, const std::string& name, const std::string& description,
+               const std::string& footer) {
   auto c = std::make_unique<C>();
   C& ref = *c;
   ref.app = root.add_subcommand(name, description);
+  ref.app->footer(footer);
   all.push_back(std::move(c));
   return ref;
 }

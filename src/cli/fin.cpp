@@ -41,24 +41,22 @@ io::Planner planner(const Fin& fin_cmd) {
 }  // namespace
 
 Command& add_fin(CLI::App& root, Globals&, Commands& all) {
-  Fin& c = new_command<Fin>(root, all, "fin", "fin in sideslip (alpha = 0 only): lateral lift Cy_a and drag Cx");
-  Fin& f = c;
-  c.app->footer(
-      "Solves k sin(beta) Cy_a^2 - cos(beta) Cy_a + (Cy_beta beta + Cx0 sin(beta)) = 0 for the root that\n"
-      "goes to 0 with beta (the other goes to infinity); Cx = Cx0 + k Cy_a^2.  Outputs cy_a, cx, cy = Cy_beta beta,\n"
-      "the discriminant, the body components fx_b fy_b, and the other root (absent when linear).\n"
-      "The source model has alpha = 0 only.  A negative discriminant is an error for that row.\n"
-      "Example:\n"
-      "  aeroframe fin --cy-beta -1.5 --cx0 0.3 --k 0.2 --beta -10:10:1");
-  add_value(c, "cy-beta", "lateral force slope dCy/dbeta (per radian; see --cy-beta-per)");
-  add_value(c, "cx0", "drag at zero lateral lift");
-  add_value(c, "k", "induced drag factor: Cx = Cx0 + k Cy_a^2");
-  add_value(c, "beta", "sideslip [angle], |beta| <= 90");
-  c.app->add_option("--cy-beta-per", f.per, "rad|deg: the unit Cy_beta is per (default rad)")
+  Fin& f = new_command<Fin>(root, all, "fin", "fin in sideslip (alpha = 0 only): lateral lift Cy_a and drag Cx",
+      R"(Solves k sin(beta) Cy_a^2 - cos(beta) Cy_a + (Cy_beta beta + Cx0 sin(beta)) = 0 for the root that
+goes to 0 with beta (the other goes to infinity); Cx = Cx0 + k Cy_a^2.  Outputs cy_a, cx, cy = Cy_beta beta,
+the discriminant, the body components fx_b fy_b, and the other root (absent when linear).
+The source model has alpha = 0 only.  A negative discriminant is an error for that row.
+Example:
+  aeroframe fin --cy-beta -1.5 --cx0 0.3 --k 0.2 --beta -10:10:1)");
+  add_value(f, "cy-beta", "lateral force slope dCy/dbeta (per radian; see --cy-beta-per)");
+  add_value(f, "cx0", "drag at zero lateral lift");
+  add_value(f, "k", "induced drag factor: Cx = Cx0 + k Cy_a^2");
+  add_value(f, "beta", "sideslip [angle], |beta| <= 90");
+  f.app->add_option("--cy-beta-per", f.per, "rad|deg: the unit Cy_beta is per (default rad)")
       ->check(CLI::IsMember({"rad", "deg"}))
       ->group("Inputs");
-  c.planner = [&f](const Globals&) { return planner(f); };
-  return c;
+  f.planner = [&f](const Globals&) { return planner(f); };
+  return f;
 }
 
 }  // namespace aeroframe::cli

@@ -94,17 +94,15 @@ io::Planner planner(const Matrix& m, const Globals& g) {
 }  // namespace
 
 Command& add_matrix(CLI::App& root, Globals&, Commands& all) {
-  Matrix& c = new_command<Matrix>(root, all, "matrix", "transfer matrices: elementary, Euler sequences, named frames, DCM");
-  Matrix& m = c;
-  CLI::App* app = c.app;
-  app->footer(
-      "Examples:\n"
-      "  aeroframe matrix x 30                              Tx(30 deg)\n"
-      "  aeroframe matrix zyx 30 10 20                      Tx(20) Ty(10) Tz(30)\n"
-      "  aeroframe matrix b/0 --psi 30 --theta 10 --phi 20  T_b0\n"
-      "  aeroframe matrix --dcm \"1 0 0 0 0 1 0 -1 0\" --as euler:zyx\n"
-      "  aeroframe matrix --quat 0.5,0.5,0.5,0.5 --as axis-angle,rotvec\n"
-      "  aeroframe matrix b/0 --symbolic                    T_b0 as formulas");
+  Matrix& m = new_command<Matrix>(root, all, "matrix", "transfer matrices: elementary, Euler sequences, named frames, DCM",
+      R"(Examples:
+  aeroframe matrix x 30                              Tx(30 deg)
+  aeroframe matrix zyx 30 10 20                      Tx(20) Ty(10) Tz(30)
+  aeroframe matrix b/0 --psi 30 --theta 10 --phi 20  T_b0
+  aeroframe matrix --dcm "1 0 0 0 0 1 0 -1 0" --as euler:zyx
+  aeroframe matrix --quat 0.5,0.5,0.5,0.5 --as axis-angle,rotvec
+  aeroframe matrix b/0 --symbolic                    T_b0 as formulas)");
+  CLI::App* app = m.app;
   CLI::Option* what =
       app->add_option("what", m.what, "x|y|z, a sequence (zyx, zxz, ...), or frames TO/FROM of 0 b a i")->group("Inputs");
   std::vector<std::string> forms = {"x", "y", "z"};
@@ -114,11 +112,11 @@ Command& add_matrix(CLI::App& root, Globals&, Commands& all) {
   add_completion_choices(what, forms);
   app->add_option("angles", m.positional, "the angle (axis) or the three angles (sequence), first rotation first")
       ->group("Inputs");
-  for (const char* n : {"psi", "theta", "phi"}) add_value(c, n, std::string("attitude angle ") + n + " [angle]");
-  for (const char* n : {"chi", "gamma", "mu"}) add_value(c, n, std::string("path angle ") + n + " [angle]");
-  add_value(c, "alpha", "angle of attack [angle]");
-  add_value(c, "beta", "sideslip, > 0 with wind from the right [angle]");
-  add_rotation_options(c, "the rotation (with TO/FROM: T_b0)");
+  for (const char* n : {"psi", "theta", "phi"}) add_value(m, n, std::string("attitude angle ") + n + " [angle]");
+  for (const char* n : {"chi", "gamma", "mu"}) add_value(m, n, std::string("path angle ") + n + " [angle]");
+  add_value(m, "alpha", "angle of attack [angle]");
+  add_value(m, "beta", "sideslip, > 0 with wind from the right [angle]");
+  add_rotation_options(m, "the rotation (with TO/FROM: T_b0)");
   CLI::Option* as = app->add_option("--as", m.as,
                                     "matrix|quat|axis-angle|rotvec|euler:SEQ, or several: quat,euler:zyx (default matrix)")
                         ->group("Output");
@@ -132,7 +130,7 @@ Command& add_matrix(CLI::App& root, Globals&, Commands& all) {
   CLI::Option* via = app->add_option("--via", m.via, "--symbolic a/0 --via b: the way round the frames through b")
                          ->group("Output");
   add_completion_choices(via, {"0", "b", "a", "i"});
-  c.run_instead = [&m](const Globals& g, const std::vector<std::pair<std::string, std::string>>& values)
+  m.run_instead = [&m](const Globals& g, const std::vector<std::pair<std::string, std::string>>& values)
       -> std::optional<int> {
     if (!m.symbolic) {
       if (!m.notation.empty() || !m.via.empty()) throw io::UsageError("--notation and --via go with --symbolic");
@@ -140,7 +138,7 @@ Command& add_matrix(CLI::App& root, Globals&, Commands& all) {
     }
     return run_symbolic({m.what, m.positional, m.via, m.notation, m.as}, g, values);
   };
-  c.extra_values = [&m] {
+  m.extra_values = [&m] {
     std::vector<std::pair<std::string, std::string>> v;
     const MatrixSubject::Kind kind = matrix_subject(m.what).kind;
     const bool axis = kind == MatrixSubject::Kind::axis;
@@ -153,8 +151,8 @@ Command& add_matrix(CLI::App& root, Globals&, Commands& all) {
       v.emplace_back(axis ? std::string("angle") : fmt::format("a{}", k + 1), m.positional[k]);
     return v;
   };
-  c.planner = [&m](const Globals& g) { return planner(m, g); };
-  return c;
+  m.planner = [&m](const Globals& g) { return planner(m, g); };
+  return m;
 }
 
 }  // namespace aeroframe::cli

@@ -110,38 +110,36 @@ io::Planner planner(const Rates& rt, const Globals& g) {
 }  // namespace
 
 Command& add_rates(CLI::App& root, Globals&, Commands& all) {
-  Rates& c = new_command<Rates>(root, all, "rates", "angular rates: Euler <-> body, path <-> aerodynamic, body -> aerodynamic");
-  Rates& r = c;
-  CLI::App* app = c.app;
-  app->footer(
-      "--to body:  --phi --theta --phidot --thetadot --psidot -> p q r\n"
-      "--to euler: --phi --theta --p --q --r -> phidot thetadot psidot (singular at cos theta = 0)\n"
-      "--to aero:  --alpha --beta --alphadot --betadot --p --q --r -> pa qa ra (--approx, --compare)\n"
-      "            --mu --gamma --mudot --gammadot --chidot -> pa qa ra\n"
-      "--to path:  --mu --gamma --pa --qa --ra -> mudot gammadot chidot (singular at cos gamma = 0)\n"
-      "Rates are in the angle unit per second (deg/s, or rad/s with --units rad).\n"
-      "Example:\n"
-      "  aeroframe rates --to body --phi 30 --theta 10 --phidot 1 --thetadot 2 --psidot 3");
+  Rates& r = new_command<Rates>(root, all, "rates", "angular rates: Euler <-> body, path <-> aerodynamic, body -> aerodynamic",
+      R"(--to body:  --phi --theta --phidot --thetadot --psidot -> p q r
+--to euler: --phi --theta --p --q --r -> phidot thetadot psidot (singular at cos theta = 0)
+--to aero:  --alpha --beta --alphadot --betadot --p --q --r -> pa qa ra (--approx, --compare)
+            --mu --gamma --mudot --gammadot --chidot -> pa qa ra
+--to path:  --mu --gamma --pa --qa --ra -> mudot gammadot chidot (singular at cos gamma = 0)
+Rates are in the angle unit per second (deg/s, or rad/s with --units rad).
+Example:
+  aeroframe rates --to body --phi 30 --theta 10 --phidot 1 --thetadot 2 --psidot 3)");
+  CLI::App* app = r.app;
   app->add_option("--to", r.to, "body|euler|aero|path: what is wanted")
       ->required()
       ->check(CLI::IsMember({"body", "euler", "aero", "path"}))
       ->group("Inputs");
-  add_value(c, "phi", "roll angle [angle]");
-  add_value(c, "theta", "pitch angle [angle]");
-  add_rotation_options(c, "the attitude T_b0");
-  add_value(c, "mu", "bank angle about the air velocity [angle]");
-  add_value(c, "gamma", "flight-path angle [angle]");
-  add_value(c, "alpha", "angle of attack [angle]");
-  add_value(c, "beta", "sideslip [angle]");
+  add_value(r, "phi", "roll angle [angle]");
+  add_value(r, "theta", "pitch angle [angle]");
+  add_rotation_options(r, "the attitude T_b0");
+  add_value(r, "mu", "bank angle about the air velocity [angle]");
+  add_value(r, "gamma", "flight-path angle [angle]");
+  add_value(r, "alpha", "angle of attack [angle]");
+  add_value(r, "beta", "sideslip [angle]");
   for (const char* n : {"phidot", "thetadot", "psidot", "mudot", "gammadot", "chidot", "alphadot", "betadot"})
-    add_value(c, n, std::string("rate of ") + std::string(n).substr(0, std::string(n).size() - 3) + " [angle/s]");
-  for (const char* n : {"p", "q", "r"}) add_value(c, n, std::string("body rate ") + n + " [angle/s]");
-  for (const char* n : {"pa", "qa", "ra"}) add_value(c, n, std::string("aerodynamic rate ") + n + " [angle/s]");
+    add_value(r, n, std::string("rate of ") + std::string(n).substr(0, std::string(n).size() - 3) + " [angle/s]");
+  for (const char* n : {"p", "q", "r"}) add_value(r, n, std::string("body rate ") + n + " [angle/s]");
+  for (const char* n : {"pa", "qa", "ra"}) add_value(r, n, std::string("aerodynamic rate ") + n + " [angle/s]");
   app->add_flag("--approx", r.approx, "small-angle forms: pa ~ p + r alpha, qa ~ q - alphadot, ra ~ r - p alpha + betadot")
       ->group("Output");
   app->add_flag("--compare", r.compare, "exact, approximate and their difference")->group("Output");
-  c.planner = [&r](const Globals& g) { return with_attitude_forms(planner(r, g), g); };
-  return c;
+  r.planner = [&r](const Globals& g) { return with_attitude_forms(planner(r, g), g); };
+  return r;
 }
 
 }  // namespace aeroframe::cli

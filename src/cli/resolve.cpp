@@ -87,17 +87,15 @@ io::Planner planner(const Resolve& rs, const Globals& g) {
 }  // namespace
 
 Command& add_resolve(CLI::App& root, Globals&, Commands& all) {
-  Resolve& c = new_command<Resolve>(root, all, "resolve", "components of a vector, a force or its coefficients in another frame");
-  Resolve& r = c;
-  CLI::App* app = c.app;
-  app->footer(
-      "A vector (--x --y --z, with --from) comes out as x_T y_T z_T in the --to frame T.  Named\n"
-      "coefficients keep their names: wind cd (drag, along -x_a), cy_a (along y_a), cl (lift,\n"
-      "along -z_a); body cx cy cz (axial ca = -cx, normal cn = -cz); stability cx_i cy_i cz_i.\n"
-      "A moment resolves as a vector: give its components with --x --y --z.\n"
-      "Examples:\n"
-      "  aeroframe resolve --from wind --to body --alpha 5 --beta 2 --cd 0.03 --cy-a 0.1 --cl 0.5\n"
-      "  aeroframe resolve --from 0 --to b --psi 0 --theta 10 --phi 20 --x 0 --y 0 --z 1");
+  Resolve& r = new_command<Resolve>(root, all, "resolve", "components of a vector, a force or its coefficients in another frame",
+      R"(A vector (--x --y --z, with --from) comes out as x_T y_T z_T in the --to frame T.  Named
+coefficients keep their names: wind cd (drag, along -x_a), cy_a (along y_a), cl (lift,
+along -z_a); body cx cy cz (axial ca = -cx, normal cn = -cz); stability cx_i cy_i cz_i.
+A moment resolves as a vector: give its components with --x --y --z.
+Examples:
+  aeroframe resolve --from wind --to body --alpha 5 --beta 2 --cd 0.03 --cy-a 0.1 --cl 0.5
+  aeroframe resolve --from 0 --to b --psi 0 --theta 10 --phi 20 --x 0 --y 0 --z 1)");
+  CLI::App* app = r.app;
   const std::vector<std::string> frames = frame_choices();
   add_completion_choices(
       app->add_option("--from", r.from, "the frame of the given components: 0|b|a|i (implied by named coefficients)")
@@ -105,23 +103,23 @@ Command& add_resolve(CLI::App& root, Globals&, Commands& all) {
       frames);
   add_completion_choices(app->add_option("--to", r.to, "the frame wanted: 0|b|a|i")->required()->group("Inputs"),
                          frames);
-  for (const char* n : {"x", "y", "z"}) add_value(c, n, std::string("vector component along ") + n + " of --from");
-  add_value(c, "cd", "drag coefficient, along -x_a");
-  add_value(c, "cy-a", "lateral coefficient, along y_a");
-  add_value(c, "cl", "lift coefficient, along -z_a");
-  add_value(c, "cx", "body force coefficient along x_b");
-  add_value(c, "cy", "body force coefficient along y_b");
-  add_value(c, "cz", "body force coefficient along z_b");
-  add_value(c, "ca", "axial force coefficient, -cx");
-  add_value(c, "cn", "normal force coefficient, -cz");
-  for (const char* n : {"cx-i", "cy-i", "cz-i"}) add_value(c, n, "stability-axis force coefficient");
-  for (const char* n : {"psi", "theta", "phi"}) add_value(c, n, std::string("attitude angle ") + n + " [angle]");
-  add_rotation_options(c, "the attitude T_b0");
-  for (const char* n : {"chi", "gamma", "mu"}) add_value(c, n, std::string("path angle ") + n + " [angle]");
-  add_value(c, "alpha", "angle of attack [angle]");
-  add_value(c, "beta", "sideslip, > 0 with wind from the right [angle]");
-  c.planner = [&r](const Globals& g) { return with_attitude_forms(planner(r, g), g); };
-  return c;
+  for (const char* n : {"x", "y", "z"}) add_value(r, n, std::string("vector component along ") + n + " of --from");
+  add_value(r, "cd", "drag coefficient, along -x_a");
+  add_value(r, "cy-a", "lateral coefficient, along y_a");
+  add_value(r, "cl", "lift coefficient, along -z_a");
+  add_value(r, "cx", "body force coefficient along x_b");
+  add_value(r, "cy", "body force coefficient along y_b");
+  add_value(r, "cz", "body force coefficient along z_b");
+  add_value(r, "ca", "axial force coefficient, -cx");
+  add_value(r, "cn", "normal force coefficient, -cz");
+  for (const char* n : {"cx-i", "cy-i", "cz-i"}) add_value(r, n, "stability-axis force coefficient");
+  for (const char* n : {"psi", "theta", "phi"}) add_value(r, n, std::string("attitude angle ") + n + " [angle]");
+  add_rotation_options(r, "the attitude T_b0");
+  for (const char* n : {"chi", "gamma", "mu"}) add_value(r, n, std::string("path angle ") + n + " [angle]");
+  add_value(r, "alpha", "angle of attack [angle]");
+  add_value(r, "beta", "sideslip, > 0 with wind from the right [angle]");
+  r.planner = [&r](const Globals& g) { return with_attitude_forms(planner(r, g), g); };
+  return r;
 }
 
 }  // namespace aeroframe::cli
