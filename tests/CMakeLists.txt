@@ -51,6 +51,11 @@ add_test(NAME install.consumer
 add_test(NAME install.library_only
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/library_only ${PROJECT_SOURCE_DIR})
 
+# Real data through the installed tool: --map-file nesc and nesc-si found next
+# to it, values against an independent computation, --keep all byte for byte.
+add_test(NAME realdata.installed
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/realdata.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+
 # Scale-out: GNU parallel --pipe over chunks gives the bytes of one run.
 add_test(NAME scaleout.parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scaleout.sh $<TARGET_FILE:aeroframe_cli>)
 

@@ -92,6 +92,7 @@ void DelimitedParser::parse(std::string_view line, RowData& row) const {
   std::fill(row.present.begin(), row.present.end(), 0);
   for (auto& k : row.kept) k.kind = Cell::Kind::absent;
   row.error.clear();
+  row.text = line;
   const std::size_t n = targets_.size();
   const char* p = line.data();
   const char* const end = p + line.size();

@@ -143,10 +143,13 @@ Plan make_plan(const Binding& b, const CommandValues& cv, const InputColumns* in
       p.column_labels = std::move(labels);
     }
   }
-  p.columns = plan_record(b, input, opt.fields, input == nullptr);
   p.output_format = opt.format != OutputFormat::automatic ? opt.format
                     : input                                 ? default_output(input->format)
                                                             : OutputFormat::table;
+  // --keep all from CSV into CSV (TSV into TSV): the line itself, not its cells
+  const bool whole_row = input && ((input->format == InputFormat::csv && p.output_format == OutputFormat::csv) ||
+                                   (input->format == InputFormat::tsv && p.output_format == OutputFormat::tsv));
+  p.columns = plan_record(b, input, opt.fields, input == nullptr, whole_row);
   return p;
 }
 

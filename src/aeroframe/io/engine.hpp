@@ -48,7 +48,7 @@ struct RunOptions {
   /// (--line-offset: the place of a chunk in the whole file).
   std::uint64_t line_offset = 0;
   /// The bytes one read(2) of the input asks for.
-  std::size_t chunk_bytes = std::size_t{1} << 18;
+  std::size_t chunk_bytes = std::size_t{1} << 17;
   /// Called once the record's fields are known, before anything is written
   /// to out_fd: their names and units, in order (the plotter labels its axes).
   std::function<void(const std::vector<std::pair<std::string, Unit>>&)> on_fields;

@@ -22,7 +22,7 @@ bool split_entry(std::string_view item, MapEntry& e) {
   const auto eq = item.find('=');
   if (eq == std::string_view::npos) return false;
   const std::string_view name = trim(item.substr(0, eq)), column = trim(item.substr(eq + 1));
-  if (name.empty() || column.empty()) return false;
+  if (name.empty() || column.empty() || column.front() == '=') return false;
   e.name = normalise_name(name);
   e.column = std::string(column);
   return true;

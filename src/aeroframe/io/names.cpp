@@ -40,7 +40,11 @@ std::vector<std::string> words(std::string_view name) {
       flush();
       continue;
     }
-    if (std::isupper(c) && i > 0 && std::islower(static_cast<unsigned char>(name[i - 1]))) flush();
+    // a capital after a small letter starts a word when a small letter
+    // follows it: eulerAngle is euler angle, but AoA stays one word
+    if (std::isupper(c) && i > 0 && std::islower(static_cast<unsigned char>(name[i - 1])) && i + 1 < name.size() &&
+        std::islower(static_cast<unsigned char>(name[i + 1])))
+      flush();
     cur += static_cast<char>(std::tolower(c));
   }
   flush();

@@ -135,7 +135,7 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
 
   auto s = std::make_shared<Shared>();
   s->source = source;
-  const std::size_t n = 2 * static_cast<std::size_t>(threads) + 2;
+  const std::size_t n = static_cast<std::size_t>(threads) + 2;  // one a worker, one being cut, one being written
   s->chunks.push_back(std::move(first));
   for (std::size_t k = 1; k < n; ++k) s->chunks.push_back(std::make_unique<Chunk>());
   for (auto& c : s->chunks) s->free.push_back(c.get());

@@ -10,7 +10,7 @@
 //   this thread:    write chunk k's records to stdout, its messages to
 //                   stderr, then chunk k+1 ...
 //
-// A fixed set of chunks circulates (2 N + 2), so memory stays flat whatever
+// A fixed set of chunks circulates (N + 2), so memory stays flat whatever
 // the row count.  The first chunk is handled on this thread alone: an input
 // that fits in one chunk (a one-liner, a few rows) starts no thread.  With
 // --on-error abort the first bad row in input order ends the output: later

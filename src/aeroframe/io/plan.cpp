@@ -115,6 +115,7 @@ InputColumns read_columns(InputReader& reader, InputFormat format, const std::ve
     }
     bool unterminated = false;
     in.names = split_header(first, in.format, unterminated);
+    in.header = std::string(first);
     const std::uint64_t line = reader.line() + lines - 1;
     if (unterminated) throw UsageError(fmt::format("line {}: the header has an unterminated quoted name", line));
     if (std::all_of(in.names.begin(), in.names.end(), looks_numeric))
@@ -216,7 +217,12 @@ Binding bind_columns(const Planner& planner, const CommandValues& values, const 
   const bool batch = input != nullptr;
 
   // the map: input name -> column
-  std::vector<std::pair<std::string, long>> mapped;
+  struct Mapped {
+    std::string name;
+    long column;
+    std::string spec;  // the COLUMN as given: a name, or #N
+  };
+  std::vector<Mapped> mapped;
   for (const auto& e : map) {
     long c = batch ? find_column(e.column, cols, false) : -1;
     if (batch && c < 0 && !e.from_file)
@@ -225,23 +231,23 @@ Binding bind_columns(const Planner& planner, const CommandValues& values, const 
                                              find_column(e.column, cols, true) >= 0
                                                  ? fmt::format(" (it has {})", quote(cols[static_cast<std::size_t>(find_column(e.column, cols, true))]))
                                                  : std::string()));
-    auto it = std::find_if(mapped.begin(), mapped.end(), [&](auto& m) { return m.first == e.name; });
+    auto it = std::find_if(mapped.begin(), mapped.end(), [&](auto& m) { return m.name == e.name; });
     if (it != mapped.end()) {
-      if (!e.from_file) it->second = c;  // the command line's --map wins over a map file's
+      if (!e.from_file) *it = {e.name, c, e.column};  // the command line's --map wins over a map file's
       continue;
     }
-    mapped.emplace_back(e.name, c);
+    mapped.push_back({e.name, c, e.column});
   }
-  auto mapped_column = [&](const std::string& name) -> const std::pair<std::string, long>* {
+  auto mapped_column = [&](const std::string& name) -> const Mapped* {
     for (const auto& m : mapped)
-      if (m.first == name) return &m;
+      if (m.name == name) return &m;
     return nullptr;
   };
 
   // --- what is known, and the spec for it
   Known known = values.names;
-  for (const auto& [name, c] : mapped)
-    if (c >= 0 && !has(known, name)) known.push_back(name);
+  for (const auto& m : mapped)
+    if (m.column >= 0 && !has(known, m.name)) known.push_back(m.name);
   for (const auto& n : norm)
     if (!has(known, n)) known.push_back(n);
   Binding b;
@@ -275,7 +281,7 @@ Binding bind_columns(const Planner& planner, const CommandValues& values, const 
   for (std::size_t s = 0; s < inputs.size(); ++s) {
     const std::string& name = inputs[s].name;
     const auto* m = mapped_column(name);
-    long col = m ? m->second : -1;
+    long col = m ? m->column : -1;
     if (!m)
       for (std::size_t c = 0; c < norm.size() && col < 0; ++c)
         if (norm[c] == name) col = static_cast<long>(c);
@@ -291,17 +297,16 @@ Binding bind_columns(const Planner& planner, const CommandValues& values, const 
       continue;
     }
     if (col < 0) {
-      if (m) {  // a map file's entry whose column is not in this input
-        const auto e = std::find_if(map.begin(), map.end(), [&](auto& x) { return x.name == name; });
-        throw UsageError(fmt::format("the map takes {} from {}, which the input does not have", name,
-                                     quote(e != map.end() ? e->column : "?")));
-      }
+      if (m)  // a map file's entry whose column is not in this input
+        throw UsageError(fmt::format("the map takes {} from {}, which the input does not have", name, quote(m->spec)));
       throw UsageError(fmt::format("internal: {} is planned but not given", name));
     }
     b.column_of[s] = static_cast<int>(col);
-    if (!m) {  // a name repeated in the header: the first is taken, and said so
+    // a name repeated in the header: the first is taken, and said so (a
+    // --map to a name takes the first too; #N picks one)
+    if (!m || column_number(m->spec) < 0) {
       for (std::size_t c = static_cast<std::size_t>(col) + 1; c < norm.size(); ++c)
-        if (norm[c] == name)
+        if (m ? cols[c] == cols[static_cast<std::size_t>(col)] : norm[c] == name)
           b.warnings.push_back(fmt::format("warning: column {} appears twice (columns {} and {}); the first is used "
                                            "(--map {}=#{} takes the other)",
                                            quote(cols[static_cast<std::size_t>(col)]), col + 1, c + 1, name, c + 1));
@@ -331,13 +336,13 @@ Binding bind_columns(const Planner& planner, const CommandValues& values, const 
 // ------------------------------------------------------------ the record
 
 std::vector<OutColumn> plan_record(const Binding& b, const InputColumns* input, const std::vector<std::string>& fields,
-                                   bool table_constants) {
+                                   bool table_constants, bool whole_row) {
   const auto& ins = b.spec.inputs();
   const auto& outs = b.spec.outputs();
   const std::size_t nin = ins.size();
   std::vector<OutColumn> all;
   for (std::size_t k = 0; k < b.kept.size(); ++k)
-    all.push_back({input->names[b.kept[k]], OutColumn::Kind::text, k, k, false});
+    all.push_back({input->names[b.kept[k]], OutColumn::Kind::text, k, k, b.kept[k] + 1, false});
   // inputs (not with --keep all: the row as it was holds them), a result
   // named as an input replacing it: a record has each name once, and a
   // good row holds the canonical form; an error record shows the input
@@ -346,16 +351,22 @@ std::vector<OutColumn> plan_record(const Binding& b, const InputColumns* input, 
       if (b.spec.find_output(ins[s].name)) continue;
       const bool constant = table_constants && fields.empty() && b.sources[s].kind == SlotSource::Kind::constant &&
                             b.column_of[s] < 0;
-      all.push_back({ins[s].name, ins[s].unit == Unit::flag ? OutColumn::Kind::flag : OutColumn::Kind::value, s, s,
+      all.push_back({ins[s].name, ins[s].unit == Unit::flag ? OutColumn::Kind::flag : OutColumn::Kind::value, s, s, 0,
                      constant});
     }
   for (std::size_t o = 0; o < outs.size(); ++o) {
     std::size_t err = nin + o;
     if (const auto in = b.spec.find_input(outs[o].name)) err = in->slot;
     all.push_back({outs[o].name, outs[o].unit == Unit::flag ? OutColumn::Kind::flag : OutColumn::Kind::value, nin + o,
-                   err, false});
+                   err, 0, false});
   }
   if (fields.empty()) {
+    if (b.keep_all && whole_row) {  // the row as it was, then the results
+      std::vector<OutColumn> row = {{input->header, OutColumn::Kind::row, 0, 0, 0, false}};
+      for (const auto& c : all)
+        if (c.kind != OutColumn::Kind::text) row.push_back(c);
+      all.swap(row);
+    }
     if (b.keep_all)
       for (const auto& o : outs)
         for (std::size_t c : b.kept)
@@ -367,12 +378,13 @@ std::vector<OutColumn> plan_record(const Binding& b, const InputColumns* input, 
   }
   std::vector<OutColumn> chosen;
   std::vector<std::size_t> picked;
+  bool error_picked = false;
   for (const auto& want : fields) {
     std::size_t k = 0;
-    if (want == "error") {
-      if (std::find(fields.begin(), fields.end(), want) != fields.begin() + static_cast<long>(chosen.size()))
-        throw UsageError("--fields: error is asked twice");
-      chosen.push_back({"error", OutColumn::Kind::error, 0, 0, false});
+    if (want == "error") {  // the row's message: empty for a good row
+      if (error_picked) throw UsageError("--fields: error is asked twice");
+      error_picked = true;
+      chosen.push_back({"error", OutColumn::Kind::error, 0, 0, 0, false});
       continue;
     }
     const std::string w = normalise_name(want);

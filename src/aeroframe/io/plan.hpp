@@ -42,6 +42,7 @@ CommandValues parse_values(const std::vector<std::pair<std::string, std::string>
 struct InputColumns {
   InputFormat format = InputFormat::automatic;
   std::vector<std::string> names;  ///< as written: a header's names, JSON keys, or --columns
+  std::string header;              ///< a delimited input's header line as it was
   bool empty = false;              ///< the input holds no row (and no header)
 };
 
@@ -74,7 +75,9 @@ Binding bind_columns(const Planner& plan, const CommandValues& values, const Inp
 /// replaces it), results; or those of --fields in its order.  Throws
 /// UsageError for an unknown or repeated field, and for --keep all with a
 /// result named as an input column.
+/// `whole_row`: --keep all copies the row as one piece (a delimited input
+/// into the same format).
 std::vector<OutColumn> plan_record(const Binding& b, const InputColumns* input, const std::vector<std::string>& fields,
-                                   bool table_constants);
+                                   bool table_constants, bool whole_row = false);
 
 }  // namespace aeroframe::io

@@ -38,6 +38,7 @@ struct RowData {
   std::vector<double> value;   ///< per input slot bound to a column
   std::vector<char> present;   ///< per input slot: the value was read
   std::vector<Cell> kept;      ///< per kept column
+  std::string_view text;       ///< the row as it was (a delimited line), for --keep all
   std::string error;           ///< empty for a good row
 };
 

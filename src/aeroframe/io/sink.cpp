@@ -155,7 +155,12 @@ std::string csv_quoted(std::string_view s) {
   return q + "\"";
 }
 
-bool needs_csv_quotes(std::string_view s) { return s.find_first_of(",\"\n\r") != std::string_view::npos; }
+// One pass over the bytes (find_first_of would call memchr once a byte).
+bool needs_csv_quotes(std::string_view s) {
+  for (const char c : s)
+    if (c == ',' || c == '"' || c == '\n' || c == '\r') return true;
+  return false;
+}
 
 void put_csv_text(Buffer& out, std::string_view s) {
   if (needs_csv_quotes(s)) out.put(csv_quoted(s));
@@ -181,7 +186,8 @@ void write_cell(Buffer& out, const Cell& c, OutputFormat format) {
   switch (format) {
     case OutputFormat::csv:
       if (c.kind == Cell::Kind::csv_quoted) out.put(c.text);  // a CSV field into CSV, as it was
-      else put_csv_text(out, c.kind == Cell::Kind::json ? json_text(c.text) : std::string(c.text));
+      else if (c.kind == Cell::Kind::json) put_csv_text(out, json_text(c.text));
+      else put_csv_text(out, c.text);
       return;
     case OutputFormat::json:
     case OutputFormat::ndjson: {
@@ -195,7 +201,9 @@ void write_cell(Buffer& out, const Cell& c, OutputFormat format) {
       else out.put(json_string(t));
       return;
     }
-    default: out.put(plain_text(c));
+    default:
+      if (c.kind == Cell::Kind::text) out.put(c.text);
+      else out.put(plain_text(c));
   }
 }
 
@@ -220,7 +228,9 @@ class DelimitedSink final : public Sink {
  public:
   DelimitedSink(OutputFormat format, std::vector<OutColumn> c, const SinkOptions& o)
       : format_(format), delim_(format == OutputFormat::tsv ? '\t' : ','), cols_(std::move(c)), opt_(o) {
-    for (const auto& col : cols_) {
+    row_first_ = !cols_.empty() && cols_[0].kind == OutColumn::Kind::row;
+    for (std::size_t k = row_first_ ? 1 : 0; k < cols_.size(); ++k) {
+      const OutColumn& col = cols_[k];
       numbers_only_ = numbers_only_ && (col.kind == OutColumn::Kind::value || col.kind == OutColumn::Kind::flag);
       numbers_.emplace_back(col.index, col.kind == OutColumn::Kind::flag);
     }
@@ -231,8 +241,8 @@ class DelimitedSink final : public Sink {
     const std::size_t start = out.size();
     for (std::size_t k = 0; k < cols_.size(); ++k) {
       if (k) out.put(delim_);
-      if (delim_ == ',') put_csv_text(out, cols_[k].name);
-      else out.put(cols_[k].name);
+      if (delim_ == ',' && cols_[k].kind != OutColumn::Kind::row) put_csv_text(out, cols_[k].name);
+      else out.put(cols_[k].name);  // the header line as it was
     }
     if (out.size() == start) out.put("\"\"");  // never an empty line: a reader would skip it
     out.put('\n');
@@ -242,9 +252,10 @@ class DelimitedSink final : public Sink {
     const std::size_t start = out.size();
     const bool good = r.error.empty();
     if (good && numbers_only_ && !cols_.empty()) {  // the common case: numbers only, one reservation
+      if (row_first_) out.put(r.text);  // --keep all: the line as it was, then the results
       char* p = out.reserve(numbers_.size() * (max_number_chars + 1) + 1);
       for (std::size_t k = 0; k < numbers_.size(); ++k) {
-        if (k) *p++ = delim_;
+        if (k || row_first_) *p++ = delim_;
         const auto [index, flag] = numbers_[k];
         const double v = r.values[index];
         if (flag) *p++ = v != 0 ? '1' : '0';
@@ -259,6 +270,7 @@ class DelimitedSink final : public Sink {
       const OutColumn& c = cols_[k];
       switch (c.kind) {
         case OutColumn::Kind::text: write_cell(out, r.kept[c.index], format_); break;
+        case OutColumn::Kind::row: out.put(r.text); break;
         case OutColumn::Kind::error:
           if (!good) {
             if (delim_ == ',') put_csv_text(out, r.error);
@@ -286,6 +298,7 @@ class DelimitedSink final : public Sink {
   std::vector<OutColumn> cols_;
   SinkOptions opt_;
   bool numbers_only_ = true;  // no kept text, no error column: a good row is numbers only
+  bool row_first_ = false;    // --keep all: the row as it was comes first
   std::vector<std::pair<std::size_t, bool>> numbers_;  // (value index, flag) of each column
 };
 
@@ -300,8 +313,14 @@ class JsonSink final : public Sink {
         run = run && cols_[k + e].name == matrix_names[e] && cols_[k + e].kind == OutColumn::Kind::value;
       if (run) matrix_at_ = k;
     }
-    for (std::size_t k = 0; k < cols_.size(); ++k)
-      keys_.push_back(json_string(k == matrix_at_ ? "matrix" : cols_[k].name) + ":");
+    std::vector<std::string> seen;
+    for (std::size_t k = 0; k < cols_.size(); ++k) {
+      std::string key = k == matrix_at_ ? "matrix" : cols_[k].name;
+      if (std::find(seen.begin(), seen.end(), key) != seen.end() && cols_[k].kind == OutColumn::Kind::text)
+        key += "#" + std::to_string(cols_[k].input_column);  // a repeated input column: JSON keys are unique
+      seen.push_back(key);
+      keys_.push_back(json_string(key) + ":");
+    }
   }
 
   void begin(Buffer& out) override {

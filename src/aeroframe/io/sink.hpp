@@ -31,13 +31,19 @@ inline constexpr std::array<std::string_view, 9> matrix_names = {"m11", "m12", "
                                                                 "m23", "m31", "m32", "m33"};
 
 struct OutColumn {
-  enum class Kind { value, flag, text, error };
+  /// row: the input row as it was, one piece (--keep all into the same
+  /// delimited format: the line is copied, not its cells); its name is the
+  /// header line as it was.
+  enum class Kind { value, flag, text, error, row };
   std::string name;
   Kind kind = Kind::value;
   std::size_t index = 0;  ///< value, flag: into Record::values; text: into Record::kept
   /// value: the value shown for a failed row (a result named as an input,
   /// --quat in and --as quat out, shows the input as it came)
   std::size_t error_index = 0;
+  /// text: the kept column's place in the input (1-based), which JSON output
+  /// adds to a repeated name ("feVelocity_ft_s_Z#38"), since JSON keys are unique
+  std::size_t input_column = 0;
   bool constant = false;  ///< table only: the same on every row, shown once above the columns
 };
 
@@ -47,6 +53,7 @@ struct Record {
   const double* values = nullptr;
   const char* present = nullptr;
   const Cell* kept = nullptr;
+  std::string_view text;  ///< the input row as it was (OutColumn::Kind::row)
   std::uint64_t line = 0;
   std::string_view unit = "line";  ///< "line" for batch input, "row" for sweeps
   std::string_view error;          ///< empty for a good row

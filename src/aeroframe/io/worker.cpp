@@ -26,7 +26,7 @@ bool Worker::handle(Chunk& c, std::uint64_t line) {
   auto diag = [&](std::string_view msg) {
     c.err.put(plan_.one_liner ? fmt::format("aeroframe: {}\n", msg) : fmt::format("aeroframe: {} {}: {}\n", unit_, line, msg));
   };
-  Record r{rec_.data(), present_.data(), row_.kept.data(), line, unit_, row_.error};
+  Record r{rec_.data(), present_.data(), row_.kept.data(), row_.text, line, unit_, row_.error};
   if (row_.error.empty()) {
     for (const auto& [k, warning] : stage_.warnings())
       if (rec_[stage_.inputs() + k] != 0) diag("warning: " + warning);
