@@ -259,3 +259,78 @@ chi,gamma,mu
 $ aeroframe angles --to path --vn 100 --ve 0 --vd 0 --we 10 -f csv
 vn,ve,vd,we,V,chi,gamma
 100,0,0,10,100.4987562112089,-5.710593137499642,0
+
+# --- every input format, every --on-error mode: extra columns ignored, --keep time, a bad row in the middle
+$ printf 'time,psi,theta,phi,alt\n1.5,30,10,20,100\n1.6,30,95,20,101\n1.7,0,0,90,102\n' > /tmp/af.csv; tr , '\t' < /tmp/af.csv > /tmp/af.tsv; printf '{"time":1.5,"psi":30,"theta":10,"phi":20,"alt":100}\n{"time":1.6,"psi":30,"theta":95,"phi":20,"alt":101}\n{"time":1.7,"psi":0,"theta":0,"phi":90,"alt":102}\n' > /tmp/af.ndjson; (printf '['; paste -sd, /tmp/af.ndjson; printf ']') > /tmp/af.json; for f in csv tsv ndjson json; do for m in record skip abort; do echo "== $f $m"; aeroframe matrix b/0 --input /tmp/af.$f --keep time --as quat --fields time,q0,q1 --precision 6 --on-error $m 2>/tmp/af.err; echo "status $?"; cat /tmp/af.err; done; done; rm /tmp/af.*
+== csv record
+time,q0,q1
+1.5,0.951549,0.144878
+1.6,,
+1.7,0.707107,0.707107
+status 1
+aeroframe: line 3: theta: 95 is out of range: |theta| must be at most 90 degrees
+== csv skip
+time,q0,q1
+1.5,0.951549,0.144878
+1.7,0.707107,0.707107
+status 1
+aeroframe: line 3: theta: 95 is out of range: |theta| must be at most 90 degrees
+== csv abort
+time,q0,q1
+1.5,0.951549,0.144878
+status 1
+aeroframe: line 3: theta: 95 is out of range: |theta| must be at most 90 degrees
+== tsv record
+time	q0	q1
+1.5	0.951549	0.144878
+1.6		
+1.7	0.707107	0.707107
+status 1
+aeroframe: line 3: theta: 95 is out of range: |theta| must be at most 90 degrees
+== tsv skip
+time	q0	q1
+1.5	0.951549	0.144878
+1.7	0.707107	0.707107
+status 1
+aeroframe: line 3: theta: 95 is out of range: |theta| must be at most 90 degrees
+== tsv abort
+time	q0	q1
+1.5	0.951549	0.144878
+status 1
+aeroframe: line 3: theta: 95 is out of range: |theta| must be at most 90 degrees
+== ndjson record
+{"time":1.5,"q0":0.951549,"q1":0.144878}
+{"time":1.6,"line":2,"error":"theta: 95 is out of range: |theta| must be at most 90 degrees"}
+{"time":1.7,"q0":0.707107,"q1":0.707107}
+status 1
+aeroframe: line 2: theta: 95 is out of range: |theta| must be at most 90 degrees
+== ndjson skip
+{"time":1.5,"q0":0.951549,"q1":0.144878}
+{"time":1.7,"q0":0.707107,"q1":0.707107}
+status 1
+aeroframe: line 2: theta: 95 is out of range: |theta| must be at most 90 degrees
+== ndjson abort
+{"time":1.5,"q0":0.951549,"q1":0.144878}
+status 1
+aeroframe: line 2: theta: 95 is out of range: |theta| must be at most 90 degrees
+== json record
+[
+{"time":1.5,"q0":0.951549,"q1":0.144878},
+{"time":1.6,"line":1,"error":"theta: 95 is out of range: |theta| must be at most 90 degrees"},
+{"time":1.7,"q0":0.707107,"q1":0.707107}
+]
+status 1
+aeroframe: line 1: theta: 95 is out of range: |theta| must be at most 90 degrees
+== json skip
+[
+{"time":1.5,"q0":0.951549,"q1":0.144878},
+{"time":1.7,"q0":0.707107,"q1":0.707107}
+]
+status 1
+aeroframe: line 1: theta: 95 is out of range: |theta| must be at most 90 degrees
+== json abort
+[
+{"time":1.5,"q0":0.951549,"q1":0.144878}
+]
+status 1
+aeroframe: line 1: theta: 95 is out of range: |theta| must be at most 90 degrees
