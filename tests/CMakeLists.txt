@@ -16,6 +16,7 @@ add_executable(unit_tests
   test_sweep.cpp
   test_input.cpp
   test_engine.cpp
+  test_names.cpp
   test_conversions.cpp
   test_rates.cpp
   test_forces.cpp
