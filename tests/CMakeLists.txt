@@ -18,6 +18,7 @@ add_executable(unit_tests
   test_engine.cpp
   test_names.cpp
   test_map.cpp
+  test_sink.cpp
   test_conversions.cpp
   test_rates.cpp
   test_forces.cpp
