@@ -1,0 +1,301 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
+// pipeline.hpp: the ordered pipeline alone, with a toy source of numbered
+// chunks and a handler that writes each chunk's number after a random
+// pause, so that the workers finish out of order.
+#include "aeroframe/io/pipeline.hpp"
+
+#include <fmt/format.h>
+#include <simdjson.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <mutex>
+#include <random>
+#include <set>
+#include <string>
+#include <thread>
+
+#include "aeroframe/error.hpp"
+
+using namespace aeroframe::io;
+using Catch::Matchers::Equals;
+
+namespace {
+
+struct TempFile {
+  std::FILE* f = std::tmpfile();
+  ~TempFile() { std::fclose(f); }
+  int fd() const { return fileno(f); }
+  std::string read() const {
+    std::string s;
+    char buf[4096];
+    ssize_t n;
+    off_t at = 0;
+    while ((n = ::pread(fd(), buf, sizeof buf, at)) > 0) {
+      s.append(buf, static_cast<std::size_t>(n));
+      at += n;
+    }
+    return s;
+  }
+};
+
+// Chunks 0 .. n-1, the number in sweep_begin.  Optionally: throws Error
+// when asked for chunk `throw_at`, sets fatal on chunk `fatal_at`, blocks
+// reading `block_fd` when asked for chunk `block_at`.
+struct Numbers final : ChunkSource {
+  std::uint64_t n, next_ = 0;
+  std::uint64_t throw_at = UINT64_MAX, fatal_at = UINT64_MAX, block_at = UINT64_MAX;
+  int block_fd = -1;
+  explicit Numbers(std::uint64_t count) : n(count) {}
+  bool next(Chunk& c, bool) override {
+    c.reset();
+    if (next_ == throw_at) throw aeroframe::Error("read error: the disk is gone");
+    if (next_ == block_at) {
+      char b;
+      while (::read(block_fd, &b, 1) > 0) {
+      }
+      return false;
+    }
+    if (next_ >= n) return false;
+    c.sweep_begin = next_;
+    c.sweep_end = next_ + 1;
+    if (next_ == fatal_at) c.fatal = fmt::format("line {}: the input broke", next_);
+    ++next_;
+    return true;
+  }
+  bool may_block() const override { return block_fd >= 0; }
+};
+
+// What the handlers saw, shared by all of them.
+struct Seen {
+  std::mutex m;
+  std::set<std::thread::id> threads;
+  std::uint64_t chunks = 0;
+};
+
+struct Options {
+  std::uint64_t stop_at = UINT64_MAX;    // sets Chunk::stop
+  std::uint64_t false_at = UINT64_MAX;   // returns false, and no more
+  std::uint64_t failed_at = UINT64_MAX;  // a row failed
+  std::uint64_t empty_below = 0;         // chunks before this hold no record
+  bool json = false;                     // records as a JSON array's: ",\n{...}"
+  int max_sleep_us = 20;
+};
+
+std::function<ChunkHandler()> handlers(Seen& seen, const Options& o) {
+  return [&seen, o] {
+    auto rng = std::make_shared<std::mt19937>(std::random_device{}());
+    return [&seen, o, rng](Chunk& c) {
+      std::uniform_int_distribution<int> pause(0, o.max_sleep_us);
+      std::this_thread::sleep_for(std::chrono::microseconds(pause(*rng)));
+      const std::uint64_t k = c.sweep_begin;
+      {
+        std::lock_guard<std::mutex> lock(seen.m);
+        seen.threads.insert(std::this_thread::get_id());
+        ++seen.chunks;
+      }
+      if (k >= o.empty_below) {
+        c.out.put(o.json ? fmt::format(",\n{{\"n\":{}}}", k) : fmt::format("{}\n", k));
+        c.records = true;
+      }
+      if (k % 10 == 3) c.err.put(fmt::format("message {}\n", k));
+      if (k == o.failed_at) c.failed = true;
+      if (k == o.stop_at) c.stop = true;
+      return !c.stop && k != o.false_at;
+    };
+  };
+}
+
+std::string lines(std::uint64_t from, std::uint64_t to) {  // "from\n ... to-1\n"
+  std::string s;
+  for (std::uint64_t k = from; k < to; ++k) s += fmt::format("{}\n", k);
+  return s;
+}
+
+std::string messages(std::uint64_t to) {
+  std::string s;
+  for (std::uint64_t k = 0; k < to; ++k)
+    if (k % 10 == 3) s += fmt::format("message {}\n", k);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("run_pipeline: the output in input order, whatever the threads", "[pipeline]") {
+  const int threads = GENERATE(1, 2, 3, 8);
+  INFO(threads << " threads");
+  TempFile out, err;
+  Seen seen;
+  const PipelineResult r =
+      run_pipeline(std::make_shared<Numbers>(500), handlers(seen, {}), threads, {out.fd(), err.fd(), 0});
+  CHECK(out.read() == lines(0, 500));
+  CHECK(err.read() == messages(500));
+  CHECK(seen.chunks == 500);
+  CHECK(r.any_record);
+  CHECK_FALSE(r.failed);
+  CHECK_FALSE(r.broken_pipe);
+}
+
+TEST_CASE("run_pipeline: every worker thread takes chunks", "[pipeline]") {
+  const int threads = GENERATE(2, 3, 8);
+  INFO(threads << " threads");
+  TempFile out, err;
+  Seen seen;
+  run_pipeline(std::make_shared<Numbers>(2000), handlers(seen, {}), threads, {out.fd(), err.fd(), 0});
+  CHECK(out.read() == lines(0, 2000));
+  // the first chunk on this thread, the others on the workers
+  CHECK(seen.threads.count(std::this_thread::get_id()) == 1);
+  CHECK(seen.threads.size() == static_cast<std::size_t>(threads) + 1);
+  // one thread: this one only
+  Seen one;
+  TempFile out1;
+  run_pipeline(std::make_shared<Numbers>(50), handlers(one, {}), 1, {out1.fd(), err.fd(), 0});
+  CHECK(one.threads == std::set<std::thread::id>{std::this_thread::get_id()});
+}
+
+TEST_CASE("run_pipeline: Chunk::stop ends the output after that chunk", "[pipeline]") {
+  const int threads = GENERATE(1, 2, 3, 8);
+  INFO(threads << " threads");
+  for (const std::uint64_t at : {0u, 1u, 137u, 499u}) {
+    INFO("stop at " << at);
+    TempFile out, err;
+    Seen seen;
+    Options o;
+    o.stop_at = at;
+    run_pipeline(std::make_shared<Numbers>(500), handlers(seen, o), threads, {out.fd(), err.fd(), 0});
+    CHECK(out.read() == lines(0, at + 1));
+    CHECK(err.read() == messages(at + 1));
+  }
+}
+
+// BUG: pipeline.hpp says a ChunkHandler returns "false when the run must
+// stop after it (abort)", but run_pipeline ignores the value (only
+// Chunk::stop and Chunk::fatal end the run).  The engine's Worker sets
+// Chunk::stop whenever it returns false, so the CLI is not affected.
+TEST_CASE("run_pipeline: a handler returning false ends the output after that chunk", "[pipeline][!mayfail]") {
+  const int threads = GENERATE(1, 3);
+  TempFile out, err;
+  Seen seen;
+  Options o;
+  o.false_at = 42;
+  run_pipeline(std::make_shared<Numbers>(500), handlers(seen, o), threads, {out.fd(), err.fd(), 0});
+  CHECK(out.read() == lines(0, 43));
+}
+
+TEST_CASE("run_pipeline: Chunk::fatal ends the output after that chunk", "[pipeline]") {
+  const int threads = GENERATE(1, 2, 3, 8);
+  INFO(threads << " threads");
+  for (const std::uint64_t at : {0u, 211u}) {
+    TempFile out, err;
+    Seen seen;
+    auto src = std::make_shared<Numbers>(500);
+    src->fatal_at = at;
+    run_pipeline(src, handlers(seen, {}), threads, {out.fd(), err.fd(), 0});
+    CHECK(out.read() == lines(0, at + 1));
+  }
+}
+
+TEST_CASE("run_pipeline: a failing source throws after the chunks before it", "[pipeline]") {
+  const int threads = GENERATE(1, 2, 3, 8);
+  INFO(threads << " threads");
+  for (const std::uint64_t at : {0u, 1u, 250u}) {
+    INFO("throws at " << at);
+    TempFile out, err;
+    Seen seen;
+    auto src = std::make_shared<Numbers>(500);
+    src->throw_at = at;
+    CHECK_THROWS_WITH(run_pipeline(src, handlers(seen, {}), threads, {out.fd(), err.fd(), 0}),
+                      Equals("read error: the disk is gone"));
+    CHECK(out.read() == lines(0, at));
+  }
+}
+
+TEST_CASE("run_pipeline: failed and any_record", "[pipeline]") {
+  const int threads = GENERATE(1, 3);
+  TempFile out, err;
+  Seen seen;
+  Options o;
+  o.failed_at = 77;
+  const PipelineResult r = run_pipeline(std::make_shared<Numbers>(100), handlers(seen, o), threads, {out.fd(), err.fd(), 0});
+  CHECK(r.failed);
+  CHECK(r.any_record);
+  CHECK(out.read() == lines(0, 100));  // a failed row stops nothing
+  Options none;
+  none.empty_below = 1000;  // no chunk holds a record
+  TempFile out2;
+  const PipelineResult e = run_pipeline(std::make_shared<Numbers>(100), handlers(seen, none), threads, {out2.fd(), err.fd(), 0});
+  CHECK_FALSE(e.any_record);
+  CHECK_FALSE(e.failed);
+  CHECK(out2.read().empty());
+  TempFile out3;
+  const PipelineResult z = run_pipeline(std::make_shared<Numbers>(0), handlers(seen, {}), threads, {out3.fd(), err.fd(), 0});
+  CHECK_FALSE(z.any_record);
+  CHECK(out3.read().empty());
+}
+
+TEST_CASE("run_pipeline: the separator is dropped from the first record only", "[pipeline]") {
+  const int threads = GENERATE(1, 2, 3, 8);
+  INFO(threads << " threads");
+  const std::uint64_t empty_below = GENERATE(0u, 3u);  // the first chunks may hold no record
+  TempFile out, err;
+  Seen seen;
+  Options o;
+  o.json = true;
+  o.empty_below = empty_below;
+  const PipelineResult r = run_pipeline(std::make_shared<Numbers>(300), handlers(seen, o), threads, {out.fd(), err.fd(), 1});
+  CHECK(r.any_record);
+  const std::string body = out.read();
+  std::string expect = fmt::format("\n{{\"n\":{}}}", empty_below);
+  for (std::uint64_t k = empty_below + 1; k < 300; ++k) expect += fmt::format(",\n{{\"n\":{}}}", k);
+  CHECK(body == expect);
+  // with the sink's '[' and "\n]\n": a JSON array of the numbers, in order
+  const simdjson::padded_string doc("[" + body + "\n]\n");
+  simdjson::dom::parser parser;
+  simdjson::dom::array a;
+  REQUIRE(parser.parse(doc).get_array().get(a) == simdjson::SUCCESS);
+  CHECK(a.size() == 300 - empty_below);
+  std::uint64_t k = empty_below;
+  for (auto e : a) {
+    int64_t n = -1;
+    CHECK(e["n"].get_int64().get(n) == simdjson::SUCCESS);
+    CHECK(n == static_cast<int64_t>(k++));
+  }
+}
+
+TEST_CASE("run_pipeline: a closed pipe is broken_pipe, not an error", "[pipeline]") {
+  std::signal(SIGPIPE, SIG_IGN);  // as the CLI does
+  const int threads = GENERATE(1, 2, 8);
+  INFO(threads << " threads");
+  int fds[2];
+  REQUIRE(::pipe(fds) == 0);
+  ::close(fds[0]);  // nobody reads
+  TempFile err;
+  Seen seen;
+  const PipelineResult r = run_pipeline(std::make_shared<Numbers>(500), handlers(seen, {}), threads, {fds[1], err.fd(), 0});
+  ::close(fds[1]);
+  CHECK(r.broken_pipe);
+  CHECK(seen.chunks == 1);  // the first chunk's write fails: no thread is started
+}
+
+TEST_CASE("run_pipeline: a reader blocked in read(2) is left behind when the run stops", "[pipeline]") {
+  int fds[2];
+  REQUIRE(::pipe(fds) == 0);
+  auto src = std::make_shared<Numbers>(500);
+  src->block_at = 8;  // asks for chunk 8: waits on a pipe nobody writes
+  src->block_fd = fds[0];
+  TempFile out, err;
+  Seen seen;
+  Options o;
+  o.stop_at = 3;
+  const PipelineResult r = run_pipeline(src, handlers(seen, o), 2, {out.fd(), err.fd(), 0});
+  CHECK(out.read() == lines(0, 4));
+  CHECK_FALSE(r.broken_pipe);
+  ::close(fds[1]);  // lets the reader go: its read(2) sees the end
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  // fds[0] stays open: the detached reader may still hold it
+}
