@@ -21,6 +21,7 @@ add_executable(unit_tests
   test_sink.cpp
   test_plan.cpp
   test_pipeline.cpp
+  test_compute.cpp
   test_conversions.cpp
   test_rates.cpp
   test_forces.cpp
