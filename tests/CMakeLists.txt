@@ -16,6 +16,12 @@ add_executable(unit_tests
   test_sweep.cpp
   test_input.cpp
   test_engine.cpp
+  test_names.cpp
+  test_map.cpp
+  test_sink.cpp
+  test_plan.cpp
+  test_pipeline.cpp
+  test_compute.cpp
   test_conversions.cpp
   test_rates.cpp
   test_forces.cpp
