@@ -192,11 +192,11 @@ TEST_CASE("compute: a limit applies to a constant input too", "[compute]") {
   CHECK(r.apply({}) == "x: 91 is out of range: |x| must be at most 90 degrees");
 }
 
-// BUG: with --input-units rad the range message always says "pi/2 rad"
+// Fixed (found by this test): with --input-units rad the range message always says "pi/2 rad"
 // (compute.cpp), whatever the field's limit: limited_angle("x", 45) and
 // x = 1 rad gives "|x| must be at most pi/2 rad"; expected the limit of
 // 45 degrees (pi/4 rad).  Only limits of 90 are used by the CLI today.
-TEST_CASE("compute: the range message names the field's own limit in radians", "[compute][!mayfail]") {
+TEST_CASE("compute: the range message names the field's own limit in radians", "[compute]") {
   Spec s;
   const In x = s.input(limited_angle("x", 45));
   const Out y = s.output(angle("y"));

@@ -105,10 +105,10 @@ TEST_CASE("likely_columns: synonyms of a short header", "[names]") {
   CHECK(suggested("gamma", cols).empty());
 }
 
-// BUG: "AoA" splits into the words "ao" and "a" at its camelCase turn
+// Fixed (found by this test): "AoA" splits into the words "ao" and "a" at its camelCase turn
 // (words() in names.cpp), so the synonyms aoa and aos never match AoA and
 // AoS as they are commonly written.
-TEST_CASE("likely_columns: AoA is alpha and AoS is beta", "[names][!mayfail]") {
+TEST_CASE("likely_columns: AoA is alpha and AoS is beta", "[names]") {
   const auto cols = split("Yaw,Pitch,Roll,AoA,AoS");
   CHECK(suggested("alpha", cols) == std::vector<std::string>{"AoA"});
   CHECK(suggested("beta", cols) == std::vector<std::string>{"AoS"});

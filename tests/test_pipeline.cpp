@@ -173,11 +173,11 @@ TEST_CASE("run_pipeline: Chunk::stop ends the output after that chunk", "[pipeli
   }
 }
 
-// BUG: pipeline.hpp says a ChunkHandler returns "false when the run must
+// Fixed (found by this test): pipeline.hpp says a ChunkHandler returns "false when the run must
 // stop after it (abort)", but run_pipeline ignores the value (only
 // Chunk::stop and Chunk::fatal end the run).  The engine's Worker sets
 // Chunk::stop whenever it returns false, so the CLI is not affected.
-TEST_CASE("run_pipeline: a handler returning false ends the output after that chunk", "[pipeline][!mayfail]") {
+TEST_CASE("run_pipeline: a handler returning false ends the output after that chunk", "[pipeline]") {
   const int threads = GENERATE(1, 3);
   TempFile out, err;
   Seen seen;

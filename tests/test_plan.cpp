@@ -209,23 +209,20 @@ TEST_CASE("read_columns: NDJSON keys are the union of the first records', nothin
   CHECK_THROWS_WITH(read_columns(rg, InputFormat::automatic, {"a"}), Contains("--columns is for delimited input"));
 }
 
-// BUG: read_columns (plan.cpp) reads on only until one record parses, so
-// "the union of the keys of the records that parse among the first 1000"
-// (plan.hpp) holds only for the records read when one first parses: with reads
-// of 16 bytes the key of the second NDJSON record (phi) is lost, and the
-// plan depends on how the bytes arrived.  Expected {psi, theta, phi}; got
-// {psi, theta}.
-TEST_CASE("read_columns: the keys of the first records whatever the read size", "[plan][!mayfail]") {
+// A file is read on to the limits whatever the size of its reads (a pipe
+// only to its first good record, which plan.hpp says): once read_columns
+// stopped at the first record that parsed, and lost phi with reads of 16 bytes.
+TEST_CASE("read_columns: the keys of the first records whatever the read size", "[plan]") {
   TempInput f("{\"psi\":1,\"theta\":2}\n{\"phi\":3,\"psi\":4}\n");
   InputReader r(f.fd(), 16);
   CHECK(read_columns(r, InputFormat::automatic, {}).names == Names{"psi", "theta", "phi"});
 }
 
-// BUG: read_columns (plan.cpp) stops at a last NDJSON line without a
+// Fixed (found by this test): read_columns (plan.cpp) stops at a last NDJSON line without a
 // newline ("not all read yet") even at the end of the input, so an NDJSON
 // input of records whose last line lacks its newline, e.g. printf
 // '{"psi":1,"theta":2}', learns no keys: expected {psi, theta}, got {}.
-TEST_CASE("read_columns: an NDJSON record without a final newline", "[plan][!mayfail]") {
+TEST_CASE("read_columns: an NDJSON record without a final newline", "[plan]") {
   TempInput f("{\"psi\":1,\"theta\":2}");
   InputReader r(f.fd());
   const InputColumns c = read_columns(r, InputFormat::automatic, {});

@@ -219,11 +219,11 @@ TEST_CASE("CSV and TSV: a record with nothing in it is \"\", never an empty line
   }
 }
 
-// BUG: DelimitedSink::record's numbers-only path (sink.cpp) writes nothing
+// Fixed (found by this test): DelimitedSink::record's numbers-only path (sink.cpp) writes nothing
 // for an absent optional (NaN) and then '\n', without the "" check of the
 // general path: a record whose only field is an absent optional result is
 // an empty line, which CSV readers skip.
-TEST_CASE("CSV and TSV: a record of one absent optional result is \"\"", "[sink][!mayfail]") {
+TEST_CASE("CSV and TSV: a record of one absent optional result is \"\"", "[sink]") {
   CHECK(record_of(*make_sink(OutputFormat::csv, {val("opt", 0)}, {}), good({absent_nan})) == "\"\"\n");
   CHECK(record_of(*make_sink(OutputFormat::tsv, {val("opt", 0)}, {}), good({absent_nan})) == "\"\"\n");
 }
@@ -432,10 +432,10 @@ TEST_CASE("write_cell: every kind of cell into every format", "[sink]") {
   }
 }
 
-// BUG: a JSON string holding a tab or a newline is written into TSV
+// Fixed (found by this test): a JSON string holding a tab or a newline is written into TSV
 // decoded (write_cell's plain_text), with nothing done about the tab or the
 // newline: the record gets an extra field, or is cut into two lines.
-TEST_CASE("write_cell: a TSV record stays one line of its fields", "[sink][!mayfail]") {
+TEST_CASE("write_cell: a TSV record stays one line of its fields", "[sink]") {
   auto tsv = make_sink(OutputFormat::tsv, {txt("k", 0), val("x", 0)}, {});
   const std::string a = record_of(*tsv, good({1}, {json("\"a\\tb\"")}));
   CHECK(std::count(a.begin(), a.end(), '\t') == 1);
@@ -481,11 +481,11 @@ TEST_CASE("json_string: quotes, escapes, UTF-8 kept and invalid UTF-8 replaced",
   CHECK(valid_json(json_string("\xC0\x80\xED\xA0\x80 ok \xC3\xA9")));
 }
 
-// BUG: json_string (sink.cpp) takes any lead byte from 0xE0 up, 0xF5-0xFF
+// Fixed (found by this test): json_string (sink.cpp) takes any lead byte from 0xE0 up, 0xF5-0xFF
 // too, as the start of a 3-byte sequence: "\xF5\x80\x80" and
 // "\xFF\xBF\xBF" are copied to the output as they are, which is not UTF-8
 // and so not valid JSON.  Expected: each byte replaced by U+FFFD.
-TEST_CASE("json_string: lead bytes 0xF5-0xFF are never valid", "[sink][!mayfail]") {
+TEST_CASE("json_string: lead bytes 0xF5-0xFF are never valid", "[sink]") {
   const std::string fffd = "\xEF\xBF\xBD";
   CHECK(json_string("\xF5\x80\x80") == "\"" + fffd + fffd + fffd + "\"");
   CHECK(json_string("\xFF\xBF\xBF") == "\"" + fffd + fffd + fffd + "\"");

@@ -55,7 +55,9 @@ void ComputeStage::apply(RowData& row, double* rec, char* present) {
       if (!(std::fabs(in_[s]) <= in_limit_[s])) {
         const Field& f = spec_.inputs()[s];
         err = fmt::format("{}: {} is out of range: |{}| must be at most {}", f.name, rec[s], f.name,
-                          input_radians_ ? "pi/2 rad" : fmt::format("{} degrees", f.limit));
+                          !input_radians_   ? fmt::format("{} degrees", f.limit)
+                          : f.limit == 90 ? std::string("pi/2 rad")
+                                          : fmt::format("{:.6g} rad", to_radians(f.limit)));
         break;
       }
     }

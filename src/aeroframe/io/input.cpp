@@ -3,6 +3,7 @@
 #include "aeroframe/io/input.hpp"
 
 #include <fmt/format.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,7 +19,10 @@ constexpr std::size_t max_line = std::size_t{64} << 20;  // a longer line (or el
 constexpr std::size_t padding = simdjson::SIMDJSON_PADDING;
 }  // namespace
 
-InputReader::InputReader(int fd, std::size_t chunk) : fd_(fd), chunk_(chunk) {}
+InputReader::InputReader(int fd, std::size_t chunk) : fd_(fd), chunk_(chunk) {
+  struct stat st {};
+  may_wait_ = ::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode);
+}
 
 bool InputReader::fill() {
   if (eof_) return false;

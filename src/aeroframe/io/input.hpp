@@ -65,6 +65,8 @@ class InputReader {
   bool read_more() { return fill(); }
   /// True when nothing is left to read.
   bool at_end();
+  /// True when a read may wait for its bytes (a pipe, a terminal), not a file.
+  bool may_wait() const { return may_wait_; }
   /// Consumes the first `bytes` of what peek shows, holding `lines` lines.
   void skip(std::size_t bytes, std::uint64_t lines);
   /// The line number of the next byte.
@@ -89,6 +91,7 @@ class InputReader {
   std::vector<char> pending_;  // read and not yet handed out
   std::size_t begin_ = 0, end_ = 0;
   bool eof_ = false, broken_ = false;
+  bool may_wait_ = true;
   std::uint64_t line_ = 1;
   JsonArrayFramer framer_;
   std::size_t framed_ = 0;  // pending_ bytes [begin_, framed_) are already fed to the framer

@@ -103,7 +103,7 @@ struct Shared {
         c = work.front();
         work.pop_front();
       }
-      handle(*c);
+      if (!handle(*c)) c->stop = true;
       std::lock_guard<std::mutex> lock(m);
       done[c->seq % done.size()] = c;
       cv.notify_all();
@@ -121,12 +121,12 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
   auto first = std::make_unique<Chunk>();
   ChunkHandler here = make_handler();
   if (!source->next(*first, false)) return result;
-  here(*first);
+  if (!here(*first)) first->stop = true;
   source->handled(*first);
   if (!writer.write(*first, result)) return result;
   if (threads <= 1) {
     while (source->next(*first, false)) {
-      here(*first);
+      if (!here(*first)) first->stop = true;
       source->handled(*first);
       if (!writer.write(*first, result)) return result;
     }

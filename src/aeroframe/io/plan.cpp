@@ -130,14 +130,14 @@ InputColumns read_columns(InputReader& reader, InputFormat format, const std::ve
   // (nothing is consumed); more is read only until one record parses
   const std::size_t cap = simdjson::SIMDJSON_PADDING;  // the reader keeps this much readable past its bytes
   simdjson::ondemand::parser parser;
-  for (;;) {
+  for (bool at_end = false;;) {
     text = reader.pending().substr(0, learn_bytes);
     std::size_t seen = 0, good = 0;
     if (in.format == InputFormat::ndjson) {
       std::size_t pos = 0;
       std::string_view line;
       while (seen < learn_records && next_line(text, pos, line)) {
-        if (pos == text.size() && text.back() != '\n') break;  // not all read yet
+        if (pos == text.size() && text.back() != '\n' && !at_end) break;  // not all read yet
         if (skippable(line)) continue;
         ++seen;
         const std::size_t at = static_cast<std::size_t>(line.data() - text.data());
@@ -158,7 +158,13 @@ InputColumns read_columns(InputReader& reader, InputFormat format, const std::ve
       }
       if (!error.empty()) break;  // a broken array: its rows say so
     }
-    if (good > 0 || text.size() >= learn_bytes || !reader.read_more()) break;
+    // a file is read on to the limits (its reads never wait); a pipe only to
+    // its first good record
+    if ((good > 0 && reader.may_wait()) || seen >= learn_records || text.size() >= learn_bytes) break;
+    if (!reader.read_more()) {
+      if (at_end) break;
+      at_end = true;  // once more: the last line is whole
+    }
   }
   return in;
 }

@@ -48,8 +48,10 @@ struct InputColumns {
 
 /// Looks at the start of the input (nothing of it is lost): detects the
 /// format, reads and consumes a header row, or learns the keys of the first
-/// JSON records (the union of the keys of the records that parse among the
-/// first 1000, so that a bad or short first record plans nothing wrong).
+/// JSON records: the union of the keys of the records that parse among the
+/// first 1000 (or 1 MiB), so that a bad or short first record plans nothing
+/// wrong.  A pipe is not waited on for more than its first good record:
+/// there, the records read by then.
 /// Throws UsageError for a bad header.
 InputColumns read_columns(InputReader& reader, InputFormat format, const std::vector<std::string>& columns);
 

@@ -30,7 +30,7 @@ std::string json_string(std::string_view s) {
       ++i;
     } else {
       // validate one UTF-8 sequence (no overlongs, no surrogates)
-      std::size_t len = c >= 0xF0 && c <= 0xF4 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 && c <= 0xDF ? 2 : 0;
+      std::size_t len = c >= 0xF0 && c <= 0xF4 ? 4 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xC2 && c <= 0xDF ? 2 : 0;
       bool ok = len > 0 && i + len <= n;
       for (std::size_t k = 1; ok && k < len; ++k) ok = (u[i + k] & 0xC0) == 0x80;
       if (ok && len == 3) ok = !(c == 0xE0 && u[i + 1] < 0xA0) && !(c == 0xED && u[i + 1] >= 0xA0);
@@ -201,9 +201,13 @@ void write_cell(Buffer& out, const Cell& c, OutputFormat format) {
       else out.put(json_string(t));
       return;
     }
-    default:
-      if (c.kind == Cell::Kind::text) out.put(c.text);
-      else out.put(plain_text(c));
+    default: {
+      // TSV and tables hold no tab or line break in a field: each becomes a blank
+      std::string t = c.kind == Cell::Kind::text ? std::string(c.text) : plain_text(c);
+      for (char& ch : t)
+        if (ch == '\t' || ch == '\n' || ch == '\r') ch = ' ';
+      out.put(t);
+    }
   }
 }
 
@@ -261,8 +265,9 @@ class DelimitedSink final : public Sink {
         if (flag) *p++ = v != 0 ? '1' : '0';
         else if (!std::isnan(v)) p = format_number(p, v, opt_.precision);  // NaN: an absent optional result
       }
-      *p++ = '\n';
       out.commit(p);
+      if (out.size() == start) out.put("\"\"");  // one absent optional result: never an empty line
+      out.put('\n');
       return;
     }
     for (std::size_t k = 0; k < cols_.size(); ++k) {
