@@ -446,3 +446,12 @@ $ aeroframe
 2> aeroframe: A subcommand is required
 2> Run 'aeroframe --help' or 'aeroframe COMMAND --help' for more.
 [2]
+
+# A bad frame name is a usage error whatever the input mode (it once exited 1 with batch input).
+$ printf 'x,y,z\n1,2,3\n' | aeroframe resolve --from b --to q
+2> aeroframe: unknown frame "q" (0|earth|ned, b|body, a|aero|wind, i|stability)
+[2]
+
+$ aeroframe resolve --from b --to q --x 1 --y 2 --z 3
+2> aeroframe: unknown frame "q" (0|earth|ned, b|body, a|aero|wind, i|stability)
+[2]
