@@ -132,7 +132,7 @@ TEST_CASE("run_pipeline: the output in input order, whatever the threads", "[pip
   TempFile out, err;
   Seen seen;
   const PipelineResult r =
-      run_pipeline(std::make_shared<Numbers>(500), handlers(seen, {}), threads, {out.fd(), err.fd(), 0});
+      run_pipeline(std::make_shared<Numbers>(500), handlers(seen, {}), threads, {out.fd(), err.fd(), 0, {}});
   CHECK(out.read() == lines(0, 500));
   CHECK(err.read() == messages(500));
   CHECK(seen.chunks == 500);
@@ -146,7 +146,7 @@ TEST_CASE("run_pipeline: every worker thread takes chunks", "[pipeline]") {
   INFO(threads << " threads");
   TempFile out, err;
   Seen seen;
-  run_pipeline(std::make_shared<Numbers>(2000), handlers(seen, {}), threads, {out.fd(), err.fd(), 0});
+  run_pipeline(std::make_shared<Numbers>(2000), handlers(seen, {}), threads, {out.fd(), err.fd(), 0, {}});
   CHECK(out.read() == lines(0, 2000));
   // the first chunk on this thread, the others on the workers
   CHECK(seen.threads.count(std::this_thread::get_id()) == 1);
@@ -154,7 +154,7 @@ TEST_CASE("run_pipeline: every worker thread takes chunks", "[pipeline]") {
   // one thread: this one only
   Seen one;
   TempFile out1;
-  run_pipeline(std::make_shared<Numbers>(50), handlers(one, {}), 1, {out1.fd(), err.fd(), 0});
+  run_pipeline(std::make_shared<Numbers>(50), handlers(one, {}), 1, {out1.fd(), err.fd(), 0, {}});
   CHECK(one.threads == std::set<std::thread::id>{std::this_thread::get_id()});
 }
 
@@ -167,7 +167,7 @@ TEST_CASE("run_pipeline: Chunk::stop ends the output after that chunk", "[pipeli
     Seen seen;
     Options o;
     o.stop_at = at;
-    run_pipeline(std::make_shared<Numbers>(500), handlers(seen, o), threads, {out.fd(), err.fd(), 0});
+    run_pipeline(std::make_shared<Numbers>(500), handlers(seen, o), threads, {out.fd(), err.fd(), 0, {}});
     CHECK(out.read() == lines(0, at + 1));
     CHECK(err.read() == messages(at + 1));
   }
@@ -183,7 +183,7 @@ TEST_CASE("run_pipeline: a handler returning false ends the output after that ch
   Seen seen;
   Options o;
   o.false_at = 42;
-  run_pipeline(std::make_shared<Numbers>(500), handlers(seen, o), threads, {out.fd(), err.fd(), 0});
+  run_pipeline(std::make_shared<Numbers>(500), handlers(seen, o), threads, {out.fd(), err.fd(), 0, {}});
   CHECK(out.read() == lines(0, 43));
 }
 
@@ -195,7 +195,7 @@ TEST_CASE("run_pipeline: Chunk::fatal ends the output after that chunk", "[pipel
     Seen seen;
     auto src = std::make_shared<Numbers>(500);
     src->fatal_at = at;
-    run_pipeline(src, handlers(seen, {}), threads, {out.fd(), err.fd(), 0});
+    run_pipeline(src, handlers(seen, {}), threads, {out.fd(), err.fd(), 0, {}});
     CHECK(out.read() == lines(0, at + 1));
   }
 }
@@ -209,7 +209,7 @@ TEST_CASE("run_pipeline: a failing source throws after the chunks before it", "[
     Seen seen;
     auto src = std::make_shared<Numbers>(500);
     src->throw_at = at;
-    CHECK_THROWS_WITH(run_pipeline(src, handlers(seen, {}), threads, {out.fd(), err.fd(), 0}),
+    CHECK_THROWS_WITH(run_pipeline(src, handlers(seen, {}), threads, {out.fd(), err.fd(), 0, {}}),
                       Equals("read error: the disk is gone"));
     CHECK(out.read() == lines(0, at));
   }
@@ -221,19 +221,19 @@ TEST_CASE("run_pipeline: failed and any_record", "[pipeline]") {
   Seen seen;
   Options o;
   o.failed_at = 77;
-  const PipelineResult r = run_pipeline(std::make_shared<Numbers>(100), handlers(seen, o), threads, {out.fd(), err.fd(), 0});
+  const PipelineResult r = run_pipeline(std::make_shared<Numbers>(100), handlers(seen, o), threads, {out.fd(), err.fd(), 0, {}});
   CHECK(r.failed);
   CHECK(r.any_record);
   CHECK(out.read() == lines(0, 100));  // a failed row stops nothing
   Options none;
   none.empty_below = 1000;  // no chunk holds a record
   TempFile out2;
-  const PipelineResult e = run_pipeline(std::make_shared<Numbers>(100), handlers(seen, none), threads, {out2.fd(), err.fd(), 0});
+  const PipelineResult e = run_pipeline(std::make_shared<Numbers>(100), handlers(seen, none), threads, {out2.fd(), err.fd(), 0, {}});
   CHECK_FALSE(e.any_record);
   CHECK_FALSE(e.failed);
   CHECK(out2.read().empty());
   TempFile out3;
-  const PipelineResult z = run_pipeline(std::make_shared<Numbers>(0), handlers(seen, {}), threads, {out3.fd(), err.fd(), 0});
+  const PipelineResult z = run_pipeline(std::make_shared<Numbers>(0), handlers(seen, {}), threads, {out3.fd(), err.fd(), 0, {}});
   CHECK_FALSE(z.any_record);
   CHECK(out3.read().empty());
 }
@@ -247,7 +247,7 @@ TEST_CASE("run_pipeline: the separator is dropped from the first record only", "
   Options o;
   o.json = true;
   o.empty_below = empty_below;
-  const PipelineResult r = run_pipeline(std::make_shared<Numbers>(300), handlers(seen, o), threads, {out.fd(), err.fd(), 1});
+  const PipelineResult r = run_pipeline(std::make_shared<Numbers>(300), handlers(seen, o), threads, {out.fd(), err.fd(), 1, {}});
   CHECK(r.any_record);
   const std::string body = out.read();
   std::string expect = fmt::format("\n{{\"n\":{}}}", empty_below);
@@ -276,7 +276,7 @@ TEST_CASE("run_pipeline: a closed pipe is broken_pipe, not an error", "[pipeline
   ::close(fds[0]);  // nobody reads
   TempFile err;
   Seen seen;
-  const PipelineResult r = run_pipeline(std::make_shared<Numbers>(500), handlers(seen, {}), threads, {fds[1], err.fd(), 0});
+  const PipelineResult r = run_pipeline(std::make_shared<Numbers>(500), handlers(seen, {}), threads, {fds[1], err.fd(), 0, {}});
   ::close(fds[1]);
   CHECK(r.broken_pipe);
   CHECK(seen.chunks == 1);  // the first chunk's write fails: no thread is started
@@ -292,7 +292,7 @@ TEST_CASE("run_pipeline: a reader blocked in read(2) is left behind when the run
   Seen seen;
   Options o;
   o.stop_at = 3;
-  const PipelineResult r = run_pipeline(src, handlers(seen, o), 2, {out.fd(), err.fd(), 0});
+  const PipelineResult r = run_pipeline(src, handlers(seen, o), 2, {out.fd(), err.fd(), 0, {}});
   CHECK(out.read() == lines(0, 4));
   CHECK_FALSE(r.broken_pipe);
   ::close(fds[1]);  // lets the reader go: its read(2) sees the end

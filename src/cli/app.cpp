@@ -145,6 +145,7 @@ io::Spec approximated(io::Spec spec, io::Kernel exact, io::Kernel approx, Approx
   for (const auto& f : outputs) {
     io::Field a = f;
     a.name += "_approx";
+    a.optional = true;  // empty where the small-angle form is undefined
     spec.output(a);
   }
   std::vector<bool> angular(n);
@@ -153,13 +154,22 @@ io::Spec approximated(io::Spec spec, io::Kernel exact, io::Kernel approx, Approx
     d.name += "_diff";
     angular[k] = d.unit == io::Unit::angle;
     d.wrap = io::Wrap::none;
+    d.optional = true;
     spec.output(d);
   }
   // the approximate kernel writes the same handles, n places further on
+  // where the small-angle form is undefined the exact values stay and the
+  // approximate ones and their differences are left empty (said once)
   spec.kernel = [=](io::RowRef r) {
     exact(r);
-    approx(io::RowRef(r.inputs(), r.outputs() + n));
     double* out = r.outputs();
+    try {
+      approx(r.shifted(n));
+    } catch (const Error&) {
+      for (std::size_t k = n; k < 3 * n; ++k) out[k] = std::nan("");
+      r.note("the small-angle form is undefined here (and maybe on later rows): _approx and _diff left empty");
+      return;
+    }
     for (std::size_t k = 0; k < n; ++k) {
       const double d = out[n + k] - out[k];
       out[2 * n + k] = angular[k] ? wrap180(d) : d;

@@ -32,7 +32,8 @@ io::Planner planner(const Fin& fin_cmd) {
       const FinResult f = fin(r[cy_beta], r[cx0], r[k], r[beta], per_degree);
       r[cy_a] = f.cy_a, r[cx] = f.cx, r[cy] = f.cy, r[disc] = f.discriminant;
       r[fx_b] = f.fx_b, r[fy_b] = f.fy_b;
-      r[cy_a_other] = f.other_root ? *f.other_root : std::nan("");  // absent: the equation is linear
+      r[cy_a_other] = f.other_root ? *f.other_root : std::nan("");  // absent: the equation is linear, or
+      if (f.other_root_overflows) r.note("cy_a_other: the other root exceeds the largest double; left empty");
     };
     return s;
   };

@@ -64,7 +64,8 @@ void ComputeStage::apply(RowData& row, double* rec, char* present) {
   }
   if (err.empty()) {
     try {
-      spec_.kernel(RowRef(in_.data(), out_.data()));
+      notes_.clear();
+      spec_.kernel(RowRef(in_.data(), out_.data(), &notes_));
       for (std::size_t k = 0; k < nout_; ++k) {
         double v = out_[k];
         if (!std::isfinite(v) && !(spec_.outputs()[k].optional && std::isnan(v)))

@@ -50,6 +50,8 @@ class ComputeStage {
   const Spec& spec() const { return spec_; }
   /// Flag outputs that warn when set: (index among outputs, message).
   const std::vector<std::pair<std::size_t, std::string>>& warnings() const { return warnings_; }
+  /// The notes of the last row (RowRef::note).
+  const std::vector<std::string>& notes() const { return notes_; }
 
  private:
   Spec spec_;
@@ -63,6 +65,7 @@ class ComputeStage {
   bool heading360_;
   std::vector<std::pair<std::size_t, std::string>> warnings_;
   DescribeError describe_;
+  std::vector<std::string> notes_;
 };
 
 }  // namespace aeroframe::io

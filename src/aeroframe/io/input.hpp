@@ -37,6 +37,8 @@ struct Chunk {
   bool failed = false;      ///< a row failed
   bool stop = false;        ///< --on-error abort stopped in this chunk
   bool records = false;     ///< out holds a record
+  /// Notes said once a run (RowRef::note): the line of the first row, the text.
+  std::vector<std::pair<std::uint64_t, std::string>> notes;
 
   std::string_view text() const { return {bytes.data() + offset, size}; }
   void reset() {
@@ -47,6 +49,7 @@ struct Chunk {
     err.clear();
     lines = 0;
     failed = stop = records = false;
+    notes.clear();
   }
 };
 

@@ -2,6 +2,7 @@
 // Copyright (c) 2026 the aeroframe authors
 #include "aeroframe/io/pipeline.hpp"
 
+#include <algorithm>
 #include <condition_variable>
 #include <deque>
 #include <exception>
@@ -32,9 +33,15 @@ class OrderedWriter {
       r.broken_pipe = true;
       return false;
     }
-    if (!c.err.empty()) {
+    std::string err(c.err.view());
+    for (const auto& [line, note] : c.notes)  // said once a run, at its first row
+      if (o_.note_line && std::find(said_.begin(), said_.end(), note) == said_.end()) {
+        said_.push_back(note);
+        err += o_.note_line(line, note);
+      }
+    if (!err.empty()) {
       try {
-        write_all(o_.err_fd, c.err.view());
+        write_all(o_.err_fd, err);
       } catch (...) {  // nowhere left to report a failing stderr
       }
     }
@@ -43,6 +50,7 @@ class OrderedWriter {
 
  private:
   PipelineOutput o_;
+  std::vector<std::string> said_;
 };
 
 // The chunks in flight and the queues between the threads.  Shared with

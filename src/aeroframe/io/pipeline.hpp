@@ -45,6 +45,8 @@ using ChunkHandler = std::function<bool(Chunk&)>;
 struct PipelineOutput {
   int out_fd = 1, err_fd = 2;
   std::size_t separator = 0;  ///< Sink::separator(): dropped from the first record
+  /// The message line of a note (Chunk::notes), said the first time it is seen.
+  std::function<std::string(std::uint64_t line, const std::string& note)> note_line;
 };
 
 struct PipelineResult {

@@ -69,15 +69,25 @@ struct Out {
 /// One row as a kernel sees it: the inputs (degrees), the outputs to write.
 class RowRef {
  public:
-  RowRef(const double* in, double* out) : in_(in), out_(out) {}
+  RowRef(const double* in, double* out, std::vector<std::string>* notes = nullptr)
+      : in_(in), out_(out), notes_(notes) {}
   double operator[](In i) const { return in_[i.slot]; }
   double& operator[](Out o) const { return out_[o.slot]; }
   const double* inputs() const { return in_; }
   double* outputs() const { return out_; }
+  /// A row a kernel completes with a result left out for a reason worth
+  /// knowing (a root too large for a double): said once a run on stderr,
+  /// at the first row it happens.
+  void note(std::string_view text) const {
+    if (notes_) notes_->emplace_back(text);
+  }
+  /// The same row with the outputs from `out` on (the second half of --compare).
+  RowRef shifted(std::size_t by) const { return RowRef(in_, out_ + by, notes_); }
 
  private:
   const double* in_;
   double* out_;
+  std::vector<std::string>* notes_;
 };
 
 /// Throws Error for a row that has no result; the message is shown as it is.

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace aeroframe::io {
 
 Worker::Worker(const Plan& plan, Sink& sink)
@@ -28,6 +30,9 @@ bool Worker::handle(Chunk& c, std::uint64_t line) {
   };
   Record r{rec_.data(), present_.data(), row_.kept.data(), row_.text, line, unit_, row_.error};
   if (row_.error.empty()) {
+    for (const auto& n : stage_.notes())
+      if (std::find_if(c.notes.begin(), c.notes.end(), [&](auto& x) { return x.second == n; }) == c.notes.end())
+        c.notes.emplace_back(line, n);
     for (const auto& [k, warning] : stage_.warnings())
       if (rec_[stage_.inputs() + k] != 0) diag("warning: " + warning);
     sink_.record(c.out, r);
@@ -45,6 +50,11 @@ bool Worker::handle(Chunk& c, std::uint64_t line) {
     c.records = true;
   }
   return true;
+}
+
+std::string note_line(const Plan& plan, std::uint64_t line, std::string_view note) {
+  if (plan.one_liner) return fmt::format("aeroframe: note: {}\n", note);
+  return fmt::format("aeroframe: {} {}: note: {}\n", plan.kind == RowKind::sweeps ? "row" : "line", line, note);
 }
 
 bool Worker::process(Chunk& c) {

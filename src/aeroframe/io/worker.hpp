@@ -72,4 +72,7 @@ class Worker {
   std::string_view unit_;
 };
 
+/// "aeroframe: line N: note" for a note said once (see RowRef::note).
+std::string note_line(const Plan& plan, std::uint64_t line, std::string_view note);
+
 }  // namespace aeroframe::io
