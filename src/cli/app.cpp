@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
+#include <limits>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -292,6 +294,24 @@ std::string describe_error(const Error& e) {
   }
 }
 
+// A numeric option's value, in the syntax of data (io::parse_number: no hex,
+// no nan or inf), within [lo, hi], an integer when asked: CLI11 alone takes
+// 0x10 and nan.
+CLI::Validator number_in(double lo, double hi, bool integer) {
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double v = 0;
+        const io::NumStatus st = io::parse_number(text, v);
+        if (st != io::NumStatus::ok) return io::describe(st, text);
+        if (integer && v != std::floor(v)) return fmt::format("{} is not a whole number", io::quote(text));
+        if (!(v >= lo && v <= hi))
+          return hi == HUGE_VAL ? fmt::format("{} must be a positive number", text)
+                                : fmt::format("{} must be from {} to {}", text, lo, hi);
+        return {};
+      },
+      integer ? "INT" : "NUMBER");
+}
+
 // The engine's options from the global ones.
 io::RunOptions run_options(const Globals& g) {
   io::RunOptions opt;
@@ -354,7 +374,7 @@ int run(int argc, const char* const* argv) {
       ->check(CLI::IsMember({"auto", "table", "csv", "tsv", "json", "ndjson", "latex"}))
       ->group(out_g);
   root.add_option("--precision", g.precision, "significant digits (default: shortest round-trip)")
-      ->check(CLI::Range(1, 17))
+      ->check(number_in(1, 17, true))
       ->group(out_g);
   root.add_option("--fields", g.fields, "select and order output fields: a,b,c")->group(out_g);
   root.add_flag("--no-header", g.no_header, "no header row in CSV/TSV output")->group(out_g);
@@ -376,9 +396,10 @@ int run(int argc, const char* const* argv) {
   root.add_option("--keep", g.keep, "copy input columns to the output as they are: COLUMNS (first), or all (the row, then the results)")
       ->group(batch_g);
   root.add_option("--threads", g.threads, "worker threads for batch input and sweeps (default: the cores available)")
-      ->check(CLI::Range(1, 1024))
+      ->check(number_in(1, 1024, true))
       ->group(batch_g);
   root.add_option("--line-offset", g.line_offset, "add N to the line numbers of messages (a chunk's place in its file)")
+      ->check(number_in(0, 9007199254740992.0, true))
       ->group(batch_g);
   root.add_option("--on-error", g.on_error, "record|skip|abort: what a bad row does (default record)")
       ->check(CLI::IsMember({"record", "skip", "abort"}))
@@ -395,7 +416,7 @@ int run(int argc, const char* const* argv) {
   root.add_flag("--normalize", g.normalize, "accept any non-zero quaternion and make it unit (default: within --tol of unit norm)")
       ->group(conv_g);
   root.add_option("--tol", g.tol, "tolerance of checks: rotation matrices, gimbal lock, consistency (default 1e-9)")
-      ->check(CLI::PositiveNumber)
+      ->check(number_in(std::numeric_limits<double>::min(), HUGE_VAL, false))
       ->group(conv_g);
   root.add_option("--gimbal", g.gimbal, "zero-last|zero-first: the free angle at gimbal lock (default zero-last)")
       ->check(CLI::IsMember({"zero-last", "zero-first"}))

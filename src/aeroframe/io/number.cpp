@@ -29,12 +29,13 @@ NumStatus parse_number_careful(std::string_view t, double& out) {
   double v;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v, std::chars_format::general);
   if (ec == std::errc::result_out_of_range) {
-    // libstdc++ also says out_of_range for an underflow to 0 or a subnormal;
-    // those are finite and harmless, strtod tells them apart.
+    // libstdc++ also says out_of_range for a subnormal, which is finite and
+    // kept; strtod tells it apart from an overflow (inf) and from an
+    // underflow to 0 (1e-400), both out of the range of a double
     if (end != t.data() + t.size()) return NumStatus::not_number;
     const std::string copy(t);
     const double w = std::strtod(copy.c_str(), nullptr);
-    if (std::isinf(w)) return NumStatus::out_of_range;
+    if (std::isinf(w) || w == 0) return NumStatus::out_of_range;
     out = w;
     return NumStatus::ok;
   }

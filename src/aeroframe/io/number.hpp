@@ -6,8 +6,9 @@
 // optional exponent, ".5" and "5."), with an optional leading '+', and
 // spaces or tabs around the number (so "30, 10, 20" reads as CSV).
 // Rejected: empty text, trailing junk ("12abc", "0x1p3"), nan and inf in
-// any spelling, and magnitudes that overflow (1e400).  Subnormal values are
-// accepted as they are.
+// any spelling, and magnitudes out of the range of a double: those that
+// overflow (1e400) and those that underflow to zero (1e-400; a written zero
+// such as 0e-400 is zero).  Subnormal values are accepted as they are.
 #pragma once
 
 #include <charconv>
