@@ -7,6 +7,8 @@
 
 #include <sched.h>
 
+#include <sstream>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -312,6 +314,20 @@ CLI::Validator number_in(double lo, double hi, bool integer) {
       integer ? "INT" : "NUMBER");
 }
 
+// Text for standard output (help, version, completion scripts), with the
+// data path's message when it cannot be written (a full disk, a closed
+// stdout); a closed pipe ends quietly, as it does for data.
+bool write_stdout(const std::string& text) {
+  try {
+    io::write_all(1, text);
+  } catch (const io::BrokenPipe&) {
+  } catch (const io::WriteError& e) {
+    std::fprintf(stderr, "aeroframe: %s\n", e.what());
+    return false;
+  }
+  return true;
+}
+
 // The engine's options from the global ones.
 io::RunOptions run_options(const Globals& g) {
   io::RunOptions opt;
@@ -353,6 +369,82 @@ io::RunOptions run_options(const Globals& g) {
   opt.line_offset = g.line_offset;
   opt.threads = g.threads > 0 ? g.threads : available_cores();
   return opt;
+}
+
+std::size_t distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> d(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = d[0];
+    d[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = d[j];
+      d[j] = std::min({d[j] + 1, d[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return d[b.size()];
+}
+
+// CLI11's wording, in ours: the words it did not expect in the order given
+// (it sees the arguments reversed), and what to do.
+std::string parse_message(const CLI::ParseError& e) {
+  const std::string m = e.what();
+  if (dynamic_cast<const CLI::ExtrasError*>(&e)) {
+    const auto colon = m.find(": ");
+    std::vector<std::string> words = split_list(colon == std::string::npos ? m : m.substr(colon + 2));
+    std::reverse(words.begin(), words.end());
+    return fmt::format("unknown option or extra argument{}: {} (the command's --help lists its options)",
+                       words.size() > 1 ? "s" : "", fmt::join(words, " "));
+  }
+  return m;
+}
+
+// The command word: none, "help [COMMAND]", or a misspelt one are answered
+// here, before CLI11 (which says "A subcommand is required" for all of them).
+// An exit status, or nothing to go on.
+std::optional<int> command_word_problem(CLI::App& root, const std::vector<std::string>& args) {
+  std::vector<std::string> names;
+  for (const CLI::App* c : root.get_subcommands({})) names.push_back(c->get_name());
+  auto say = [](const std::string& msg) {
+    std::fprintf(stderr, "aeroframe: %s\n", msg.c_str());
+    return 2;
+  };
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const std::string& t = args[k];
+    if (t == "--") break;
+    if (t.size() > 1 && t[0] == '-') {
+      if (t == "--help" || t == "-h" || t == "--version") return std::nullopt;
+      const std::string name = t.substr(0, t.find('='));
+      const CLI::Option* o = root.get_option_no_throw(name);
+      if (!o)
+        return say(fmt::format("unknown option {} before the command (aeroframe --help lists the options; a "
+                               "command's own options go after it)",
+                               name));
+      if (t.find('=') == std::string::npos && o->get_items_expected_max() > 0) ++k;  // its value
+      continue;
+    }
+    if (std::find(names.begin(), names.end(), t) != names.end()) return std::nullopt;
+    if (t == "help") {  // aeroframe help [COMMAND]
+      const std::string which = k + 1 < args.size() ? args[k + 1] : "";
+      if (which.empty()) return write_stdout(root.help()) ? 0 : 1;
+      for (CLI::App* c : root.get_subcommands({}))
+        if (c->get_name() == which) return write_stdout(c->help(root.get_name())) ? 0 : 1;
+      return say(fmt::format("unknown command \"{}\" (one of {})", which, fmt::join(names, ", ")));
+    }
+    std::string best;
+    std::size_t best_d = 3;
+    for (const auto& n : names)
+      if (const std::size_t d = distance(t, n); d < best_d || (n.rfind(t, 0) == 0 && !t.empty())) {
+        best_d = std::min(d, best_d);
+        best = n;
+      }
+    return say(best.empty() ? fmt::format("unknown command \"{}\" (one of {}; aeroframe help COMMAND)", t,
+                                          fmt::join(names, ", "))
+                            : fmt::format("unknown command \"{}\"; did you mean \"{}\"?", t, best));
+  }
+  return say(fmt::format("a command is needed: one of {} (aeroframe --help, or aeroframe help COMMAND)",
+                         fmt::join(names, ", ")));
 }
 
 }  // namespace
@@ -448,19 +540,24 @@ int run(int argc, const char* const* argv) {
     if (a.rfind("--plot", 0) == 0 && a.find('=') != std::string::npos) continue;
     command_line += (command_line.empty() ? "" : " ") + a;
   }
+  if (const auto early = command_word_problem(root, args)) return *early;
   try {
     args = rearrange(root, args);
     std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed
     root.parse(reversed);
   } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return root.exit(e);  // --help, --version
-    std::fprintf(stderr, "aeroframe: %s\nRun 'aeroframe --help' or 'aeroframe COMMAND --help' for more.\n", e.what());
+    if (e.get_exit_code() == 0) {  // --help, --version: written as data is, a failing stdout is an error
+      std::ostringstream out, err;
+      const int status = root.exit(e, out, err);
+      return write_stdout(out.str()) ? status : 1;
+    }
+    std::fprintf(stderr, "aeroframe: %s\nRun 'aeroframe --help' or 'aeroframe COMMAND --help' for more.\n",
+                 parse_message(e).c_str());
     return 2;
   }
 
   if (completion->parsed()) {
-    std::fputs(completion_script(root, shell).c_str(), stdout);
-    return std::fflush(stdout) == 0 ? 0 : 1;
+    return write_stdout(completion_script(root, shell)) ? 0 : 1;
   }
   for (auto& c : commands) {
     if (!c->app->parsed()) continue;

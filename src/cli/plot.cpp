@@ -180,6 +180,15 @@ int run_plot(const io::Planner& plan, const std::vector<std::pair<std::string, s
     x = swept[0];
   }
   const std::string term = terminal(g.plot_output, opt.out_fd);
+  if (!g.plot_output.empty()) {  // a file that cannot be written is a usage error, before any row
+    const auto slash = g.plot_output.rfind('/');
+    const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : g.plot_output.substr(0, slash);
+    struct stat st {};
+    if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+      throw io::UsageError(fmt::format("--plot-output {}: no such directory {}", g.plot_output, dir));
+    if (::access(dir.c_str(), W_OK) != 0)
+      throw io::UsageError(fmt::format("--plot-output {}: cannot write in {}: {}", g.plot_output, dir, std::strerror(errno)));
+  }
   const std::string gnuplot = find_in_path("gnuplot");
   if (gnuplot.empty()) {
     std::fprintf(stderr, "aeroframe: --plot draws with gnuplot, which is not on the PATH: install it (Debian: "
@@ -251,6 +260,13 @@ int run_plot(const io::Planner& plan, const std::vector<std::pair<std::string, s
     status = 1;
   }
   const int gs = gp.finish();
+  // no plot, no file: a failed gnuplot, or rows that all failed, leave none behind
+  auto drop_empty = [&] {
+    struct stat st {};
+    if (!g.plot_output.empty() && ::stat(g.plot_output.c_str(), &st) == 0 && (gs != 0 || st.st_size == 0))
+      ::unlink(g.plot_output.c_str());
+  };
+  drop_empty();
   if (started && gs != 0) {
     std::fprintf(stderr, "aeroframe: gnuplot failed (%s)\n",
                  gs < 0 ? "killed" : fmt::format("exit status {}", gs).c_str());

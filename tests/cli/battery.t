@@ -387,13 +387,13 @@ $ aeroframe matrix x 0:10
 [2]
 
 $ printf 'a1,a2\n1,2\n' | aeroframe matrix zyx --input - --a3 0:1:1
-2> aeroframe: The following argument was not expected: --a3
+2> aeroframe: unknown option or extra argument: --a3 (the command's --help lists its options)
 2> Run 'aeroframe --help' or 'aeroframe COMMAND --help' for more.
 [2]
 
 # --- the command line
 $ aeroframe matrix x 30 --bogus
-2> aeroframe: The following argument was not expected: --bogus
+2> aeroframe: unknown option or extra argument: --bogus (the command's --help lists its options)
 2> Run 'aeroframe --help' or 'aeroframe COMMAND --help' for more.
 [2]
 
@@ -408,8 +408,7 @@ $ aeroframe matrix b/0 --psi
 [2]
 
 $ aeroframe nosuch
-2> aeroframe: A subcommand is required
-2> Run 'aeroframe --help' or 'aeroframe COMMAND --help' for more.
+2> aeroframe: unknown command "nosuch" (one of matrix, angles, rates, resolve, fin, completion; aeroframe help COMMAND)
 [2]
 
 $ aeroframe matrix x --input no-such-file.csv
@@ -421,7 +420,7 @@ $ aeroframe matrix x --input /tmp
 [1]
 
 $ aeroframe matrix x 30 --precision 0
-2> aeroframe: --precision: Value 0 not in range 1 to 17
+2> aeroframe: --precision: 0 must be from 1 to 17
 2> Run 'aeroframe --help' or 'aeroframe COMMAND --help' for more.
 [2]
 
@@ -443,8 +442,7 @@ $ aeroframe angles --to path --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2 --a
 [2]
 
 $ aeroframe
-2> aeroframe: A subcommand is required
-2> Run 'aeroframe --help' or 'aeroframe COMMAND --help' for more.
+2> aeroframe: a command is needed: one of matrix, angles, rates, resolve, fin, completion (aeroframe --help, or aeroframe help COMMAND)
 [2]
 
 # A bad frame name is a usage error whatever the input mode (it once exited 1 with batch input).

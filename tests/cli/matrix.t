@@ -209,7 +209,7 @@ $ aeroframe matrix x 30 40
 [2]
 
 $ aeroframe matrix x 30 --bogus
-2> aeroframe: The following argument was not expected: --bogus
+2> aeroframe: unknown option or extra argument: --bogus (the command's --help lists its options)
 2> Run 'aeroframe --help' or 'aeroframe COMMAND --help' for more.
 [2]
 

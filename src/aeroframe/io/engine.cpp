@@ -53,6 +53,15 @@ void open_input(const RunOptions& opt, InputFile& file) {
   if (::fstat(file.fd, &st) == 0 && S_ISDIR(st.st_mode)) throw Error(fmt::format("cannot read {}: it is a directory", opt.input));
 }
 
+// Refuses, as cat does, to read a file that standard output is writing:
+// "-i f.csv >> f.csv" would read its own output until the disk fills.
+void check_not_own_output(const RunOptions& opt, int in_fd) {
+  struct stat in {}, out {};
+  if (::fstat(in_fd, &in) != 0 || ::fstat(opt.out_fd, &out) != 0) return;
+  if (S_ISREG(out.st_mode) && in.st_dev == out.st_dev && in.st_ino == out.st_ino)
+    throw Error(fmt::format("{}: input file is output file", opt.input.empty() || opt.input == "-" ? "standard input" : opt.input));
+}
+
 // Chunks of whole lines, or of whole JSON array elements.
 class InputChunks final : public ChunkSource {
  public:
@@ -182,6 +191,7 @@ int run(const Planner& planner, const std::vector<std::pair<std::string, std::st
   if (batch) {
     try {
       open_input(opt, *file);
+      check_not_own_output(opt, file->fd);
       reader = std::make_unique<InputReader>(file->fd, opt.chunk_bytes);
       columns = read_columns(*reader, opt.input_format, opt.columns);
     } catch (const UsageError&) {

@@ -2,8 +2,11 @@
 // Copyright (c) 2026 the aeroframe authors
 #include "aeroframe/io/pipeline.hpp"
 
+#include <pthread.h>
+
 #include <algorithm>
 #include <condition_variable>
+#include <csignal>
 #include <deque>
 #include <exception>
 #include <mutex>
@@ -148,9 +151,20 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
   for (std::size_t k = 1; k < n; ++k) s->chunks.push_back(std::make_unique<Chunk>());
   for (auto& c : s->chunks) s->free.push_back(c.get());
   s->done.assign(n, nullptr);
+  // The stop signals go to this thread only, which holds them while it
+  // writes (write_all): a worker or the reader that took SIGINT would end the
+  // process in the middle of a write, leaving half a line.  Threads inherit
+  // the mask they are started with.
+  sigset_t stop, old;
+  sigemptyset(&stop);
+  sigaddset(&stop, SIGINT);
+  sigaddset(&stop, SIGTERM);
+  sigaddset(&stop, SIGHUP);
+  pthread_sigmask(SIG_BLOCK, &stop, &old);
   std::thread reader([s] { s->reader(); });
   std::vector<std::thread> workers;
   for (int k = 0; k < threads; ++k) workers.emplace_back([s, h = make_handler()] { s->worker(h); });
+  pthread_sigmask(SIG_SETMASK, &old, nullptr);
 
   std::uint64_t seq = 0;
   bool go_on = true;
