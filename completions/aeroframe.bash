@@ -146,7 +146,7 @@ _aeroframe() {
     --plot) COMPREPLY=(); return ;;
     --plot-x) COMPREPLY=(); return ;;
     --plot-output) COMPREPLY=(); return ;;
-    -i|--input) COMPREPLY=($(compgen -f -- "$cur")); return ;;
+    -i|--input) compopt -o filenames 2>/dev/null; mapfile -t COMPREPLY < <(compgen -f -- "$cur"); return ;;
     --input-format) COMPREPLY=($(compgen -W "auto csv tsv ws ndjson json" -- "$cur")); return ;;
     --columns) COMPREPLY=(); return ;;
     --map) COMPREPLY=(); return ;;

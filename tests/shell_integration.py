@@ -66,6 +66,17 @@ def bash_check():
         open(os.path.join(d, "flight.csv"), "w").close()
         prog = f"cd {d}; source {script}; COMP_WORDS=(aeroframe matrix --input fl); COMP_CWORD=3; _aeroframe; echo ${{COMPREPLY[@]}}"
         expect("flight.csv" in run(["bash", "-c", prog]).stdout, "bash: --input does not complete file names")
+        # a name with blanks stays one completion, and a directory is completed as one
+        # (by the real completion machinery of an interactive bash: -o filenames adds its '/')
+        open(os.path.join(d, "my flight.csv"), "w").close()
+        os.mkdir(os.path.join(d, "logs"))
+        prog = f"cd {d}; source {script}; COMP_WORDS=(aeroframe matrix --input my); COMP_CWORD=3; _aeroframe; printf '%s|' \"${{COMPREPLY[@]}}\""
+        out = run(["bash", "-c", prog]).stdout
+        expect(out == "my flight.csv|", f"bash: a file name with a blank completes as {out!r}")
+        r = run(["bash", "-c", f"cd {d}; source {script}; complete -p aeroframe; COMP_WORDS=(aeroframe matrix --input lo); "
+                 "COMP_CWORD=3; _aeroframe; printf '%s|' \"${COMPREPLY[@]}\""])
+        expect(r.stdout.endswith("logs|"), f"bash: the directory completes as {r.stdout!r}")
+        expect("compopt -o filenames" in open(script).read(), "bash: file names are not marked with compopt -o filenames")
 
 
 def zsh_check():
@@ -86,6 +97,15 @@ def zsh_check():
         "zpty -r z out '*matrix*' && print -r -- completed; zpty -d z")
     r = run(["timeout", "30", "zsh", "-f", "-c", script])
     expect("completed" in r.stdout, f"zsh: 'aeroframe ma<TAB>' did not complete to matrix: {r.stdout!r} {r.stderr!r}")
+    # the choices of --as hold colons (euler:zyx): 'aeroframe matrix --as euler:zy<TAB>' completes, no parse error
+    script = (
+        "zmodload zsh/zpty; zpty z zsh -f -i; "
+        f"zpty -w z \"PS1='> '; fpath=({d} \\$fpath); autoload -U compinit; compinit -u -D\"; "
+        "zpty -w z $'aeroframe matrix --as euler:zy\\t'; sleep 1; "
+        "zpty -r z out '*euler:zy[xz]*' && print -r -- completed; print -r -- \"$out\"; zpty -d z")
+    r = run(["timeout", "30", "zsh", "-f", "-c", script])
+    expect("completed" in r.stdout and "parse error" not in r.stdout,
+           f"zsh: 'aeroframe matrix --as euler:zy<TAB>': {r.stdout!r} {r.stderr!r}")
 
 
 def fish_check():

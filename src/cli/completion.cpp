@@ -48,11 +48,14 @@ std::vector<std::string> choices_of(const CLI::Option* o) {
   return split_list(t.substr(b + 1, e - b - 1));
 }
 
-std::string first_line(std::string s) {
-  s = s.substr(0, s.find('\n'));
-  for (char& c : s)
-    if (c == '\'' || c == '"' || c == '`' || c == '$' || c == '\\') c = ' ';
-  return s;
+// The first line of a help text, as it is: each shell escapes it its own way.
+std::string first_line(std::string s) { return s.substr(0, s.find('\n')); }
+
+// s inside a single-quoted word of zsh or bash: ' as '\''.
+std::string single_quoted(const std::string& s) {
+  std::string r;
+  for (char c : s) r += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return r;
 }
 
 std::vector<Opt> options_of(const CLI::App* app) {
@@ -95,7 +98,9 @@ std::string bash(const CLI::App& root) {
     for (const auto& x : opts) {
       if (!x.takes_value) continue;
       const std::string pat = join(x.names, "|");
-      if (x.file) c += indent + pat + ") COMPREPLY=($(compgen -f -- \"$cur\")); return ;;\n";
+      // file names one a line (a name may hold blanks), and marked as file
+      // names, so that bash quotes them and gives a directory its '/'
+      if (x.file) c += indent + pat + ") compopt -o filenames 2>/dev/null; mapfile -t COMPREPLY < <(compgen -f -- \"$cur\"); return ;;\n";
       else if (!x.choices.empty())
         c += indent + pat + ") COMPREPLY=($(compgen -W \"" + join(x.choices) + "\" -- \"$cur\")); return ;;\n";
       else c += indent + pat + ") COMPREPLY=(); return ;;\n";
@@ -135,13 +140,25 @@ std::string bash(const CLI::App& root) {
   return o;
 }
 
-std::string zsh_escape(std::string s) {
+// A description inside '...[description]...' of _arguments: brackets and
+// backslashes escaped, a quote closed and reopened.
+std::string zsh_escape(const std::string& s) {
   std::string r;
   for (char c : s) {
-    if (c == '[' || c == ']' || c == ':' || c == '\'') r += ' ';
-    else r += c;
+    if (c == '[' || c == ']' || c == '\\') r += '\\';
+    r += c;
   }
-  return r;
+  return single_quoted(r);
+}
+
+// A choice of an action's (a b c) list: a colon or a blank escaped (euler\:zyx).
+std::string zsh_choice(const std::string& s) {
+  std::string r;
+  for (char c : s) {
+    if (c == ':' || c == ' ' || c == '(' || c == ')' || c == '\\') r += '\\';
+    r += c;
+  }
+  return single_quoted(r);
 }
 
 std::string zsh_specs(const std::vector<Opt>& opts, const std::string& indent) {
@@ -149,7 +166,9 @@ std::string zsh_specs(const std::vector<Opt>& opts, const std::string& indent) {
   for (const auto& x : opts) {
     const std::string d = zsh_escape(x.desc);
     std::string action;
-    if (x.takes_value) action = x.file ? ":file:_files" : x.choices.empty() ? ":value: " : ":value:(" + join(x.choices) + ")";
+    std::vector<std::string> choices;
+    for (const auto& c : x.choices) choices.push_back(zsh_choice(c));
+    if (x.takes_value) action = x.file ? ":file:_files" : x.choices.empty() ? ":value: " : ":value:(" + join(choices) + ")";
     if (x.names.size() > 1)
       o += indent + "'(" + join(x.names) + ")'{" + join(x.names, ",") + "}'[" + d + "]" + action + "'\n";
     else
@@ -164,7 +183,7 @@ std::string zsh(const CLI::App& root) {
   o += "_aeroframe() {\n  local curcontext=\"$curcontext\" state line\n  local -a globals subcmds\n";
   o += "  globals=(\n" + zsh_specs(options_of(&root), "    ") + "  )\n";
   o += "  subcmds=(\n";
-  for (const auto& s : subs) o += "    '" + s.name + ":" + zsh_escape(s.desc) + "'\n";
+  for (const auto& s : subs) o += "    '" + s.name + ":" + single_quoted(s.desc) + "'\n";
   o += "  )\n";
   o += "  _arguments -C $globals '1: :->cmd' '*:: :->args'\n";
   o += "  case $state in\n    cmd) _describe -t commands 'aeroframe command' subcmds ;;\n    args)\n      case $line[1] in\n";
@@ -187,6 +206,16 @@ std::string zsh(const CLI::App& root) {
   return o;
 }
 
+// s inside fish's single quotes: \ and ' escaped.
+std::string fish_quoted(const std::string& s) {
+  std::string r;
+  for (char c : s) {
+    if (c == '\\' || c == '\'') r += '\\';
+    r += c;
+  }
+  return r;
+}
+
 std::string fish_line(const Opt& x, const std::string& cond) {
   std::string o = "complete -c aeroframe";
   if (!cond.empty()) o += " -n '" + cond + "'";
@@ -196,7 +225,7 @@ std::string fish_line(const Opt& x, const std::string& cond) {
     else if (!x.choices.empty()) o += " -x -a '" + join(x.choices) + "'";
     else o += " -x";
   }
-  return o + " -d '" + x.desc + "'\n";
+  return o + " -d '" + fish_quoted(x.desc) + "'\n";
 }
 
 std::string fish(const CLI::App& root) {
@@ -206,7 +235,7 @@ std::string fish(const CLI::App& root) {
   std::vector<std::string> names;
   for (const auto& s : subs) names.push_back(s.name);
   for (const auto& s : subs)
-    o += "complete -c aeroframe -n '__fish_use_subcommand' -a " + s.name + " -d '" + s.desc + "'\n";
+    o += "complete -c aeroframe -n '__fish_use_subcommand' -a " + s.name + " -d '" + fish_quoted(s.desc) + "'\n";
   for (const auto& x : options_of(&root)) o += fish_line(x, "");
   for (const auto& s : subs) {
     const std::string cond = "__fish_seen_subcommand_from " + s.name;
