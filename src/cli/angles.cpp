@@ -168,7 +168,7 @@ Example:
   CLI::App* app = a.app;
   app->add_option("--to", a.to, "path|attitude|incidence|all: what is wanted")
       ->required()
-      ->check(CLI::IsMember({"path", "attitude", "incidence", "all"}))
+      ->transform(CLI::IsMember({"path", "attitude", "incidence", "all"}, CLI::ignore_case))
       ->group("Inputs");
   for (const char* n : {"psi", "theta", "phi"}) add_value(a, n, std::string("attitude angle ") + n + " [angle]");
   add_rotation_options(a, "the attitude T_b0");

@@ -463,7 +463,7 @@ int run(int argc, const char* const* argv) {
       "'aeroframe COMMAND --help' for a command's inputs; man aeroframe for everything.");
   const std::string out_g = "Output", batch_g = "Batch", conv_g = "Conventions";
   root.add_option("-f,--format", g.format, "table|csv|tsv|json|ndjson, latex for matrix --symbolic (default: table, or the input's family)")
-      ->check(CLI::IsMember({"auto", "table", "csv", "tsv", "json", "ndjson", "latex"}))
+      ->transform(CLI::IsMember({"auto", "table", "csv", "tsv", "json", "ndjson", "latex"}, CLI::ignore_case))
       ->group(out_g);
   root.add_option("--precision", g.precision, "significant digits (default: shortest round-trip)")
       ->check(number_in(1, 17, true))
@@ -471,7 +471,7 @@ int run(int argc, const char* const* argv) {
   root.add_option("--fields", g.fields, "select and order output fields: a,b,c")->group(out_g);
   root.add_flag("--no-header", g.no_header, "no header row in CSV/TSV output")->group(out_g);
   root.add_option("--heading", g.heading, "180: psi, chi in (-180,180]; 360: in [0,360)")
-      ->check(CLI::IsMember({"180", "360"}))
+      ->transform(CLI::IsMember({"180", "360"}, CLI::ignore_case))
       ->group(out_g);
   root.add_option("--plot", g.plot, "draw FIELDS against the swept input with gnuplot: cy_a,cx")->group(out_g);
   root.add_option("--plot-x", g.plot_x, "the x axis of --plot (default: the one swept input)")->group(out_g);
@@ -479,7 +479,7 @@ int run(int argc, const char* const* argv) {
       ->group(out_g);
   root.add_option("-i,--input", g.input, "read rows from FILE (- for standard input)")->group(batch_g);
   root.add_option("--input-format", g.input_format, "auto|csv|tsv|ws|ndjson|json")
-      ->check(CLI::IsMember({"auto", "csv", "tsv", "ws", "ndjson", "json"}))
+      ->transform(CLI::IsMember({"auto", "csv", "tsv", "ws", "ndjson", "json"}, CLI::ignore_case))
       ->group(batch_g);
   root.add_option("--columns", g.columns, "names of the columns of a headerless input: a,b,c")->group(batch_g);
   root.add_option("--map", g.map, "take input NAME from COLUMN: NAME=COLUMN (a header name as written, a JSON key, or #N); repeatable")
@@ -494,16 +494,16 @@ int run(int argc, const char* const* argv) {
       ->check(number_in(0, 9007199254740992.0, true))
       ->group(batch_g);
   root.add_option("--on-error", g.on_error, "record|skip|abort: what a bad row does (default record)")
-      ->check(CLI::IsMember({"record", "skip", "abort"}))
+      ->transform(CLI::IsMember({"record", "skip", "abort"}, CLI::ignore_case))
       ->group(batch_g);
   root.add_option("--units", g.units, "deg|rad for every angle and angular rate, in and out (default deg)")
-      ->check(CLI::IsMember({"deg", "rad"}))
+      ->transform(CLI::IsMember({"deg", "rad"}, CLI::ignore_case))
       ->group(conv_g);
   root.add_option("--input-units", g.input_units, "deg|rad for the angles and rates read (default --units)")
-      ->check(CLI::IsMember({"deg", "rad"}))
+      ->transform(CLI::IsMember({"deg", "rad"}, CLI::ignore_case))
       ->group(conv_g);
   root.add_option("--output-units", g.output_units, "deg|rad for the angles and rates written (default --units)")
-      ->check(CLI::IsMember({"deg", "rad"}))
+      ->transform(CLI::IsMember({"deg", "rad"}, CLI::ignore_case))
       ->group(conv_g);
   root.add_flag("--normalize", g.normalize, "accept any non-zero quaternion and make it unit (default: within --tol of unit norm)")
       ->group(conv_g);
@@ -511,7 +511,7 @@ int run(int argc, const char* const* argv) {
       ->check(number_in(std::numeric_limits<double>::min(), HUGE_VAL, false))
       ->group(conv_g);
   root.add_option("--gimbal", g.gimbal, "zero-last|zero-first: the free angle at gimbal lock (default zero-last)")
-      ->check(CLI::IsMember({"zero-last", "zero-first"}))
+      ->transform(CLI::IsMember({"zero-last", "zero-first"}, CLI::ignore_case))
       ->group(conv_g);
 
   Commands commands;
@@ -526,7 +526,7 @@ int run(int argc, const char* const* argv) {
   }
   std::string shell;
   CLI::App* completion = root.add_subcommand("completion", "print a completion script: bash, zsh or fish");
-  completion->add_option("shell", shell, "bash|zsh|fish")->required()->check(CLI::IsMember({"bash", "zsh", "fish"}));
+  completion->add_option("shell", shell, "bash|zsh|fish")->required()->transform(CLI::IsMember({"bash", "zsh", "fish"}, CLI::ignore_case));
   completion->footer("Example:\n  aeroframe completion bash > ~/.local/share/bash-completion/completions/aeroframe");
 
   std::vector<std::string> args(argv + 1, argv + argc);
@@ -582,6 +582,8 @@ int run(int argc, const char* const* argv) {
         auto extra = c->extra_values();
         values.insert(values.begin(), extra.begin(), extra.end());
       }
+      if (root.get_option("--input")->count() > 0 && g.input.empty())
+        throw io::UsageError("--input takes a file name, or - for standard input, not \"\"");
       io::RunOptions opt = run_options(g);
       if (!g.plot.empty() || !g.plot_x.empty() || !g.plot_output.empty()) {
         if (g.plot.empty()) throw io::UsageError("--plot-x and --plot-output go with --plot FIELDS");

@@ -54,7 +54,7 @@ Example:
   add_value(f, "k", "induced drag factor: Cx = Cx0 + k Cy_a^2");
   add_value(f, "beta", "sideslip [angle], |beta| <= 90");
   f.app->add_option("--cy-beta-per", f.per, "rad|deg: the unit Cy_beta is per (default rad)")
-      ->check(CLI::IsMember({"rad", "deg"}))
+      ->transform(CLI::IsMember({"rad", "deg"}, CLI::ignore_case))
       ->group("Inputs");
   f.planner = [&f](const Globals&) { return planner(f); };
   return f;

@@ -125,7 +125,7 @@ Command& add_matrix(CLI::App& root, Globals&, Commands& all) {
                 "the matrix as formulas; angle names positionally (zyx psi theta phi), frames as the reference")
       ->group("Output");
   app->add_option("--notation", m.notation, "short|full|ascii: cθ sψ, cos θ sin ψ, cos(theta)*sin(psi) (--symbolic)")
-      ->check(CLI::IsMember({"short", "full", "ascii"}))
+      ->transform(CLI::IsMember({"short", "full", "ascii"}, CLI::ignore_case))
       ->group("Output");
   CLI::Option* via = app->add_option("--via", m.via, "--symbolic a/0 --via b: the way round the frames through b")
                          ->group("Output");

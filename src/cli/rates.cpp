@@ -122,7 +122,7 @@ Example:
   CLI::App* app = r.app;
   app->add_option("--to", r.to, "body|euler|aero|path: what is wanted")
       ->required()
-      ->check(CLI::IsMember({"body", "euler", "aero", "path"}))
+      ->transform(CLI::IsMember({"body", "euler", "aero", "path"}, CLI::ignore_case))
       ->group("Inputs");
   add_value(r, "phi", "roll angle [angle]");
   add_value(r, "theta", "pitch angle [angle]");

@@ -180,7 +180,8 @@ io::Planner with_attitude_forms(io::Planner inner, const Globals& g) {
 
 std::vector<Representation> parse_representations(const std::string& text) {
   std::vector<Representation> reps;
-  for (const auto& item : split_list(text)) {
+  for (std::string item : split_list(text)) {
+    for (char& ch : item) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));  // choices ignore case, as everywhere
     Representation r;
     if (item == "matrix") r.kind = Representation::matrix;
     else if (item == "quat") r.kind = Representation::quat;
