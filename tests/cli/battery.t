@@ -231,8 +231,8 @@ $ printf '{"psi":1,"theta":2,"phi":3}\n{"psi":1,"psi":1,"theta":2,"phi":3}\n' | 
 
 $ printf '{"psi":1,"theta":2,"phi":3}\n{"psi":1,"theta":2,"ph\n' | aeroframe matrix b/0 --as quat --precision 3
 {"psi":1,"theta":2,"phi":3,"q0":0.999,"q1":0.026,"q2":0.0177,"q3":0.00827}
-{"line":2,"error":"not valid JSON"}
-2> aeroframe: line 2: not valid JSON
+{"line":2,"error":"not valid JSON (a string is not closed)"}
+2> aeroframe: line 2: not valid JSON (a string is not closed)
 [1]
 
 $ printf '{"psi":1,"theta":2,"phi":3}\n[1,2,3]\n' | aeroframe matrix b/0 --as quat --precision 3
@@ -243,8 +243,8 @@ $ printf '{"psi":1,"theta":2,"phi":3}\n[1,2,3]\n' | aeroframe matrix b/0 --as qu
 
 $ printf '{"psi":1,"theta":2,"phi":3}\n{"psi":1,"theta":2,"phi":3} extra\n' | aeroframe matrix b/0 --as quat --precision 3
 {"psi":1,"theta":2,"phi":3,"q0":0.999,"q1":0.026,"q2":0.0177,"q3":0.00827}
-{"line":2,"error":"not valid JSON"}
-2> aeroframe: line 2: not valid JSON
+{"line":2,"error":"not valid JSON (something follows the object)"}
+2> aeroframe: line 2: not valid JSON (something follows the object)
 [1]
 
 # --- JSON arrays

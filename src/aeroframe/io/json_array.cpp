@@ -79,8 +79,14 @@ bool JsonArrayFramer::feed(const char* text, std::size_t n, std::size_t base, st
 
 bool JsonArrayFramer::finish(std::string& error) const {
   if (state_ == State::after_array) return true;
-  error = fmt::format("line {}: {}", last_newline_ && line_ > 1 ? line_ - 1 : line_,
-                      state_ == State::before_array ? "the input is empty" : "the JSON array is not closed at the end of the input");
+  const std::uint64_t last = last_newline_ && line_ > 1 ? line_ - 1 : line_;
+  if (state_ == State::in_element && start_line_ < last)
+    error = fmt::format("line {}: the JSON array is not closed at the end of the input: the element begun at line {} "
+                        "never ends (a missing '}}' or '\"'?)",
+                        last, start_line_);
+  else
+    error = fmt::format("line {}: {}", last,
+                        state_ == State::before_array ? "the input is empty" : "the JSON array is not closed at the end of the input");
   return false;
 }
 

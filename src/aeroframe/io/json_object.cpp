@@ -28,6 +28,22 @@ const char* json_type_name(json_type t) {
   }
 }
 
+// What is wrong with a JSON text, in our words (simdjson's are for programmers).
+std::string why_not_json(simdjson::error_code e) {
+  switch (e) {
+    case simdjson::INCOMPLETE_ARRAY_OR_OBJECT: return "not valid JSON (an object or array is not closed)";
+    case simdjson::TAPE_ERROR: return "not valid JSON (its structure is broken, or something follows the object)";
+    case simdjson::UNCLOSED_STRING: return "not valid JSON (a string is not closed)";
+    case simdjson::NUMBER_ERROR: return "not valid JSON (a number that is not a JSON number)";
+    case simdjson::T_ATOM_ERROR:
+    case simdjson::F_ATOM_ERROR:
+    case simdjson::N_ATOM_ERROR: return "not valid JSON (a word that is not true, false or null)";
+    case simdjson::UTF8_ERROR: return "not valid JSON (not UTF-8)";
+    case simdjson::STRING_ERROR: return "not valid JSON (a bad escape in a string)";
+    default: return "not valid JSON";
+  }
+}
+
 // The bytes of a value as written, without the blanks simdjson leaves after a scalar.
 std::string_view trim_right(std::string_view s) {
   while (!s.empty() && (s.back() == ' ' || s.back() == '\n' || s.back() == '\r' || s.back() == '\t'))
@@ -101,19 +117,26 @@ void JsonObjectParser::parse(const char* p, std::size_t len, std::size_t capacit
   auto fail = [&](std::string msg) {
     if (row.error.empty()) row.error = std::move(msg);
   };
+  // simdjson finds trailing junk late, as a broken structure: say what it is
+  const std::string_view whole = trim_right(std::string_view(p, len));
+  const bool junk_after = !whole.empty() && whole.front() == '{' && whole.back() != '}' &&
+                          whole.find('}') != std::string_view::npos;
+  auto why = [&](simdjson::error_code e) {
+    return junk_after ? std::string("not valid JSON (something follows the object)") : why_not_json(e);
+  };
   simdjson::ondemand::document doc;
-  if (parser_->iterate(simdjson::padded_string_view(p, len, capacity)).get(doc)) return fail("not valid JSON");
+  if (const auto err = parser_->iterate(simdjson::padded_string_view(p, len, capacity)).get(doc)) return fail(why(err));
   simdjson::ondemand::object obj;
   if (const auto err = doc.get_object().get(obj)) {
     json_type t;
     const bool typed = err == simdjson::INCORRECT_TYPE && !doc.type().get(t);
-    return fail(typed ? fmt::format("not a JSON object but {}", json_type_name(t)) : std::string("not valid JSON"));
+    return fail(typed ? fmt::format("not a JSON object but {}", json_type_name(t)) : why(err));
   }
   for (auto field : obj) {
     std::string_view key;
-    if (field.unescaped_key().get(key)) return fail("not valid JSON");
+    if (const auto err = field.unescaped_key().get(key)) return fail(why(err));
     simdjson::ondemand::value v;
-    if (field.value().get(v)) return fail("not valid JSON");
+    if (const auto err = field.value().get(v)) return fail(why(err));
     const KeyTable::Entry* e = find(key);
     if (!e && normalise_name(key) == "matrix" && matrix_[0]) {  // "matrix": [[m11,m12,m13],...]
       const char* shape = "matrix: expected [[m11,m12,m13],[m21,m22,m23],[m31,m32,m33]]";

@@ -65,8 +65,8 @@ bool unit_word(std::string_view w) {
 
 // Words that make a column a rate: never an angle.
 bool rate_words(const std::vector<std::string>& w) {
-  for (const char* r : {"rate", "rates", "dot", "deriv", "derivative", "accel", "acc"})
-    if (has_word(w, r)) return true;
+  for (const char* r : {"rate", "rates", "dot", "deriv", "derivative", "accel", "acc", "dps", "s", "sec", "per"})
+    if (has_word(w, r)) return true;  // deg/s, (°/s), deg per sec: a word s or per is a rate's
   // deg_s, rad_s: per second
   for (std::size_t i = 0; i + 1 < w.size(); ++i)
     if ((w[i] == "deg" || w[i] == "rad") && (w[i + 1] == "s" || w[i + 1] == "sec")) return true;
@@ -134,6 +134,14 @@ int score(std::string_view name, std::string_view col) {
     if (!unit_word(x)) meaning.push_back(x);
   if (syn && !syn->rate_of.empty() && is_rate && has_word(w, syn->rate_of)) return 3;  // roll rate for p
   if (name.size() <= 2) return meaning.size() == 1 && meaning[0] == name ? 3 : 0;
+  // a column with the words of two inputs (Roll/Pitch/Yaw) is neither's
+  int sets = 0;
+  for (const auto& other : synonyms) {
+    bool any = has_word(w, other.name);
+    for (std::string_view s : other.words) any = any || (!s.empty() && has_word(w, s));
+    sets += any;
+  }
+  if (sets > 1) return 0;
   if (syn)
     for (std::string_view s : syn->words)
       if (!s.empty() && has_word(w, s)) return 3;
@@ -172,9 +180,14 @@ std::string shell_map_word(std::string_view name, std::string_view column) {
 
 std::string column_hint(const std::vector<std::string>& missing, const std::vector<std::string>& columns) {
   std::vector<std::string> has, maps;
+  std::vector<std::size_t> offered;  // a column is offered for one input only
   for (const auto& name : missing) {
-    const auto c = likely_columns(name, columns);
+    auto c = likely_columns(name, columns);
+    c.erase(std::remove_if(c.begin(), c.end(),
+                           [&](std::size_t k) { return std::find(offered.begin(), offered.end(), k) != offered.end(); }),
+            c.end());
     if (c.empty()) continue;
+    offered.push_back(c[0]);
     std::string h = columns[c[0]];
     if (c.size() > 1) {
       std::vector<std::string> more;

@@ -90,6 +90,13 @@ InputColumns read_columns(InputReader& reader, InputFormat format, const std::ve
   // the first line that holds a row, read whole: one read(2) at a time,
   // so that a pipe's first row is planned as soon as it arrives
   std::string_view text = reader.pending();
+  // inputs aeroframe does not read, said as what they are
+  if (text.substr(0, 2) == "\x1f\x8b")
+    throw UsageError("the input is gzip-compressed: decompress it first (zcat FILE | aeroframe ...)");
+  if (text.substr(0, 2) == "\xff\xfe" || text.substr(0, 2) == "\xfe\xff")
+    throw UsageError("the input is UTF-16 text: convert it to UTF-8 first (iconv -f UTF-16 -t UTF-8 FILE | aeroframe ...)");
+  if (text.find('\n') == std::string_view::npos && text.find('\r') != std::string_view::npos && text.size() > 1)
+    throw UsageError("the input's lines end with a lone CR (old Mac text): tr '\\r' '\\n' < FILE | aeroframe ...");
   std::size_t begin = 0, end = 0;
   std::uint64_t lines = 0;
   for (;;) {
@@ -113,6 +120,10 @@ InputColumns read_columns(InputReader& reader, InputFormat format, const std::ve
       in.names = columns;
       return in;
     }
+    if (format == InputFormat::automatic && in.format == InputFormat::csv && first.find(',') == std::string_view::npos &&
+        first.find(';') != std::string_view::npos)
+      throw UsageError("the header is separated by ';' (a CSV of some locales): aeroframe reads ',' tabs or blanks, "
+                       "so convert it first (tr ';' ',' < FILE | aeroframe ...)");
     bool unterminated = false;
     in.names = split_header(first, in.format, unterminated);
     in.header = std::string(first);
