@@ -162,6 +162,7 @@ void DelimitedParser::parse(std::string_view line, RowData& row) const {
     }
     ++count;
   }
+  if (unterminated || count != n) row.text = {};  // not the header's shape: --keep all copies its cells, not the line
   if (unterminated) {
     row.error = "unterminated quoted field";
   } else if (count != n) {

@@ -159,6 +159,13 @@ Plan make_plan(const Binding& b, const CommandValues& cv, const InputColumns* in
   const bool whole_row = input && ((input->format == InputFormat::csv && p.output_format == OutputFormat::csv) ||
                                    (input->format == InputFormat::tsv && p.output_format == OutputFormat::tsv));
   p.columns = plan_record(b, input, opt.fields, input == nullptr, whole_row);
+  // JSON keys are unique: an error record's "line" and "error", a matrix's "matrix"
+  if (p.output_format == OutputFormat::json || p.output_format == OutputFormat::ndjson)
+    for (const auto& c : p.columns)
+      if (c.kind == OutColumn::Kind::text && (c.name == "line" || c.name == "error" || c.name == "matrix"))
+        throw UsageError(fmt::format("--keep {}: JSON output has a key {} of its own: leave it out of --keep, "
+                                     "or write CSV (-f csv)",
+                                     c.name, c.name));
   return p;
 }
 
@@ -205,7 +212,18 @@ int run(const Planner& planner, const std::vector<std::pair<std::string, std::st
       diag(opt.err_fd, columns.format == InputFormat::json ? "the JSON array has no elements" : "the input is empty");
       return 1;
     }
-    binding = bind_columns(planner, cv, &columns, opt.map, opt.keep);
+    // JSON keys come from the records read so far: on a pipe, a first good
+    // record that lacks keys the command needs is read on from, not planned wrong
+    for (;;) {
+      try {
+        binding = bind_columns(planner, cv, &columns, opt.map, opt.keep);
+        break;
+      } catch (const MissingInputs&) {
+        const bool json = columns.format == InputFormat::ndjson || columns.format == InputFormat::json;
+        if (!json || !reader->may_wait() || !reader->read_more()) throw;
+        columns = read_columns(*reader, columns.format, opt.columns);
+      }
+    }
   }
 
   // --- stage 3: the record, the sink, the workers' plan

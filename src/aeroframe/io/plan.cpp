@@ -207,7 +207,13 @@ long find_column(std::string_view spec, const std::vector<std::string>& names, b
   return -1;
 }
 
-std::string with_hint(const MissingInputs& e, const InputColumns* input) {
+std::string with_hint(const MissingInputs& e, const InputColumns* input, const std::vector<MapEntry>& map = {}) {
+  // a map file's entry whose column this input lacks: say so first
+  for (const auto& way : e.missing)
+    for (const auto& n : way)
+      for (const auto& m : map)
+        if (m.from_file && m.name == n && input && find_column(m.column, input->names, false) < 0)
+          return fmt::format("the map takes {} from {}, which the input does not have", n, quote(m.column));
   if (!input || input->names.empty() || e.missing.empty()) return e.what();
   // the way whose missing names the columns cover best
   std::string best;
@@ -271,7 +277,7 @@ Binding bind_columns(const Planner& planner, const CommandValues& values, const 
   try {
     b.spec = planner(known);
   } catch (const MissingInputs& e) {
-    throw MissingInputs(with_hint(e, input), e.missing);
+    throw MissingInputs(with_hint(e, input, map), e.missing);
   } catch (const UsageError&) {
     throw;
   } catch (const Error& e) {  // a bad frame name, a bad choice: whatever the input, before any row
@@ -321,7 +327,8 @@ Binding bind_columns(const Planner& planner, const CommandValues& values, const 
     b.column_of[s] = static_cast<int>(col);
     // a name repeated in the header: the first is taken, and said so (a
     // --map to a name takes the first too; #N picks one)
-    if (!m || column_number(m->spec) < 0) {
+    const bool json = input->format == InputFormat::ndjson || input->format == InputFormat::json;
+    if (!json && (!m || column_number(m->spec) < 0)) {
       for (std::size_t c = static_cast<std::size_t>(col) + 1; c < norm.size(); ++c)
         if (m ? cols[c] == cols[static_cast<std::size_t>(col)] : norm[c] == name)
           b.warnings.push_back(fmt::format("warning: column {} appears twice (columns {} and {}); the first is used "
@@ -377,9 +384,18 @@ std::vector<OutColumn> plan_record(const Binding& b, const InputColumns* input, 
     all.push_back({outs[o].name, outs[o].unit == Unit::flag ? OutColumn::Kind::flag : OutColumn::Kind::value, nin + o,
                    err, 0, false});
   }
+  // a record has each name once (JSON keys are unique); a kept column named
+  // like an input or a result would be there twice
+  if (!b.keep_all)
+    for (std::size_t k = 0; k < b.kept.size(); ++k)
+      for (const auto& c : all)
+        if (c.kind != OutColumn::Kind::text && normalise_name(all[k].name) == c.name)
+          throw UsageError(fmt::format("--keep {}: {} is in the record already (as {}): leave it out of --keep",
+                                       quote(all[k].name), c.name, c.index < nin ? "an input" : "a result"));
   if (fields.empty()) {
     if (b.keep_all && whole_row) {  // the row as it was, then the results
-      std::vector<OutColumn> row = {{input->header, OutColumn::Kind::row, 0, 0, 0, false}};
+      // index: how many kept cells stand for the row when its line cannot (a wrong field count)
+      std::vector<OutColumn> row = {{input->header, OutColumn::Kind::row, b.kept.size(), 0, 0, false}};
       for (const auto& c : all)
         if (c.kind != OutColumn::Kind::text) row.push_back(c);
       all.swap(row);

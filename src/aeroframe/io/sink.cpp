@@ -255,7 +255,7 @@ class DelimitedSink final : public Sink {
   void record(Buffer& out, const Record& r) override {
     const std::size_t start = out.size();
     const bool good = r.error.empty();
-    if (good && numbers_only_ && !cols_.empty()) {  // the common case: numbers only, one reservation
+    if (good && numbers_only_ && !cols_.empty() && (!row_first_ || r.text.data())) {  // numbers only, one reservation
       if (row_first_) out.put(r.text);  // --keep all: the line as it was, then the results
       char* p = out.reserve(numbers_.size() * (max_number_chars + 1) + 1);
       for (std::size_t k = 0; k < numbers_.size(); ++k) {
@@ -275,7 +275,16 @@ class DelimitedSink final : public Sink {
       const OutColumn& c = cols_[k];
       switch (c.kind) {
         case OutColumn::Kind::text: write_cell(out, r.kept[c.index], format_); break;
-        case OutColumn::Kind::row: out.put(r.text); break;
+        case OutColumn::Kind::row:
+          if (r.text.data()) {
+            out.put(r.text);
+          } else {  // a line of another field count: its cells, so that every record has the header's width
+            for (std::size_t j = 0; j < c.index; ++j) {
+              if (j) out.put(delim_);
+              write_cell(out, r.kept[j], format_);
+            }
+          }
+          break;
         case OutColumn::Kind::error:
           if (!good) {
             if (delim_ == ',') put_csv_text(out, r.error);
