@@ -242,6 +242,7 @@ int run(const Planner& planner, const std::vector<std::pair<std::string, std::st
     }
     opt.on_fields(described);
   }
+  for (const auto& w : cv.warnings) diag(opt.err_fd, w);
   for (const auto& w : binding->warnings) diag(opt.err_fd, w);
 
   // --- stage 4: the rows, through the pipeline

@@ -29,6 +29,7 @@ CommandValues parse_values(const std::vector<std::pair<std::string, std::string>
       if (is_sweep(text)) {
         cv.sweep.push_back(static_cast<int>(cv.sweeps.size()));
         cv.sweeps.push_back(parse_sweep(text));
+        if (std::string w = off_grid(text, cv.sweeps.back()); !w.empty()) cv.warnings.push_back(name + ": " + w);
         cv.constants.push_back(0);
         rows *= static_cast<double>(cv.sweeps.back().count);
       } else {

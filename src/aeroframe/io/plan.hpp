@@ -32,6 +32,7 @@ struct CommandValues {
   std::vector<int> sweep;         ///< per name: its index in sweeps, or -1
   std::vector<Sweep> sweeps;
   std::uint64_t rows = 1;  ///< the product of the sweeps' counts
+  std::vector<std::string> warnings;  ///< said once before the rows (a STOP off the grid)
 };
 
 /// Throws UsageError for a name given twice, a bad number or sweep, or

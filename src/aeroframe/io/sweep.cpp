@@ -14,7 +14,9 @@ namespace aeroframe::io {
 
 double Sweep::at(std::uint64_t i) const {
   if (lands && i + 1 == count) return stop;
-  return start + static_cast<double>(i) * step;
+  const double d = static_cast<double>(i) * step;
+  if (std::isfinite(d)) return start + d;
+  return std::fma(static_cast<double>(i), step, start);  // i step alone overflows (-1e308:1e308:1e307)
 }
 
 bool is_sweep(std::string_view text) { return text.find(':') != std::string_view::npos; }
@@ -43,7 +45,14 @@ Sweep parse_sweep(std::string_view text) {
   s.stop = v[1];
   s.step = v[2];
   if (s.step == 0) throw Error("sweep " + std::string(text) + ": STEP is 0");
-  const double q = (s.stop - s.start) / s.step;  // number of steps to STOP
+  // a step too small to move from START would repeat values
+  if (s.start + s.step == s.start || s.stop - s.step == s.stop)
+    throw Error(fmt::format("sweep {}: STEP {} is below the spacing of the doubles near START and STOP (the values "
+                            "would repeat)",
+                            text, piece[2]));
+  // the number of steps to STOP, without overflow (-1e308:1e308:1e307 is 21 values)
+  double q = (s.stop - s.start) / s.step;
+  if (!std::isfinite(q)) q = s.stop / s.step - s.start / s.step;
   if (!std::isfinite(q)) throw Error("sweep " + std::string(text) + ": too many values");
   if (q < -1e-9)
     throw Error("sweep " + std::string(text) + ": STEP " + std::string(piece[2]) + " leads away from STOP");
@@ -55,6 +64,11 @@ Sweep parse_sweep(std::string_view text) {
   // no step taken, only if it is START (0:30:1e80 is the single value 0)
   s.lands = std::fabs(q - n) <= 1e-9 && (n >= 1 || s.stop == s.start);
   return s;
+}
+
+std::string off_grid(std::string_view text, const Sweep& s) {
+  if (s.lands || s.start == s.stop) return {};
+  return fmt::format("warning: sweep {} does not reach STOP: its last value is {}", text, s.at(s.count - 1));
 }
 
 }  // namespace aeroframe::io

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 namespace aeroframe::io {
@@ -29,6 +30,10 @@ bool is_sweep(std::string_view text);
 
 /// Parses START:STOP:STEP; throws aeroframe::Error saying what is wrong.
 Sweep parse_sweep(std::string_view text);
+
+/// "warning: sweep 0:1:0.3 does not reach STOP: its last value is 0.9" when
+/// STOP is not on the grid, else "".
+std::string off_grid(std::string_view text, const Sweep& s);
 
 /// Parses a constant; throws aeroframe::Error saying what is wrong.
 double parse_constant(std::string_view text);
