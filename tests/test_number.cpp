@@ -60,7 +60,9 @@ TEST_CASE("describe names the problem and quotes the text") {
   CHECK(describe(NumStatus::empty, "") == "empty value");
   CHECK(describe(NumStatus::not_finite, "nan") == "not a finite number: \"nan\"");
   CHECK(describe(NumStatus::out_of_range, "1e400") == "out of the range of a double: \"1e400\"");
-  CHECK(quote(std::string(50, 'x')) == "\"" + std::string(40, 'x') + "...\"");
+  CHECK(quote(std::string(70, 'x')) == "\"" + std::string(60, 'x') + "\xE2\x80\xA6\"");  // 60 characters, then …
+  CHECK(quote("\xCF\x80") == "\"\xCF\x80\"");  // valid UTF-8 as it is (pi)
+  CHECK(quote(std::string(59, 'x') + "\xCF\x80\xCF\x80") == "\"" + std::string(59, 'x') + "\xCF\x80\xE2\x80\xA6\"");
   CHECK(quote(std::string_view("a\0\xff", 3)) == "\"a\\x00\\xff\"");
 }
 

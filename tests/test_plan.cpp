@@ -477,7 +477,8 @@ TEST_CASE("plan_record: exact names before normalised ones; inputs and results b
   };
   const InputColumns in = csv_columns({"v", "psi"});
   const Binding b = bind_columns(p, parse_values({}), &in, {}, {"psi", "v"});
-  CHECK(names_of(plan_record(b, &in, {}, false)) == Names{"psi", "v", "v", "V"});
+  // all of them: v would be there twice, kept and as the input
+  CHECK_THROWS_AS(plan_record(b, &in, {}, false), UsageError);
   auto rec = plan_record(b, &in, {"V"}, false);
   REQUIRE(rec.size() == 1);
   CHECK(rec[0].name == "V");

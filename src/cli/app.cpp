@@ -340,6 +340,7 @@ io::RunOptions run_options(const Globals& g) {
   opt.units.input_radians = g.input_units.empty() ? rad : g.input_units == "rad";
   opt.units.output_radians = g.output_units.empty() ? rad : g.output_units == "rad";
   opt.units.heading360 = g.heading == "360";
+  opt.units.precision = g.precision;
   opt.describe_error = describe_error;
   opt.input = g.input;
   opt.input_format = io::parse_input_format(g.input_format);

@@ -149,7 +149,7 @@ $ (printf 'angle\n'; head -c 1000000 /dev/zero | tr '\0' '7'; printf '\n90\n') |
 angle,m23
 ,
 90,1
-2> aeroframe: line 2: angle: out of the range of a double: "7777777777777777777777777777777777777777..."
+2> aeroframe: line 2: angle: out of the range of a double: "777777777777777777777777777777777777777777777777777777777777…"
 [1]
 
 $ printf 'angle\n9\0000\n' | aeroframe matrix x -f csv --fields angle,m22
@@ -163,13 +163,14 @@ $ printf 'angle\n\xff\xfe\n' | aeroframe matrix x -f ndjson
 2> aeroframe: line 2: angle: not a number: "\xff\xfe"
 [1]
 
+# An input of no rows: one rule in every format (the output of no rows, or a usage error when nothing plans it).
 $ aeroframe matrix x --input /dev/null
-2> aeroframe: the input is empty
-[1]
+2> aeroframe: missing input angle (and /dev/null has no rows)
+[2]
 
 $ printf '# only\n# comments\n' | aeroframe matrix x --input -
-2> aeroframe: the input is empty
-[1]
+2> aeroframe: missing input angle (and standard input has no rows)
+[2]
 
 $ printf 'angle\n"90"\n' | aeroframe matrix x -f csv --fields angle,m23
 angle,m23

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "aeroframe/degrees.hpp"
+#include "aeroframe/io/number.hpp"
 
 namespace aeroframe::io {
 
@@ -17,7 +18,7 @@ bool angular(Unit u) { return u == Unit::angle || u == Unit::rate; }
 ComputeStage::ComputeStage(Spec spec, std::vector<SlotSource> sources, const Units& units, DescribeError describe)
     : spec_(std::move(spec)), sources_(std::move(sources)), nin_(spec_.inputs().size()),
       nout_(spec_.outputs().size()), input_radians_(units.input_radians), heading360_(units.heading360),
-      describe_(std::move(describe)) {
+      precision_(units.precision), describe_(std::move(describe)) {
   in_.assign(nin_, 0.0);
   for (std::size_t k = 0; k < nin_; ++k)
     if (sources_[k].kind == SlotSource::Kind::row) row_slots_.push_back(k);
@@ -34,6 +35,19 @@ ComputeStage::ComputeStage(Spec spec, std::vector<SlotSource> sources, const Uni
     out_scale_.push_back(units.output_radians && angular(f.unit) ? degree : 1.0);
     if (f.unit == Unit::flag && !f.warning.empty()) warnings_.emplace_back(k, f.warning);
   }
+}
+
+// v as it will be printed with precision_ digits, wrapped again when the
+// rounding carried it out of its range (179.96 at 3 digits is 180; 359.96
+// with --heading 360 is 360, so 0)
+double ComputeStage::rounded_in_range(double v, Wrap wrap) const {
+  char buf[max_number_chars + 8];
+  char* end = format_number(buf, v, precision_);
+  double r = v;
+  if (parse_number(std::string_view(buf, static_cast<std::size_t>(end - buf)), r) != NumStatus::ok) return v;
+  if (wrap == Wrap::pm180 && !(r > -180 && r <= 180)) return wrap180(r);
+  if (wrap == Wrap::heading && !(r >= 0 && r < 360)) return wrap360(r);
+  return v;
 }
 
 void ComputeStage::init(double* rec, char* present) const {
@@ -72,6 +86,7 @@ void ComputeStage::apply(RowData& row, double* rec, char* present) {
           throw Error(spec_.outputs()[k].name + ": the result is not finite");
         if (out_wrap_[k] == Wrap::pm180) v = wrap180(v);
         else if (out_wrap_[k] == Wrap::heading) v = wrap360(v);
+        if (precision_ > 0 && out_wrap_[k] != Wrap::none && out_scale_[k] == 1) v = rounded_in_range(v, out_wrap_[k]);
         rec[nin_ + k] = v * out_scale_[k];
       }
     } catch (const Error& e) {

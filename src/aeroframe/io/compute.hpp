@@ -21,6 +21,9 @@ struct Units {
   bool input_radians = false;
   bool output_radians = false;
   bool heading360 = false;  ///< --heading 360: psi and chi in [0, 360)
+  /// --precision: the digits a wrapped angle is printed with, so that its
+  /// rounded value stays in range (round, then wrap: 359.96 at 3 digits is 0)
+  int precision = 0;
 };
 
 /// Where an input slot's value comes from.
@@ -48,6 +51,11 @@ class ComputeStage {
   std::size_t inputs() const { return nin_; }
   std::size_t width() const { return nin_ + nout_; }
   const Spec& spec() const { return spec_; }
+
+ private:
+  double rounded_in_range(double v, Wrap wrap) const;
+
+ public:
   /// Flag outputs that warn when set: (index among outputs, message).
   const std::vector<std::pair<std::size_t, std::string>>& warnings() const { return warnings_; }
   /// The notes of the last row (RowRef::note).
@@ -63,6 +71,7 @@ class ComputeStage {
   std::vector<char> in_rad_;
   std::vector<Wrap> out_wrap_;  // none, pm180, or heading as pm180 / wrap360
   bool heading360_;
+  int precision_;
   std::vector<std::pair<std::size_t, std::string>> warnings_;
   DescribeError describe_;
   std::vector<std::string> notes_;

@@ -207,14 +207,20 @@ int run(const Planner& planner, const std::vector<std::pair<std::string, std::st
       diag(opt.err_fd, e.what());
       return 1;
     }
-    if (columns.empty && columns.names.empty()) {  // nothing to plan from: no header, no keys
-      if (!missing.empty()) throw MissingInputs(missing + " (and standard input has no rows)");
-      diag(opt.err_fd, columns.format == InputFormat::json ? "the JSON array has no elements" : "the input is empty");
-      return 1;
+    // One rule for an input of no rows in every format (empty, comments only,
+    // [], a header alone): the output of no rows (a header, []) and status 0
+    // when the command can be planned from what there is; else a usage error.
+    if (columns.empty && columns.names.empty()) {
+      const std::string where = opt.input.empty() || opt.input == "-" ? "standard input" : opt.input;
+      try {
+        binding = bind_columns(planner, cv, &columns, opt.map, opt.keep);
+      } catch (const MissingInputs& e) {
+        throw MissingInputs(std::string(e.what()) + " (and " + where + " has no rows)", e.missing);
+      }
     }
     // JSON keys come from the records read so far: on a pipe, a first good
     // record that lacks keys the command needs is read on from, not planned wrong
-    for (;;) {
+    for (; !binding;) {
       try {
         binding = bind_columns(planner, cv, &columns, opt.map, opt.keep);
         break;

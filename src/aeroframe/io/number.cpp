@@ -45,23 +45,48 @@ NumStatus parse_number_careful(std::string_view t, double& out) {
   return NumStatus::ok;
 }
 
+namespace {
+
+// The length of the valid UTF-8 sequence at s[i] (no overlongs, no
+// surrogates), or 0.
+std::size_t utf8_length(std::string_view s, std::size_t i) {
+  const auto c = static_cast<unsigned char>(s[i]);
+  const std::size_t len = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+  if (len == 0 || i + len > s.size()) return 0;
+  for (std::size_t k = 1; k < len; ++k)
+    if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 0;
+  const auto d = static_cast<unsigned char>(s[i + 1]);
+  if ((c == 0xE0 && d < 0xA0) || (c == 0xED && d >= 0xA0) || (c == 0xF0 && d < 0x90) || (c == 0xF4 && d >= 0x90)) return 0;
+  return len;
+}
+
+}  // namespace
+
 std::string quote(std::string_view text) {
+  // at most 60 characters (a 10 MB header name is not echoed whole);
+  // valid UTF-8 as it is, anything else and control bytes as \xNN
   std::string q = "\"";
-  const std::size_t n = text.size() > 40 ? 40 : text.size();
-  for (std::size_t i = 0; i < n; ++i) {
+  std::size_t i = 0, shown = 0;
+  for (; i < text.size() && shown < 60; ++shown) {
     const auto c = static_cast<unsigned char>(text[i]);
-    if (c < 0x20 || c == 0x7f || c >= 0x80 || c == '"' || c == '\\') {
-      if (c == '"' || c == '\\') {
-        q += '\\';
-        q += static_cast<char>(c);
-      } else {
-        q += fmt::format("\\x{:02x}", c);
+    if (c >= 0x80) {
+      if (const std::size_t len = utf8_length(text, i)) {
+        q.append(text.substr(i, len));
+        i += len;
+        continue;
       }
+    }
+    if (c == '"' || c == '\\') {
+      q += '\\';
+      q += static_cast<char>(c);
+    } else if (c < 0x20 || c == 0x7f || c >= 0x80) {
+      q += fmt::format("\\x{:02x}", c);
     } else {
       q += static_cast<char>(c);
     }
+    ++i;
   }
-  if (text.size() > n) q += "...";
+  if (i < text.size()) q += "\u2026";
   return q + "\"";
 }
 

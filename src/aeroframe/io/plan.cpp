@@ -387,7 +387,7 @@ std::vector<OutColumn> plan_record(const Binding& b, const InputColumns* input, 
   }
   // a record has each name once (JSON keys are unique); a kept column named
   // like an input or a result would be there twice
-  if (!b.keep_all)
+  if (!b.keep_all && fields.empty())
     for (std::size_t k = 0; k < b.kept.size(); ++k)
       for (const auto& c : all)
         if (c.kind != OutColumn::Kind::text && normalise_name(all[k].name) == c.name)
