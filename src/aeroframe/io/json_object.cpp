@@ -200,9 +200,13 @@ void JsonObjectParser::parse(const char* p, std::size_t len, std::size_t capacit
       continue;
     }
     double d;
-    if (v.get_double().get(d) || !std::isfinite(d)) {
-      std::string_view raw = v.raw_json_token();
-      fail(e->label + ": not a finite number: " + quote(trim_right(raw)));
+    if (v.get_double().get(d)) {  // 01, 5., 0x10: what JSON does not call a number; 1e400: too large
+      const std::string_view raw = trim_right(v.raw_json_token());
+      fail(e->label + (is_json_number(raw) ? ": out of the range of a double: " : ": not a JSON number: ") + quote(raw));
+      continue;
+    }
+    if (!std::isfinite(d)) {  // 1e400
+      fail(e->label + ": out of the range of a double: " + quote(trim_right(v.raw_json_token())));
       continue;
     }
     if (row.present[t.slot]) {
