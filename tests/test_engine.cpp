@@ -147,7 +147,10 @@ TEST_CASE("no lost rows: each --on-error mode in each input format keeps exactly
   if (!json) in << "x" << sep << "y\n";
   if (fmt_name == "json") in << "[\n";
   for (int i = 0; i < n; ++i) {
-    kind[i] = i == 0 ? 0 : static_cast<int>(rng() % 4 == 0 ? 1 + rng() % 3 : 0);
+    // the first record (the first line after a header), the last, and others
+    // at random are bad: planning never rests on the first record alone
+    const bool edge = (i == 0 || i == n - 1) && seed % 3 != 0;
+    kind[i] = edge ? 1 + static_cast<int>(seed % 3) : static_cast<int>(rng() % 4 == 0 ? 1 + rng() % 3 : 0);
     xs[i] = static_cast<double>(rng() % 1000) / 8;
     ys[i] = kind[i] == 3 ? -1 : static_cast<double>(rng() % 100);
     std::string xt = std::to_string(xs[i]), yt = std::to_string(ys[i]);
