@@ -372,20 +372,6 @@ io::RunOptions run_options(const Globals& g) {
   return opt;
 }
 
-std::size_t distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> d(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = d[0];
-    d[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = d[j];
-      d[j] = std::min({d[j] + 1, d[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return d[b.size()];
-}
 
 // CLI11's wording, in ours: the words it did not expect in the order given
 // (it sees the arguments reversed), and what to do.
@@ -436,7 +422,7 @@ std::optional<int> command_word_problem(CLI::App& root, const std::vector<std::s
     std::string best;
     std::size_t best_d = 3;
     for (const auto& n : names)
-      if (const std::size_t d = distance(t, n); d < best_d || (n.rfind(t, 0) == 0 && !t.empty())) {
+      if (const std::size_t d = io::edit_distance(t, n); d < best_d || (n.rfind(t, 0) == 0 && !t.empty())) {
         best_d = std::min(d, best_d);
         best = n;
       }

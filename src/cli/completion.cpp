@@ -140,26 +140,22 @@ std::string bash(const CLI::App& root) {
   return o;
 }
 
-// A description inside '...[description]...' of _arguments: brackets and
-// backslashes escaped, a quote closed and reopened.
-std::string zsh_escape(const std::string& s) {
+// s with a backslash before each of `special`.
+std::string backslashed(const std::string& s, std::string_view special) {
   std::string r;
   for (char c : s) {
-    if (c == '[' || c == ']' || c == '\\') r += '\\';
+    if (special.find(c) != std::string_view::npos) r += '\\';
     r += c;
   }
-  return single_quoted(r);
+  return r;
 }
 
+// A description inside '...[description]...' of _arguments: brackets and
+// backslashes escaped, a quote closed and reopened.
+std::string zsh_escape(const std::string& s) { return single_quoted(backslashed(s, "[]\\")); }
+
 // A choice of an action's (a b c) list: a colon or a blank escaped (euler\:zyx).
-std::string zsh_choice(const std::string& s) {
-  std::string r;
-  for (char c : s) {
-    if (c == ':' || c == ' ' || c == '(' || c == ')' || c == '\\') r += '\\';
-    r += c;
-  }
-  return single_quoted(r);
-}
+std::string zsh_choice(const std::string& s) { return single_quoted(backslashed(s, ": ()\\")); }
 
 std::string zsh_specs(const std::vector<Opt>& opts, const std::string& indent) {
   std::string o;
@@ -207,14 +203,7 @@ std::string zsh(const CLI::App& root) {
 }
 
 // s inside fish's single quotes: \ and ' escaped.
-std::string fish_quoted(const std::string& s) {
-  std::string r;
-  for (char c : s) {
-    if (c == '\\' || c == '\'') r += '\\';
-    r += c;
-  }
-  return r;
-}
+std::string fish_quoted(const std::string& s) { return backslashed(s, "\\'"); }
 
 std::string fish_line(const Opt& x, const std::string& cond) {
   std::string o = "complete -c aeroframe";

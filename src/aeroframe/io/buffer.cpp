@@ -11,15 +11,19 @@
 
 namespace aeroframe::io {
 
+void stop_signals(sigset_t& set) {
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGHUP);
+}
+
 void write_all(int fd, std::string_view bytes) {
   // Linux cuts a large write(2) short when a fatal signal arrives during it;
   // with the usual stop signals held until the buffer is out, SIGINT or
   // SIGTERM kills the process between writes, which end on whole lines.
   sigset_t stop, old;
-  sigemptyset(&stop);
-  sigaddset(&stop, SIGINT);
-  sigaddset(&stop, SIGTERM);
-  sigaddset(&stop, SIGHUP);
+  stop_signals(stop);
   pthread_sigmask(SIG_BLOCK, &stop, &old);
   const char* p = bytes.data();
   const char* const end = p + bytes.size();

@@ -4,6 +4,7 @@
 // Writer that hands buffers to write(2) on a file descriptor.
 #pragma once
 
+#include <csignal>
 #include <cstddef>
 #include <algorithm>
 #include <cstring>
@@ -52,6 +53,10 @@ struct BrokenPipe {};
 struct WriteError : Error {
   using Error::Error;
 };
+
+/// SIGINT, SIGTERM and SIGHUP: the signals that stop a run, held while a
+/// buffer is written (and kept off every thread but the writer's).
+void stop_signals(sigset_t& set);
 
 /// Writes all of `bytes` to fd with SIGINT, SIGTERM and SIGHUP held, so that
 /// a stop signal ends the process between writes: the buffers handed here

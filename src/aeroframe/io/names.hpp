@@ -30,6 +30,9 @@ std::vector<std::size_t> likely_columns(std::string_view name, const std::vector
 /// them.
 std::string column_hint(const std::vector<std::string>& missing, const std::vector<std::string>& columns);
 
+/// The edit distance (insertions, deletions, substitutions) of a and b.
+std::size_t edit_distance(std::string_view a, std::string_view b);
+
 /// NAME=COLUMN as a shell word: single-quoted when COLUMN holds anything
 /// but letters, digits and _ . - #.
 std::string shell_map_word(std::string_view name, std::string_view column);

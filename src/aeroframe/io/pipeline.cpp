@@ -156,10 +156,7 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
   // process in the middle of a write, leaving half a line.  Threads inherit
   // the mask they are started with.
   sigset_t stop, old;
-  sigemptyset(&stop);
-  sigaddset(&stop, SIGINT);
-  sigaddset(&stop, SIGTERM);
-  sigaddset(&stop, SIGHUP);
+  stop_signals(stop);
   pthread_sigmask(SIG_BLOCK, &stop, &old);
   std::thread reader([s] { s->reader(); });
   std::vector<std::thread> workers;
