@@ -334,3 +334,16 @@ aeroframe: line 1: theta: 95 is out of range: |theta| must be at most 90 degrees
 ]
 status 1
 aeroframe: line 1: theta: 95 is out of range: |theta| must be at most 90 degrees
+
+# the hint and --map for JSON keys; units per side on NDJSON and a JSON array
+$ printf '{"t":0,"Yaw":30,"Pitch":10,"Roll":20}\n' | aeroframe matrix b/0
+2> aeroframe: no column psi, theta, phi; the input has Yaw for psi, Pitch for theta, Roll for phi: --map psi=Yaw --map theta=Pitch --map phi=Roll
+[2]
+
+$ printf '{"phi":0,"theta":0,"p":0.1,"q":0.2,"r":0.3}\n' | aeroframe rates --to euler --input-units rad --fields psidot --precision 10
+{"psidot":17.18873385}
+
+$ printf '[{"phi":0,"theta":0,"p":5.729577951308232,"q":0,"r":0}]' | aeroframe rates --to euler --output-units rad --fields phidot --precision 12
+[
+{"phidot":0.1}
+]
