@@ -9,32 +9,13 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "temp_file.hpp"
 
 using namespace aeroframe::io;
 using Catch::Matchers::Contains;
 using Catch::Matchers::Equals;
 
 namespace {
-
-struct TempFile {
-  std::FILE* f = std::tmpfile();
-  ~TempFile() { std::fclose(f); }
-  int fd() const { return fileno(f); }
-  void write(const std::string& s) {
-    std::fwrite(s.data(), 1, s.size(), f);
-    std::fflush(f);
-    std::rewind(f);
-  }
-  std::string read() {
-    std::fflush(f);
-    std::rewind(f);
-    std::string s;
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) s.append(buf, n);
-    return s;
-  }
-};
 
 // A toy command: s = x + y (an angle, wrapped), big = (x > 100); fails when y < 0.
 Spec toy_spec() {

@@ -19,23 +19,12 @@
 #include "aeroframe/io/json_object.hpp"
 #include "aeroframe/io/names.hpp"
 #include "aeroframe/io/plan.hpp"
+#include "temp_file.hpp"
 
 using namespace aeroframe::io;
 using Catch::Matchers::Contains;
 
 namespace {
-
-// A file holding `text`, read from its start.
-struct TempInput {
-  std::FILE* f;
-  explicit TempInput(const std::string& text) : f(std::tmpfile()) {
-    std::fwrite(text.data(), 1, text.size(), f);
-    std::fflush(f);
-    std::rewind(f);
-  }
-  ~TempInput() { std::fclose(f); }
-  int fd() const { return fileno(f); }
-};
 
 struct Row {
   std::uint64_t line;
@@ -54,7 +43,7 @@ struct Parsed {
 // in chunks of `chunk` bytes (small: lines cross the reads).
 Parsed parse(const std::string& text, InputFormat f = InputFormat::automatic, std::vector<std::string> cols = {},
              std::size_t chunk = 7) {
-  TempInput in(text);
+  TempFile in(text);
   InputReader reader(in.fd(), chunk);
   Parsed out;
   const InputColumns ic = read_columns(reader, f, cols);
@@ -114,7 +103,7 @@ Parsed parse(const std::string& text, InputFormat f = InputFormat::automatic, st
 }  // namespace
 
 TEST_CASE("next_lines: whole lines across reads, a last line without newline, long lines") {
-  TempInput in("abc\r\ndefghijklmnopqrstuvwxyz0123456789\n\nlast");
+  TempFile in("abc\r\ndefghijklmnopqrstuvwxyz0123456789\n\nlast");
   InputReader r(in.fd(), 8);  // smaller than a line: the chunk must grow
   Chunk c;
   std::string all;

@@ -21,28 +21,12 @@
 #include <thread>
 
 #include "aeroframe/error.hpp"
+#include "temp_file.hpp"
 
 using namespace aeroframe::io;
 using Catch::Matchers::Equals;
 
 namespace {
-
-struct TempFile {
-  std::FILE* f = std::tmpfile();
-  ~TempFile() { std::fclose(f); }
-  int fd() const { return fileno(f); }
-  std::string read() const {
-    std::string s;
-    char buf[4096];
-    ssize_t n;
-    off_t at = 0;
-    while ((n = ::pread(fd(), buf, sizeof buf, at)) > 0) {
-      s.append(buf, static_cast<std::size_t>(n));
-      at += n;
-    }
-    return s;
-  }
-};
 
 // Chunks 0 .. n-1, the number in sweep_begin.  Optionally: throws Error
 // when asked for chunk `throw_at`, sets fatal on chunk `fatal_at`, blocks

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "aeroframe/error.hpp"
+#include "temp_file.hpp"
 
 using namespace aeroframe::io;
 using Catch::Matchers::Contains;
@@ -18,20 +19,6 @@ using Catch::Matchers::Equals;
 using Catch::Matchers::WithinULP;
 
 namespace {
-
-// A file holding `text`, read from its start.
-struct TempInput {
-  std::FILE* f;
-  explicit TempInput(const std::string& text) : f(std::tmpfile()) {
-    std::fwrite(text.data(), 1, text.size(), f);
-    std::fflush(f);
-    std::rewind(f);
-  }
-  ~TempInput() { std::fclose(f); }
-  TempInput(const TempInput&) = delete;
-  TempInput& operator=(const TempInput&) = delete;
-  int fd() const { return fileno(f); }
-};
 
 using Names = std::vector<std::string>;
 
@@ -133,7 +120,7 @@ TEST_CASE("parse_values: a name twice, a bad number, a bad sweep, too many rows"
 
 TEST_CASE("read_columns: CSV, TSV and blanks; the header consumed, the names as written", "[plan]") {
   {
-    TempInput f("# a comment\n\nPsi, theta ,\"phi (deg)\"\r\n30,10,20\n");
+    TempFile f("# a comment\n\nPsi, theta ,\"phi (deg)\"\r\n30,10,20\n");
     InputReader r(f.fd(), 5);  // reads smaller than the header
     const InputColumns c = read_columns(r, InputFormat::automatic, {});
     CHECK(c.format == InputFormat::csv);
@@ -143,7 +130,7 @@ TEST_CASE("read_columns: CSV, TSV and blanks; the header consumed, the names as 
     CHECK(r.peek(9).substr(0, 9) == "30,10,20\n");
   }
   {
-    TempInput f("a b\tc\n1\t2\n");
+    TempFile f("a b\tc\n1\t2\n");
     InputReader r(f.fd());
     const InputColumns c = read_columns(r, InputFormat::automatic, {});
     CHECK(c.format == InputFormat::tsv);
@@ -151,7 +138,7 @@ TEST_CASE("read_columns: CSV, TSV and blanks; the header consumed, the names as 
     CHECK(r.peek(4).substr(0, 4) == "1\t2\n");
   }
   {
-    TempInput f("  alpha   beta \n 1  2\n");
+    TempFile f("  alpha   beta \n 1  2\n");
     InputReader r(f.fd());
     const InputColumns c = read_columns(r, InputFormat::automatic, {});
     CHECK(c.format == InputFormat::whitespace);
@@ -159,14 +146,14 @@ TEST_CASE("read_columns: CSV, TSV and blanks; the header consumed, the names as 
     CHECK(r.line() == 2);
   }
   {  // a format given: its delimiter
-    TempInput f("a,b\tc\n1\t2\n");
+    TempFile f("a,b\tc\n1\t2\n");
     InputReader r(f.fd());
     const InputColumns c = read_columns(r, InputFormat::tsv, {});
     CHECK(c.format == InputFormat::tsv);
     CHECK(c.names == Names{"a,b", "c"});
   }
   {  // --columns: the first line is a row, and stays
-    TempInput f("1,2\n3,4\n");
+    TempFile f("1,2\n3,4\n");
     InputReader r(f.fd());
     const InputColumns c = read_columns(r, InputFormat::automatic, {"x", "y"});
     CHECK(c.format == InputFormat::csv);
@@ -175,14 +162,14 @@ TEST_CASE("read_columns: CSV, TSV and blanks; the header consumed, the names as 
     CHECK(r.peek(4).substr(0, 4) == "1,2\n");
   }
   {  // a header only
-    TempInput f("a,b\n");
+    TempFile f("a,b\n");
     InputReader r(f.fd());
     const InputColumns c = read_columns(r, InputFormat::automatic, {});
     CHECK(c.names == Names{"a", "b"});
     CHECK(r.at_end());
   }
   {  // nothing at all
-    TempInput f("# nothing\n\n");
+    TempFile f("# nothing\n\n");
     InputReader r(f.fd());
     const InputColumns c = read_columns(r, InputFormat::automatic, {});
     CHECK(c.empty);
@@ -190,21 +177,21 @@ TEST_CASE("read_columns: CSV, TSV and blanks; the header consumed, the names as 
     CHECK(c.format == InputFormat::csv);
   }
   {  // a header of numbers is data
-    TempInput f("30,10\n1,2\n");
+    TempFile f("30,10\n1,2\n");
     InputReader r(f.fd());
     CHECK_THROWS_AS(read_columns(r, InputFormat::automatic, {}), UsageError);
   }
 }
 
 TEST_CASE("read_columns: NDJSON keys are the union of the first records', nothing consumed", "[plan]") {
-  TempInput f("\n{\"psi\":1,\"theta\":2}\n{\"oops\n{\"phi\":3,\"psi\":4}\n{\"Theta\":5,\"matrix\":[[1,0,0],[0,1,0],[0,0,1]]}\n");
+  TempFile f("\n{\"psi\":1,\"theta\":2}\n{\"oops\n{\"phi\":3,\"psi\":4}\n{\"Theta\":5,\"matrix\":[[1,0,0],[0,1,0],[0,0,1]]}\n");
   InputReader r(f.fd());
   const InputColumns c = read_columns(r, InputFormat::automatic, {});
   CHECK(c.format == InputFormat::ndjson);
   CHECK(c.names == Names{"psi", "theta", "phi", "Theta", "m11", "m12", "m13", "m21", "m22", "m23", "m31", "m32", "m33"});
   CHECK(r.line() == 1);
   CHECK(r.peek(2).substr(0, 2) == "\n{");
-  TempInput g("{\"a\":1}\n");
+  TempFile g("{\"a\":1}\n");
   InputReader rg(g.fd());
   CHECK_THROWS_WITH(read_columns(rg, InputFormat::automatic, {"a"}), Contains("--columns is for delimited input"));
 }
@@ -213,7 +200,7 @@ TEST_CASE("read_columns: NDJSON keys are the union of the first records', nothin
 // only to its first good record, which plan.hpp says): once read_columns
 // stopped at the first record that parsed, and lost phi with reads of 16 bytes.
 TEST_CASE("read_columns: the keys of the first records whatever the read size", "[plan]") {
-  TempInput f("{\"psi\":1,\"theta\":2}\n{\"phi\":3,\"psi\":4}\n");
+  TempFile f("{\"psi\":1,\"theta\":2}\n{\"phi\":3,\"psi\":4}\n");
   InputReader r(f.fd(), 16);
   CHECK(read_columns(r, InputFormat::automatic, {}).names == Names{"psi", "theta", "phi"});
 }
@@ -223,7 +210,7 @@ TEST_CASE("read_columns: the keys of the first records whatever the read size", 
 // input of records whose last line lacks its newline, e.g. printf
 // '{"psi":1,"theta":2}', learns no keys: expected {psi, theta}, got {}.
 TEST_CASE("read_columns: an NDJSON record without a final newline", "[plan]") {
-  TempInput f("{\"psi\":1,\"theta\":2}");
+  TempFile f("{\"psi\":1,\"theta\":2}");
   InputReader r(f.fd());
   const InputColumns c = read_columns(r, InputFormat::automatic, {});
   CHECK(c.format == InputFormat::ndjson);
@@ -231,14 +218,14 @@ TEST_CASE("read_columns: an NDJSON record without a final newline", "[plan]") {
 }
 
 TEST_CASE("read_columns: a JSON array's keys, nothing consumed; an empty array", "[plan]") {
-  TempInput f("[\n {\"a\": 1},\n {\"b\": 2, \"a\": 3}\n]\n");
+  TempFile f("[\n {\"a\": 1},\n {\"b\": 2, \"a\": 3}\n]\n");
   InputReader r(f.fd());
   const InputColumns c = read_columns(r, InputFormat::automatic, {});
   CHECK(c.format == InputFormat::json);
   CHECK(c.names == Names{"a", "b"});
   CHECK_FALSE(c.empty);
   CHECK(r.peek(1).substr(0, 1) == "[");
-  TempInput e(" [ ]\n");
+  TempFile e(" [ ]\n");
   InputReader re(e.fd());
   const InputColumns ce = read_columns(re, InputFormat::automatic, {});
   CHECK(ce.format == InputFormat::json);

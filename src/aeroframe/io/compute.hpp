@@ -51,17 +51,14 @@ class ComputeStage {
   std::size_t inputs() const { return nin_; }
   std::size_t width() const { return nin_ + nout_; }
   const Spec& spec() const { return spec_; }
-
- private:
-  double rounded_in_range(double v, Wrap wrap) const;
-
- public:
   /// Flag outputs that warn when set: (index among outputs, message).
   const std::vector<std::pair<std::size_t, std::string>>& warnings() const { return warnings_; }
   /// The notes of the last row (RowRef::note).
   const std::vector<std::string>& notes() const { return notes_; }
 
  private:
+  double rounded_in_range(double v, Wrap wrap) const;
+
   Spec spec_;
   std::vector<SlotSource> sources_;
   std::vector<std::size_t> row_slots_;  // the slots the rows fill (columns, sweeps)

@@ -276,7 +276,9 @@ int run(const Planner& planner, const std::vector<std::pair<std::string, std::st
       write_all(opt.out_fd, head.view());
     }
     try {
-      const auto note = [&plan](std::uint64_t line, const std::string& text) { return note_line(plan, line, text); };
+      const auto note = [&plan](std::uint64_t line, const std::string& text) {
+        return message_line(plan, line, "note: " + text);
+      };
       result = run_pipeline(source, make_handler, threads, {opt.out_fd, opt.err_fd, sink->separator(), note});
     } catch (const BrokenPipe&) {
       throw;

@@ -173,17 +173,20 @@ void JsonObjectParser::parse(const char* p, std::size_t len, std::size_t capacit
       row.kept[t.kept] = {trim_right(raw), Cell::Kind::json};
       if (t.slot < 0) continue;
       // the value is read again as a number from its text below
-      double d;
-      const NumStatus s = parse_number(trim_right(raw), d);
-      json_type jt;
-      if (v.type().get(jt)) jt = json_type::null;
-      if (raw.empty() || raw.front() == '"' || raw.front() == '{' || raw.front() == '[' || raw.front() == 't' ||
-          raw.front() == 'f' || raw.front() == 'n') {
-        fail(fmt::format("{}: expected a number, got {}", e->label,
-                         raw.front() == '"' ? "a string" : raw.front() == '{' ? "an object" : raw.front() == '[' ? "an array"
-                                                          : raw.front() == 'n' ? "null" : "a boolean"));
+      // the value is consumed: its type from its first byte
+      const char first = raw.empty() ? 'n' : raw.front();
+      const json_type jt = first == '"'                  ? json_type::string
+                           : first == '{'                ? json_type::object
+                           : first == '['                ? json_type::array
+                           : first == 'n'                ? json_type::null
+                           : first == 't' || first == 'f' ? json_type::boolean
+                                                          : json_type::number;
+      if (jt != json_type::number) {
+        fail(fmt::format("{}: expected a number, got {}", e->label, json_type_name(jt)));
         continue;
       }
+      double d;
+      const NumStatus s = parse_number(trim_right(raw), d);
       if (s != NumStatus::ok) {
         fail(e->label + ": not a finite number: " + quote(trim_right(raw)));
         continue;

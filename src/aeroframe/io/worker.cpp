@@ -25,9 +25,7 @@ bool Worker::handle(Chunk& c, std::uint64_t line) {
   stage_.apply(row_, rec_.data(), present_.data());
   line += plan_.line_offset;
   // "line N: ", made only for a diagnostic (not on every good row)
-  auto diag = [&](std::string_view msg) {
-    c.err.put(plan_.one_liner ? fmt::format("aeroframe: {}\n", msg) : fmt::format("aeroframe: {} {}: {}\n", unit_, line, msg));
-  };
+  auto diag = [&](std::string_view msg) { c.err.put(message_line(plan_, line, msg)); };
   Record r{rec_.data(), present_.data(), row_.kept.data(), row_.text, line, unit_, row_.error};
   if (row_.error.empty()) {
     for (const auto& n : stage_.notes())
@@ -52,9 +50,9 @@ bool Worker::handle(Chunk& c, std::uint64_t line) {
   return true;
 }
 
-std::string note_line(const Plan& plan, std::uint64_t line, std::string_view note) {
-  if (plan.one_liner) return fmt::format("aeroframe: note: {}\n", note);
-  return fmt::format("aeroframe: {} {}: note: {}\n", plan.kind == RowKind::sweeps ? "row" : "line", line, note);
+std::string message_line(const Plan& plan, std::uint64_t line, std::string_view message) {
+  if (plan.one_liner) return fmt::format("aeroframe: {}\n", message);
+  return fmt::format("aeroframe: {} {}: {}\n", plan.kind == RowKind::sweeps ? "row" : "line", line, message);
 }
 
 bool Worker::process(Chunk& c) {

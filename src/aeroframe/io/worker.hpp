@@ -72,7 +72,8 @@ class Worker {
   std::string_view unit_;
 };
 
-/// "aeroframe: line N: note" for a note said once (see RowRef::note).
-std::string note_line(const Plan& plan, std::uint64_t line, std::string_view note);
+/// "aeroframe: line N: message" (row N for sweeps, no place for a one-liner):
+/// a row's diagnostic, or a note said once (RowRef::note).
+std::string message_line(const Plan& plan, std::uint64_t line, std::string_view message);
 
 }  // namespace aeroframe::io
