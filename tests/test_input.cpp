@@ -251,3 +251,82 @@ TEST_CASE("a 3 MB line is read whole") {
   CHECK(p.rows[0].values == std::vector<double>{1, 2});
   CHECK(p.rows[1].line == 3);
 }
+
+TEST_CASE("csv_ends_open: a quote opens a field only at its start; \"\" inside is a quote") {
+  CHECK(csv_ends_open("a,\"b", false));
+  CHECK(csv_ends_open("a,  \"b", false));     // blanks before the quote
+  CHECK(csv_ends_open("a,\"b\"\"c", false));  // "" is a quote, the field goes on
+  CHECK_FALSE(csv_ends_open("a,\"b\",c", false));
+  CHECK_FALSE(csv_ends_open("a,\"\"", false));   // an empty quoted field
+  CHECK_FALSE(csv_ends_open("a,b\"c", false));   // a quote inside a field opens nothing
+  CHECK_FALSE(csv_ends_open("12\"", false));
+  CHECK(csv_ends_open("x", true));               // a line inside the field
+  CHECK_FALSE(csv_ends_open("end\",5", true));   // closes it
+  CHECK(csv_ends_open("end\",\"again", true));   // closes it and opens another
+  CHECK(csv_ends_open("a\"\"b", true));          // "" inside: still open
+}
+
+TEST_CASE("extend_csv_record: closed, open at the end, too many lines") {
+  const std::string_view text = "1,\"a\nb\nc\",2\nnext\n";
+  std::size_t pos = 0;
+  std::string_view line;
+  REQUIRE(next_line(text, pos, line));
+  std::uint64_t added = 0;
+  CHECK(extend_csv_record(text, pos, line, added, UINT64_MAX) == QuotedRecord::closed);
+  CHECK(line == "1,\"a\nb\nc\",2");
+  CHECK(added == 2);
+  REQUIRE(next_line(text, pos, line));
+  CHECK(line == "next");  // the record after it, whole
+
+  pos = 0;
+  REQUIRE(next_line(text, pos, line));
+  const std::size_t after_first = pos;
+  CHECK(extend_csv_record(text, pos, line, added, 2) == QuotedRecord::too_many_lines);  // it has 3
+  CHECK(line == "1,\"a");  // nothing moved
+  CHECK(pos == after_first);
+
+  const std::string_view open = "1,\"a\r\nb\r\n";
+  pos = 0;
+  REQUIRE(next_line(open, pos, line));
+  CHECK(extend_csv_record(open, pos, line, added, UINT64_MAX) == QuotedRecord::open_at_end);
+  CHECK(line == "1,\"a\r\nb");
+  CHECK(added == 1);
+  CHECK(pos == open.size());
+  const std::string_view no_newline = "1,\"a\nb";
+  pos = 0;
+  REQUIRE(next_line(no_newline, pos, line));
+  CHECK(extend_csv_record(no_newline, pos, line, added, UINT64_MAX) == QuotedRecord::open_at_end);
+  CHECK(line == no_newline);
+  CHECK(added == 1);
+}
+
+TEST_CASE("next_lines with quoted records: no chunk ends inside a quoted field, whatever the reads") {
+  // records (by hand): 1 | 2 (three lines) | 3 | 4 (two lines) | # comment "x | 5 | 6 (open to the end)
+  const std::string text = "h\n1\n\"2\na\nb\"\n3\n\"4\"\"\n\"\n# comment \"x\n5\n\"6\ny";
+  const std::vector<std::string> whole = {"1\n", "\"2\na\nb\"\n", "3\n", "\"4\"\"\n\"\n", "# comment \"x\n", "5\n", "\"6\ny"};
+  for (std::size_t read = 1; read <= 12; ++read) {
+    TempFile in(text);
+    InputReader r(in.fd(), read);
+    r.set_quoted_records(true);
+    r.peek(2);
+    r.skip(2, 1);  // the header
+    Chunk c;
+    std::string all;
+    std::vector<std::uint64_t> first_lines;
+    while (r.next_lines(c, true)) {
+      const std::string chunk(c.text());
+      all += chunk;
+      std::string cover;  // the first records, as many bytes as read so far
+      for (const auto& w : whole) {
+        if (cover.size() >= all.size()) break;
+        cover += w;
+      }
+      INFO("read " << read << " chunk " << chunk);
+      CHECK(cover == all);  // the chunk ends where a record ends
+      first_lines.push_back(c.first_line);
+    }
+    CHECK(all == text.substr(2));
+    CHECK(r.line() == 13);
+    CHECK(first_lines.front() == 2);
+  }
+}

@@ -461,7 +461,7 @@ TEST_CASE("json_string: quotes, escapes, UTF-8 kept and invalid UTF-8 replaced",
   CHECK(json_string("") == "\"\"");
   CHECK(json_string("abc") == "\"abc\"");
   CHECK(json_string("a\"b\\c/") == "\"a\\\"b\\\\c/\"");
-  CHECK(json_string("tab\there\nnl") == "\"tab\\u0009here\\u000anl\"");
+  CHECK(json_string("tab\there\nnl\rcr\x01") == "\"tab\\there\\nnl\\rcr\\u0001\"");
   CHECK(json_string(std::string("\x01\x1f\x7f", 3)) == "\"\\u0001\\u001f\x7f\"");
   CHECK(json_string(std::string("a\0b", 3)) == "\"a\\u0000b\"");
   // valid UTF-8 as it is: 2, 3 and 4 bytes

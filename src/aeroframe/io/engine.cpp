@@ -257,6 +257,7 @@ int run(const Planner& planner, const std::vector<std::pair<std::string, std::st
     const bool may_block = file->may_block();
     if (may_block) file->owned = false;  // a reader left blocked keeps its descriptor
     const bool elements = columns.format == InputFormat::json;
+    reader->set_quoted_records(columns.format == InputFormat::csv);
     source = std::make_shared<InputChunks>(std::move(reader), elements, may_block, std::move(file));
   } else {
     source = std::make_shared<SweepChunks>(plan.sweep_rows);

@@ -72,6 +72,73 @@ void InputReader::skip(std::size_t bytes, std::uint64_t lines) {
   line_ += lines;
 }
 
+bool csv_ends_open(std::string_view line, bool open) {
+  bool field_start = true;  // only blanks since the last delimiter
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char ch = line[i];
+    if (open) {
+      if (ch == '"') {
+        if (i + 1 < line.size() && line[i + 1] == '"') ++i;
+        else open = field_start = false;
+      }
+    } else if (ch == ',') {
+      field_start = true;
+    } else if (ch == '"' && field_start) {
+      open = true;
+    } else if (ch != ' ') {
+      field_start = false;
+    }
+  }
+  return open;
+}
+
+QuotedRecord extend_csv_record(std::string_view text, std::size_t& pos, std::string_view& line, std::uint64_t& added,
+                               std::uint64_t max_lines) {
+  std::size_t at = pos;
+  std::string_view next;
+  for (std::uint64_t k = 1; next_line(text, at, next); ++k) {
+    if (k >= max_lines) return QuotedRecord::too_many_lines;
+    if (!csv_ends_open(next, true)) {
+      line = std::string_view(line.data(), static_cast<std::size_t>(next.data() + next.size() - line.data()));
+      pos = at;
+      added = k;
+      return QuotedRecord::closed;
+    }
+  }
+  // the text ends inside the field: the record is all of it (less a final line break)
+  std::string_view rest(line.data(), static_cast<std::size_t>(text.data() + text.size() - line.data()));
+  added = static_cast<std::uint64_t>(std::count(text.begin() + static_cast<std::ptrdiff_t>(pos), text.end(), '\n')) +
+          (pos < text.size() && text.back() != '\n' ? 1 : 0);
+  if (rest.back() == '\n') rest.remove_suffix(1);
+  if (!rest.empty() && rest.back() == '\r') rest.remove_suffix(1);
+  line = rest;
+  pos = text.size();
+  return QuotedRecord::open_at_end;
+}
+
+// How much of text (the pending bytes; its first `whole_lines` bytes end
+// with a newline) makes whole CSV records: a cut inside a quoted field would
+// split a record between two chunks.  0: none yet, read more.
+std::size_t InputReader::record_cut(std::string_view text, std::size_t whole_lines) const {
+  if (!eof_) text = text.substr(0, whole_lines);  // a partial last line may go on
+  std::size_t pos = 0, cut = 0;
+  std::string_view line;
+  for (;;) {
+    if (!std::memchr(text.data() + pos, '"', text.size() - pos)) return text.size();  // no quote left: every line is a record
+    if (!next_line(text, pos, line)) return cut;
+    if (skippable(line) || !csv_ends_open(line, false)) {
+      cut = pos;
+      continue;
+    }
+    std::uint64_t added = 0;
+    switch (extend_csv_record(text, pos, line, added, max_quoted_lines)) {
+      case QuotedRecord::closed: cut = pos; break;
+      case QuotedRecord::too_many_lines: return pos;  // the first line alone, and the chunk ends there
+      case QuotedRecord::open_at_end: return eof_ ? text.size() : cut;
+    }
+  }
+}
+
 bool InputReader::next_lines(Chunk& c, bool count_lines) {
   c.reset();
   peek(0);  // the BOM
@@ -80,10 +147,11 @@ bool InputReader::next_lines(Chunk& c, bool count_lines) {
     const char* const b = pending_.data() + begin_;
     const std::size_t n = end_ - begin_;
     const void* nl = n ? memrchr(b, '\n', n) : nullptr;
-    if (nl || (eof_ && n)) {
-      const std::size_t take = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - b) + 1 : n;
+    std::size_t take = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - b) + 1 : eof_ ? n : 0;
+    if (quoted_ && take) take = record_cut(std::string_view(b, n), nl ? take : 0);
+    if (take) {
       c.first_line = line_;
-      if (count_lines) line_ += static_cast<std::uint64_t>(std::count(b, b + take, '\n')) + (nl ? 0 : 1);
+      if (count_lines) line_ += static_cast<std::uint64_t>(std::count(b, b + take, '\n')) + (b[take - 1] == '\n' ? 0 : 1);
       // the chunk takes the buffer as it is (no copy of its lines); what
       // follows them moves to the chunk's old buffer, the next pending one
       const std::size_t cut = begin_ + take, rest = end_ - cut;

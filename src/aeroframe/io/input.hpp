@@ -83,18 +83,23 @@ class InputReader {
   /// With count_lines, the lines are counted here and line() moves on
   /// (threads); else the caller counts them.  False at the end.
   bool next_lines(Chunk& c, bool count_lines);
+  /// CSV records: a chunk is cut only where no quoted field is open, so
+  /// that a record whose quoted field holds a line break stays whole.
+  void set_quoted_records(bool on) { quoted_ = on; }
   /// Cuts the next chunk of whole JSON array elements.  False at the end;
   /// c.fatal is set when the array is broken (its earlier elements are in c).
   bool next_elements(Chunk& c);
 
  private:
   bool fill();  // one read(2) into pending_; false at the end
+  std::size_t record_cut(std::string_view text, std::size_t whole_lines) const;
   int fd_;
   std::size_t chunk_;
   std::vector<char> pending_;  // read and not yet handed out
   std::size_t begin_ = 0, end_ = 0;
   bool eof_ = false, broken_ = false;
   bool may_wait_ = true;
+  bool quoted_ = false;
   std::uint64_t line_ = 1;
   JsonArrayFramer framer_;
   std::size_t framed_ = 0;  // pending_ bytes [begin_, framed_) are already fed to the framer
@@ -111,6 +116,30 @@ inline bool next_line(std::string_view text, std::size_t& pos, std::string_view&
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
   return true;
 }
+
+/// Whether a CSV line ends inside a quoted field, given whether it began
+/// in one.  RFC 4180: a quote opens a field only at the field's start (after
+/// blanks), and inside a quoted field "" is a quote.
+bool csv_ends_open(std::string_view line, bool open);
+
+/// How a CSV record whose first line leaves a quoted field open goes on.
+enum class QuotedRecord {
+  closed,          ///< a later line closes the field: one record of several lines
+  open_at_end,     ///< the text ends with the field open
+  too_many_lines,  ///< still open after max_quoted_lines: the first line alone is the record
+};
+
+/// A quoted field may hold this many line breaks, less one: so that an
+/// unbalanced quote costs one bad record, not the rest of the input.
+constexpr std::uint64_t max_quoted_lines = 1000;
+
+/// Extends `line`, the first line of a CSV record (from next_line, pos just
+/// past it) that leaves a quoted field open, over the next lines of text
+/// until one closes it, at most `max_lines` lines in all.  Then `line`
+/// spans them (their line breaks inside), pos is past them and `added` is
+/// the number of lines added.  On too_many_lines nothing moves.
+QuotedRecord extend_csv_record(std::string_view text, std::size_t& pos, std::string_view& line, std::uint64_t& added,
+                               std::uint64_t max_lines);
 
 /// A line that holds no row: blank, or a # comment.
 inline bool skippable(std::string_view line) {

@@ -22,6 +22,9 @@ std::string json_string(std::string_view s) {
       o += '\\';
       o += static_cast<char>(c);
       ++i;
+    } else if (c == '\n' || c == '\r' || c == '\t') {  // the short escapes, as jq writes them
+      o += c == '\n' ? "\\n" : c == '\r' ? "\\r" : "\\t";
+      ++i;
     } else if (c < 0x20) {
       o += fmt::format("\\u{:04x}", c);
       ++i;

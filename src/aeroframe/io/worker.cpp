@@ -5,11 +5,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 
 namespace aeroframe::io {
 
 Worker::Worker(const Plan& plan, Sink& sink)
     : plan_(plan), sink_(sink), stage_(plan.spec, plan.sources, plan.units, plan.describe_error), unit_(plan.kind == RowKind::sweeps ? "row" : "line") {
+  quoted_records_ = plan.kind == RowKind::delimited && plan.input_format == InputFormat::csv;
   if (plan.kind == RowKind::delimited) delimited_.emplace(plan.input_format, plan.column_targets, plan.column_labels);
   if (plan.kind == RowKind::ndjson || plan.kind == RowKind::json_array) json_.emplace(plan.keys);
   row_.value.assign(stage_.inputs(), 0.0);
@@ -66,6 +69,11 @@ bool Worker::process(Chunk& c) {
       for (; next_line(text, pos, line); ++n) {
         ++c.lines;
         if (skippable(line)) continue;
+        // a quoted field may hold line breaks: the record goes on (the reader
+        // cut the chunk where no field was open, so it ends in this chunk)
+        std::uint64_t more = 0;
+        if (quoted_records_ && std::memchr(line.data(), '"', line.size()) && csv_ends_open(line, false))
+          extend_csv_record(text, pos, line, more, UINT64_MAX);
         row_.line = n;
         if (delimited_) {
           delimited_->parse(line, row_);
@@ -74,6 +82,8 @@ bool Worker::process(Chunk& c) {
           json_->parse(line.data(), line.size(), c.bytes.size() - at, row_);
         }
         if (!handle(c, n)) return false;
+        n += more;
+        c.lines += more;
       }
       break;
     }

@@ -65,6 +65,7 @@ class Worker {
   Sink& sink_;
   ComputeStage stage_;
   std::optional<DelimitedParser> delimited_;
+  bool quoted_records_ = false;  // CSV: a record may go on over line breaks in a quoted field
   std::optional<JsonObjectParser> json_;
   RowData row_;
   std::vector<double> rec_;
