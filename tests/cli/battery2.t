@@ -133,7 +133,7 @@ $ aeroframe matrix x 30 --tol 0
 [2]
 
 $ aeroframe matrix x 30 --line-offset -3
-2> aeroframe: --line-offset: -3 must be from 0 to 9007199254740992
+2> aeroframe: --line-offset: -3 must be from 0 to 9007199254740991
 2> Run 'aeroframe --help' or 'aeroframe COMMAND --help' for more.
 [2]
 
@@ -144,6 +144,19 @@ $ aeroframe matrix x 30 --precision 0x10
 
 $ aeroframe matrix x 30 --threads 0
 2> aeroframe: --threads: 0 must be from 1 to 1024
+2> Run 'aeroframe --help' or 'aeroframe COMMAND --help' for more.
+[2]
+
+# an integer option in the syntax of data: 1e1 is 10, 2.0 is 2 (CLI11 alone refuses both)
+$ printf 'angle\nx\n' | aeroframe matrix x --line-offset 1e1 --threads 2.0 --precision " 3" -f csv --fields m22
+m22
+""
+2> aeroframe: line 12: angle: not a number: "x"
+[1]
+
+# beyond 2^53 - 1 an integer could not be told from its neighbour
+$ aeroframe matrix x 30 --line-offset 9007199254740993
+2> aeroframe: --line-offset: 9007199254740993 must be from 0 to 9007199254740991
 2> Run 'aeroframe --help' or 'aeroframe COMMAND --help' for more.
 [2]
 
@@ -299,3 +312,33 @@ chi
 $ aeroframe matrix x 90 --as QUAT -f csv --fields q0 --precision 6
 q0
 0.707107
+
+# --- a quoted CSV field may hold a line break (RFC 4180): one record for the one logical row
+$ printf 'angle,note\n30,"two\nlines"\n60,x\n' | aeroframe matrix x -f csv --fields angle,m22,note --keep note
+angle,m22,note
+30,0.8660254037844386,"two
+lines"
+60,0.5,x
+
+$ printf 'angle,note\n30,"two\r\nlines"\r\n"6\n0",x\n90,y\n' | aeroframe matrix x -f ndjson --fields m22,note --keep note --precision 3
+{"m22":0.866,"note":"two\r\nlines"}
+{"note":"x","line":4,"error":"angle: not a number: \"6\\x0a0\""}
+{"m22":0,"note":"y"}
+2> aeroframe: line 4: angle: not a number: "6\x0a0"
+[1]
+
+# an unbalanced quote runs to the end of the input: one error record
+$ printf 'angle,note\n30,"open\n60,x\n90,y\n' | aeroframe matrix x -f csv --fields angle,m22
+angle,m22
+30,
+2> aeroframe: line 2: unterminated quoted field
+[1]
+
+# ... or, still open after 1000 lines, its first line alone is the bad record
+$ { printf 'angle\n"5\n'; seq 1200; } | aeroframe matrix x -f csv --fields angle 2>&1 | sed -n '1,4p;$p'
+angle
+5
+aeroframe: line 2: unterminated quoted field
+1
+1200
+[1]
