@@ -93,6 +93,7 @@ if(NOT AEROFRAME_LIBRARY_ONLY)
   add_executable(aeroframe_cli
     src/cli/main.cpp
     src/cli/app.cpp
+    src/cli/number_option.cpp
     src/cli/representations.cpp
     src/cli/matrix.cpp
     src/cli/angles.cpp

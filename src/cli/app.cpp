@@ -23,6 +23,7 @@
 #include "aeroframe/io/names.hpp"
 #include "aeroframe/io/number.hpp"
 #include "aeroframe/version.hpp"
+#include "number_option.hpp"
 #include "plot.hpp"
 
 namespace aeroframe::cli {
@@ -296,24 +297,6 @@ std::string describe_error(const Error& e) {
   }
 }
 
-// A numeric option's value, in the syntax of data (io::parse_number: no hex,
-// no nan or inf), within [lo, hi], an integer when asked: CLI11 alone takes
-// 0x10 and nan.
-CLI::Validator number_in(double lo, double hi, bool integer) {
-  return CLI::Validator(
-      [=](std::string& text) -> std::string {
-        double v = 0;
-        const io::NumStatus st = io::parse_number(text, v);
-        if (st != io::NumStatus::ok) return io::describe(st, text);
-        if (integer && v != std::floor(v)) return fmt::format("{} is not a whole number", io::quote(text));
-        if (!(v >= lo && v <= hi))
-          return hi == HUGE_VAL ? fmt::format("{} must be a positive number", text)
-                                : fmt::format("{} must be from {} to {}", text, lo, hi);
-        return {};
-      },
-      integer ? "INT" : "NUMBER");
-}
-
 // Text for standard output (help, version, completion scripts), with the
 // data path's message when it cannot be written (a full disk, a closed
 // stdout); a closed pipe ends quietly, as it does for data.
@@ -453,7 +436,7 @@ int run(int argc, const char* const* argv) {
       ->transform(CLI::IsMember({"auto", "table", "csv", "tsv", "json", "ndjson", "latex"}, CLI::ignore_case))
       ->group(out_g);
   root.add_option("--precision", g.precision, "significant digits (default: shortest round-trip)")
-      ->check(number_in(1, 17, true))
+      ->transform(number_in(precision_range))
       ->group(out_g);
   root.add_option("--fields", g.fields, "select and order output fields: a,b,c")->group(out_g);
   root.add_flag("--no-header", g.no_header, "no header row in CSV/TSV output")->group(out_g);
@@ -475,10 +458,10 @@ int run(int argc, const char* const* argv) {
   root.add_option("--keep", g.keep, "copy input columns to the output as they are: COLUMNS (first), or all (the row, then the results)")
       ->group(batch_g);
   root.add_option("--threads", g.threads, "worker threads for batch input and sweeps (default: the cores available)")
-      ->check(number_in(1, 1024, true))
+      ->transform(number_in(threads_range))
       ->group(batch_g);
   root.add_option("--line-offset", g.line_offset, "add N to the line numbers of messages (a chunk's place in its file)")
-      ->check(number_in(0, 9007199254740992.0, true))
+      ->transform(number_in(line_offset_range))
       ->group(batch_g);
   root.add_option("--on-error", g.on_error, "record|skip|abort: what a bad row does (default record)")
       ->transform(CLI::IsMember({"record", "skip", "abort"}, CLI::ignore_case))
@@ -495,7 +478,7 @@ int run(int argc, const char* const* argv) {
   root.add_flag("--normalize", g.normalize, "accept any non-zero quaternion and make it unit (default: within --tol of unit norm)")
       ->group(conv_g);
   root.add_option("--tol", g.tol, "tolerance of checks: rotation matrices, gimbal lock, consistency (default 1e-9)")
-      ->check(number_in(std::numeric_limits<double>::min(), HUGE_VAL, false))
+      ->transform(number_in(tol_range))
       ->group(conv_g);
   root.add_option("--gimbal", g.gimbal, "zero-last|zero-first: the free angle at gimbal lock (default zero-last)")
       ->transform(CLI::IsMember({"zero-last", "zero-first"}, CLI::ignore_case))
