@@ -18,6 +18,7 @@ else()
   option(AEROFRAME_TESTS "Build the tests" ON)
 endif()
 option(AEROFRAME_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(AEROFRAME_TSAN "Build with -fsanitize=thread (the threaded tests)" OFF)
 
 include(GNUInstallDirs)
 
@@ -40,6 +41,10 @@ endfunction()
 if(AEROFRAME_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(AEROFRAME_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/aeroframe/version.hpp @ONLY)

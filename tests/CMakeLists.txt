@@ -62,6 +62,11 @@ add_test(NAME install.library_only
 add_test(NAME realdata.installed
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/realdata.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 
+# --threads 1, 2, 3, 8 give the same bytes, status and messages: every input
+# format and --on-error mode over 200k rows with bad ones, and a sweep.
+add_test(NAME threads.identity
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/threads_identity.py $<TARGET_FILE:aeroframe_cli>)
+
 # Scale-out: GNU parallel --pipe over chunks gives the bytes of one run.
 add_test(NAME scaleout.parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scaleout.sh $<TARGET_FILE:aeroframe_cli>)
 

@@ -330,3 +330,15 @@ TEST_CASE("next_lines with quoted records: no chunk ends inside a quoted field, 
     CHECK(first_lines.front() == 2);
   }
 }
+
+TEST_CASE("JSON input uses the SIMD kernel of the processor, chosen at run time") {
+  // simdjson finds the structure of every JSON text (stage 1) with the best
+  // kernel the processor runs, whatever our compiler's baseline
+  const std::string k = json_simd_kernel();
+  INFO("simdjson's kernel: " << k);
+#if defined(__x86_64__)
+  if (__builtin_cpu_supports("avx2")) CHECK((k == "haswell" || k == "icelake"));
+  else if (__builtin_cpu_supports("sse4.2")) CHECK(k == "westmere");
+#endif
+  CHECK_FALSE(k.empty());
+}

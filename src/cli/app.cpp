@@ -20,6 +20,7 @@
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
+#include "aeroframe/io/json_object.hpp"
 #include "aeroframe/io/names.hpp"
 #include "aeroframe/io/number.hpp"
 #include "aeroframe/version.hpp"
@@ -426,7 +427,9 @@ int run(int argc, const char* const* argv) {
                 "All angles in degrees unless --units rad; matrices are passive (T_b0 takes earth\n"
                 "coordinates to body coordinates).  See man aeroframe.",
                 "aeroframe"};
-  root.set_version_flag("--version", std::string("aeroframe ") + version);
+  root.set_version_flag("--version", std::function<std::string()>([] {  // the kernel asked only for --version
+    return fmt::format("aeroframe {} (JSON input: simdjson's {} kernel)", version, io::json_simd_kernel());
+  }));
   root.require_subcommand(1);
   root.footer(
       "Example:\n  aeroframe angles --to path --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2\n"

@@ -72,6 +72,8 @@ simdjson::error_code raw_of(simdjson::ondemand::value& v, std::string_view& raw)
 
 }  // namespace
 
+std::string json_simd_kernel() { return simdjson::get_active_implementation()->name(); }
+
 bool learn_keys(simdjson::ondemand::parser& parser, const char* p, std::size_t len, std::size_t capacity,
                 std::vector<std::string>& keys) {
   simdjson::ondemand::document doc;

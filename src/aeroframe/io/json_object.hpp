@@ -24,6 +24,11 @@ namespace aeroframe::io {
 bool learn_keys(simdjson::ondemand::parser& parser, const char* p, std::size_t len, std::size_t capacity,
                 std::vector<std::string>& keys);
 
+/// The name of the SIMD kernel that simdjson chose at run time for this
+/// processor ("haswell", "westmere", "fallback"...): it finds the structure
+/// of every JSON text (stage 1), whatever the compiler's baseline.
+std::string json_simd_kernel();
+
 /// Where each key goes.
 struct KeyTable {
   struct Entry {
