@@ -121,3 +121,51 @@ TEST_CASE("format_shortest writes what fmt's {} writes, byte for byte") {
     same(v);
   CHECK(compared > 1'300'000);  // every kind above was compared (a failure shows as FAIL_CHECK)
 }
+
+TEST_CASE("parse_plain_decimal gives the double from_chars gives, or leaves the text to it") {
+  // expected values from libstdc++'s from_chars (an independent, general parser)
+  auto from_chars = [](const std::string& s) {
+    double v = 0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::general);
+    REQUIRE(r.ec == std::errc());
+    REQUIRE(r.ptr == s.data() + s.size());
+    return v;
+  };
+  auto same_bits = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  std::mt19937_64 rng(17);
+  std::size_t fast = 0;
+  for (int i = 0; i < 2'000'000; ++i) {
+    // 1 to 20 digits, the point anywhere (or nowhere), a sign half the time
+    const int digits = 1 + static_cast<int>(rng() % 20);
+    std::string s = rng() % 2 ? "-" : "";
+    const int point = static_cast<int>(rng() % static_cast<std::uint64_t>(digits + 1));
+    for (int k = 0; k < digits; ++k) {
+      if (k == point && k > 0) s += '.';
+      s += static_cast<char>('0' + rng() % 10);
+    }
+    double v = 0;
+    const char* end = parse_plain_decimal(s.data(), s.data() + s.size(), v);
+    if (!end) continue;  // the general path's
+    ++fast;
+    INFO(s);
+    REQUIRE(end == s.data() + s.size());
+    REQUIRE(same_bits(v, from_chars(s)));
+  }
+  CHECK(fast > 1'000'000);  // most of them take the fast path
+  double v = 0;
+  const std::string edge[] = {"9007199254740992", "0.9007199254740992", "-0", "-0.000", "0.000000000000000001",
+                              "123456789012345.6", ".5"};
+  for (const std::string& s : edge) {
+    INFO(s);
+    REQUIRE(parse_plain_decimal(s.data(), s.data() + s.size(), v) == s.data() + s.size());
+    CHECK(same_bits(v, from_chars(s)));
+  }
+  // beyond the exact fast path, or not its form: nullptr, from_chars decides
+  for (const std::string s : {"9007199254740993", "30.000000000000004", "12345678901234567890", "0.00000000000000000000001", "5.", ".",
+                              "-", "", "1e5", "+1", "x"})
+    if (const char* e = parse_plain_decimal(s.data(), s.data() + s.size(), v)) CHECK(e != s.data() + s.size());
+  // the caller sees where it stopped
+  const std::string field = "12.5,3";
+  CHECK(parse_plain_decimal(field.data(), field.data() + field.size(), v) == field.data() + 4);
+  CHECK(v == 12.5);
+}

@@ -125,14 +125,19 @@ void DelimitedParser::parse(std::string_view line, RowData& row) const {
       const Target t = count < n ? targets_[count] : Target{};
       const char* e = nullptr;  // the field's end, once known
       if (t.slot >= 0 && p != end && ((*p >= '0' && *p <= '9') || *p == '-' || *p == '.')) {
-        // a plain number parses straight from the line, and from_chars's
-        // end is the field's end: no separate scan for the delimiter
+        // a plain number parses straight from the line (the exact fast path
+        // for short decimals, else from_chars), and its end is the field's
+        // end: no separate scan for the delimiter
         double v;
-        const auto r = std::from_chars(p, end, v, std::chars_format::general);
-        if (r.ec == std::errc() && (r.ptr == end || *r.ptr == delim_) && r.ptr[-1] >= '0' && r.ptr[-1] <= '9') {
-          row.value[t.slot] = v;  // digits last: never nan or inf
+        const char* q = parse_plain_decimal(p, end, v);
+        if (!q || (q != end && *q != delim_)) {
+          const auto r = std::from_chars(p, end, v, std::chars_format::general);
+          q = r.ec == std::errc() && r.ptr[-1] >= '0' && r.ptr[-1] <= '9' ? r.ptr : nullptr;  // digits last: never nan or inf
+        }
+        if (q && (q == end || *q == delim_)) {
+          row.value[t.slot] = v;
           row.present[t.slot] = 1;
-          e = r.ptr;
+          e = q;
           if (t.kept >= 0) row.kept[t.kept] = {std::string_view(p, static_cast<std::size_t>(e - p)), Cell::Kind::text};
         }
       }
