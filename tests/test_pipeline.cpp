@@ -17,6 +17,7 @@
 #include <mutex>
 #include <random>
 #include <set>
+#include <atomic>
 #include <string>
 #include <thread>
 
@@ -116,7 +117,7 @@ TEST_CASE("run_pipeline: the output in input order, whatever the threads", "[pip
   TempFile out, err;
   Seen seen;
   const PipelineResult r =
-      run_pipeline(std::make_shared<Numbers>(500), handlers(seen, {}), threads, {out.fd(), err.fd(), 0, {}});
+      run_pipeline(std::make_shared<Numbers>(500), handlers(seen, {}), threads, {out.fd(), err.fd(), 0, {}}, threads);
   CHECK(out.read() == lines(0, 500));
   CHECK(err.read() == messages(500));
   CHECK(seen.chunks == 500);
@@ -130,7 +131,7 @@ TEST_CASE("run_pipeline: every worker thread takes chunks", "[pipeline]") {
   INFO(threads << " threads");
   TempFile out, err;
   Seen seen;
-  run_pipeline(std::make_shared<Numbers>(2000), handlers(seen, {}), threads, {out.fd(), err.fd(), 0, {}});
+  run_pipeline(std::make_shared<Numbers>(2000), handlers(seen, {}), threads, {out.fd(), err.fd(), 0, {}}, threads);
   CHECK(out.read() == lines(0, 2000));
   // the first chunk on this thread, the others on the workers
   CHECK(seen.threads.count(std::this_thread::get_id()) == 1);
@@ -142,6 +143,29 @@ TEST_CASE("run_pipeline: every worker thread takes chunks", "[pipeline]") {
   CHECK(one.threads == std::set<std::thread::id>{std::this_thread::get_id()});
 }
 
+TEST_CASE("run_pipeline: no more workers than cores, whatever the threads", "[pipeline]") {
+  const int cores = GENERATE(1, 2, 3);
+  INFO(cores << " cores, 8 threads");
+  std::atomic<int> now{0}, most{0};
+  auto make = [&] {
+    return ChunkHandler([&](Chunk& c) {
+      const int n = ++now;
+      for (int m = most.load(); n > m && !most.compare_exchange_weak(m, n);) {
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(300));  // long enough to overlap, if allowed
+      c.out.put(fmt::format("{}\n", c.sweep_begin));
+      c.records = true;
+      --now;
+      return true;
+    });
+  };
+  TempFile out, err;
+  run_pipeline(std::make_shared<Numbers>(200), make, 8, {out.fd(), err.fd(), 0, {}}, cores);
+  CHECK(out.read() == lines(0, 200));
+  CHECK(most.load() <= cores);
+  CHECK(most.load() >= 1);
+}
+
 TEST_CASE("run_pipeline: Chunk::stop ends the output after that chunk", "[pipeline]") {
   const int threads = GENERATE(1, 2, 3, 8);
   INFO(threads << " threads");
@@ -151,7 +175,7 @@ TEST_CASE("run_pipeline: Chunk::stop ends the output after that chunk", "[pipeli
     Seen seen;
     Options o;
     o.stop_at = at;
-    run_pipeline(std::make_shared<Numbers>(500), handlers(seen, o), threads, {out.fd(), err.fd(), 0, {}});
+    run_pipeline(std::make_shared<Numbers>(500), handlers(seen, o), threads, {out.fd(), err.fd(), 0, {}}, threads);
     CHECK(out.read() == lines(0, at + 1));
     CHECK(err.read() == messages(at + 1));
   }
@@ -167,7 +191,7 @@ TEST_CASE("run_pipeline: a handler returning false ends the output after that ch
   Seen seen;
   Options o;
   o.false_at = 42;
-  run_pipeline(std::make_shared<Numbers>(500), handlers(seen, o), threads, {out.fd(), err.fd(), 0, {}});
+  run_pipeline(std::make_shared<Numbers>(500), handlers(seen, o), threads, {out.fd(), err.fd(), 0, {}}, threads);
   CHECK(out.read() == lines(0, 43));
 }
 
@@ -179,7 +203,7 @@ TEST_CASE("run_pipeline: Chunk::fatal ends the output after that chunk", "[pipel
     Seen seen;
     auto src = std::make_shared<Numbers>(500);
     src->fatal_at = at;
-    run_pipeline(src, handlers(seen, {}), threads, {out.fd(), err.fd(), 0, {}});
+    run_pipeline(src, handlers(seen, {}), threads, {out.fd(), err.fd(), 0, {}}, threads);
     CHECK(out.read() == lines(0, at + 1));
   }
 }
@@ -193,7 +217,7 @@ TEST_CASE("run_pipeline: a failing source throws after the chunks before it", "[
     Seen seen;
     auto src = std::make_shared<Numbers>(500);
     src->throw_at = at;
-    CHECK_THROWS_WITH(run_pipeline(src, handlers(seen, {}), threads, {out.fd(), err.fd(), 0, {}}),
+    CHECK_THROWS_WITH(run_pipeline(src, handlers(seen, {}), threads, {out.fd(), err.fd(), 0, {}}, threads),
                       Equals("read error: the disk is gone"));
     CHECK(out.read() == lines(0, at));
   }
@@ -205,19 +229,19 @@ TEST_CASE("run_pipeline: failed and any_record", "[pipeline]") {
   Seen seen;
   Options o;
   o.failed_at = 77;
-  const PipelineResult r = run_pipeline(std::make_shared<Numbers>(100), handlers(seen, o), threads, {out.fd(), err.fd(), 0, {}});
+  const PipelineResult r = run_pipeline(std::make_shared<Numbers>(100), handlers(seen, o), threads, {out.fd(), err.fd(), 0, {}}, threads);
   CHECK(r.failed);
   CHECK(r.any_record);
   CHECK(out.read() == lines(0, 100));  // a failed row stops nothing
   Options none;
   none.empty_below = 1000;  // no chunk holds a record
   TempFile out2;
-  const PipelineResult e = run_pipeline(std::make_shared<Numbers>(100), handlers(seen, none), threads, {out2.fd(), err.fd(), 0, {}});
+  const PipelineResult e = run_pipeline(std::make_shared<Numbers>(100), handlers(seen, none), threads, {out2.fd(), err.fd(), 0, {}}, threads);
   CHECK_FALSE(e.any_record);
   CHECK_FALSE(e.failed);
   CHECK(out2.read().empty());
   TempFile out3;
-  const PipelineResult z = run_pipeline(std::make_shared<Numbers>(0), handlers(seen, {}), threads, {out3.fd(), err.fd(), 0, {}});
+  const PipelineResult z = run_pipeline(std::make_shared<Numbers>(0), handlers(seen, {}), threads, {out3.fd(), err.fd(), 0, {}}, threads);
   CHECK_FALSE(z.any_record);
   CHECK(out3.read().empty());
 }
@@ -231,7 +255,7 @@ TEST_CASE("run_pipeline: the separator is dropped from the first record only", "
   Options o;
   o.json = true;
   o.empty_below = empty_below;
-  const PipelineResult r = run_pipeline(std::make_shared<Numbers>(300), handlers(seen, o), threads, {out.fd(), err.fd(), 1, {}});
+  const PipelineResult r = run_pipeline(std::make_shared<Numbers>(300), handlers(seen, o), threads, {out.fd(), err.fd(), 1, {}}, threads);
   CHECK(r.any_record);
   const std::string body = out.read();
   std::string expect = fmt::format("\n{{\"n\":{}}}", empty_below);
@@ -260,7 +284,7 @@ TEST_CASE("run_pipeline: a closed pipe is broken_pipe, not an error", "[pipeline
   ::close(fds[0]);  // nobody reads
   TempFile err;
   Seen seen;
-  const PipelineResult r = run_pipeline(std::make_shared<Numbers>(500), handlers(seen, {}), threads, {fds[1], err.fd(), 0, {}});
+  const PipelineResult r = run_pipeline(std::make_shared<Numbers>(500), handlers(seen, {}), threads, {fds[1], err.fd(), 0, {}}, threads);
   ::close(fds[1]);
   CHECK(r.broken_pipe);
   CHECK(seen.chunks == 1);  // the first chunk's write fails: no thread is started

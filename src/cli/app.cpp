@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <sched.h>
 
 #include <sstream>
 
@@ -22,6 +21,7 @@
 #include "aeroframe/error.hpp"
 #include "aeroframe/io/json_object.hpp"
 #include "aeroframe/io/names.hpp"
+#include "aeroframe/io/pipeline.hpp"
 #include "aeroframe/io/number.hpp"
 #include "aeroframe/version.hpp"
 #include "number_option.hpp"
@@ -243,14 +243,6 @@ std::vector<std::string> rearrange(CLI::App& root, const std::vector<std::string
 }
 
 
-// The cores this process may run on (its CPU affinity mask), at least 1.
-int available_cores() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  if (::sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
-  return std::max(1u, std::thread::hardware_concurrency()) > 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : 1;
-}
-
 // The directory of the running executable ("" when unknown).
 std::string executable_dir() {
   char buf[4096];
@@ -352,7 +344,7 @@ io::RunOptions run_options(const Globals& g) {
   }
   opt.stdin_is_terminal = ::isatty(0) != 0;
   opt.line_offset = g.line_offset;
-  opt.threads = g.threads > 0 ? g.threads : available_cores();
+  opt.threads = g.threads > 0 ? g.threads : io::available_cores();
   return opt;
 }
 

@@ -52,6 +52,7 @@ std::string run_once(const uint8_t* data, size_t size, InputFormat format, bool 
   opt.input_format = format;
   if (headerless && format != InputFormat::ndjson && format != InputFormat::json) opt.columns = {"a", "b"};
   opt.threads = threads;
+  opt.cores = threads;  // as many workers as asked, whatever the machine
   opt.chunk_bytes = 64;
   opt.format = OutputFormat::ndjson;
   std::string status;

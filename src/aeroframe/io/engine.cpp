@@ -280,7 +280,7 @@ int run(const Planner& planner, const std::vector<std::pair<std::string, std::st
       const auto note = [&plan](std::uint64_t line, const std::string& text) {
         return message_line(plan, line, "note: " + text);
       };
-      result = run_pipeline(source, make_handler, threads, {opt.out_fd, opt.err_fd, sink->separator(), note});
+      result = run_pipeline(source, make_handler, threads, {opt.out_fd, opt.err_fd, sink->separator(), note}, opt.cores);
     } catch (const BrokenPipe&) {
       throw;
     } catch (const WriteError&) {

@@ -42,8 +42,10 @@ struct RunOptions {
   std::vector<std::string> keep;     ///< --keep: column names, #N, or "all"
   int in_fd = 0, out_fd = 1, err_fd = 2;
   bool stdin_is_terminal = true;
-  /// Threads for batch input and sweeps (1: this thread only).
+  /// Threads for batch input and sweeps (1: this thread only), no more
+  /// than `cores` (0: the cores available to the process).
   int threads = 1;
+  int cores = 0;
   /// Added to batch line numbers in messages and error records
   /// (--line-offset: the place of a chunk in the whole file).
   std::uint64_t line_offset = 0;

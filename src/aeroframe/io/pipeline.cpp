@@ -3,6 +3,7 @@
 #include "aeroframe/io/pipeline.hpp"
 
 #include <pthread.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <condition_variable>
@@ -62,7 +63,11 @@ struct Shared {
   std::shared_ptr<ChunkSource> source;
   std::vector<std::unique_ptr<Chunk>> chunks;
   std::mutex m;
-  std::condition_variable cv;
+  // one condition each, so that a change wakes only the threads it concerns
+  // (on two cores, waking all of them at every chunk cost 15% with four workers)
+  std::condition_variable free_cv;  // the reader waits for a free chunk
+  std::condition_variable work_cv;  // the workers wait for a cut one
+  std::condition_variable done_cv;  // the writer waits for the next in order
   std::vector<Chunk*> free;
   std::deque<Chunk*> work;
   std::vector<Chunk*> done;  // done[seq % size], null until then
@@ -77,7 +82,7 @@ struct Shared {
         Chunk* c;
         {
           std::unique_lock<std::mutex> lock(m);
-          cv.wait(lock, [&] { return stop || !free.empty(); });
+          free_cv.wait(lock, [&] { return stop || !free.empty(); });
           if (stop) return;
           c = free.back();
           free.pop_back();
@@ -88,19 +93,21 @@ struct Shared {
           free.push_back(c);
           last_seq = next_seq;
           input_over = true;
-          cv.notify_all();
+          work_cv.notify_all();
+          done_cv.notify_one();
           return;
         }
         c->seq = next_seq++;
         work.push_back(c);
-        cv.notify_all();
+        work_cv.notify_one();
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(m);
       failure = std::current_exception();
       last_seq = next_seq;
       input_over = true;
-      cv.notify_all();
+      work_cv.notify_all();
+      done_cv.notify_one();
     }
   }
 
@@ -109,7 +116,7 @@ struct Shared {
       Chunk* c;
       {
         std::unique_lock<std::mutex> lock(m);
-        cv.wait(lock, [&] { return stop || !work.empty() || input_over; });
+        work_cv.wait(lock, [&] { return stop || !work.empty() || input_over; });
         if (stop || work.empty()) return;
         c = work.front();
         work.pop_front();
@@ -117,15 +124,22 @@ struct Shared {
       if (!handle(*c)) c->stop = true;
       std::lock_guard<std::mutex> lock(m);
       done[c->seq % done.size()] = c;
-      cv.notify_all();
+      done_cv.notify_one();
     }
   }
 };
 
 }  // namespace
 
+int available_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::function<ChunkHandler()>& make_handler,
-                            int threads, const PipelineOutput& output) {
+                            int threads, const PipelineOutput& output, int cores) {
   PipelineResult result;
   OrderedWriter writer(output);
   // the first chunk on this thread: a small input starts no thread
@@ -135,6 +149,9 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
   if (!here(*first)) first->stop = true;
   source->handled(*first);
   if (!writer.write(*first, result)) return result;
+  // more workers than cores would only take the cores from each other and
+  // from the reader (measured: --threads 4 on two cores 15% slower than 2)
+  threads = std::min(threads, cores > 0 ? cores : available_cores());
   if (threads <= 1) {
     while (source->next(*first, false)) {
       if (!here(*first)) first->stop = true;
@@ -169,7 +186,7 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
     Chunk* c = nullptr;
     {
       std::unique_lock<std::mutex> lock(s->m);
-      s->cv.wait(lock, [&] { return s->done[seq % n] != nullptr || seq == s->last_seq; });
+      s->done_cv.wait(lock, [&] { return s->done[seq % n] != nullptr || seq == s->last_seq; });
       if (seq == s->last_seq) break;
       c = s->done[seq % n];
       s->done[seq % n] = nullptr;
@@ -178,13 +195,14 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
     ++seq;
     std::lock_guard<std::mutex> lock(s->m);
     s->free.push_back(c);
-    s->cv.notify_all();
+    s->free_cv.notify_one();
   }
   {
     std::lock_guard<std::mutex> lock(s->m);
     s->stop = true;
   }
-  s->cv.notify_all();
+  s->free_cv.notify_all();
+  s->work_cv.notify_all();
   for (auto& w : workers) w.join();
   // A reader blocked in read(2) of a pipe or a terminal may never come back:
   // it keeps the shared state alive and is left to the process's exit.

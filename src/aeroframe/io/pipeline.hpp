@@ -55,11 +55,16 @@ struct PipelineResult {
   bool broken_pipe = false;  ///< the reader of our output went away
 };
 
+/// The cores this process may run on (its CPU affinity mask), at least 1.
+int available_cores();
+
 /// Runs every chunk of `source` through a handler made by `make_handler`
-/// (one per thread) and writes them in order.  threads <= 1: all on this
+/// (one per thread) and writes them in order, with `threads` workers but no
+/// more than `cores` (default available_cores()): more would only take the
+/// cores from each other and from the reader.  One worker: all on this
 /// thread.  Throws WriteError, or Error from the source (a read error).
 PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source,
                             const std::function<ChunkHandler()>& make_handler, int threads,
-                            const PipelineOutput& output);
+                            const PipelineOutput& output, int cores = 0);
 
 }  // namespace aeroframe::io
