@@ -153,6 +153,7 @@ _aeroframe() {
     --map-file) COMPREPLY=(); return ;;
     --keep) COMPREPLY=(); return ;;
     --threads) COMPREPLY=(); return ;;
+    --chunk) COMPREPLY=(); return ;;
     --line-offset) COMPREPLY=(); return ;;
     --on-error) COMPREPLY=($(compgen -W "record skip abort" -- "$cur")); return ;;
     --units) COMPREPLY=($(compgen -W "deg rad" -- "$cur")); return ;;
@@ -162,7 +163,7 @@ _aeroframe() {
     --gimbal) COMPREPLY=($(compgen -W "zero-last zero-first" -- "$cur")); return ;;
   esac
   if [[ "$cur" == -* ]]; then
-    COMPREPLY=($(compgen -W "$opts -h --help --version -f --format --precision --fields --no-header --heading --plot --plot-x --plot-output -i --input --input-format --columns --map --map-file --keep --threads --line-offset --on-error --units --input-units --output-units --normalize --tol --gimbal" -- "$cur"))
+    COMPREPLY=($(compgen -W "$opts -h --help --version -f --format --precision --fields --no-header --heading --plot --plot-x --plot-output -i --input --input-format --columns --map --map-file --keep --threads --chunk --line-offset --on-error --units --input-units --output-units --normalize --tol --gimbal" -- "$cur"))
   elif [[ -z "$sub" ]]; then
     COMPREPLY=($(compgen -W "matrix angles rates resolve fin completion" -- "$cur"))
   else

@@ -67,6 +67,11 @@ add_test(NAME realdata.installed
 add_test(NAME threads.identity
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/threads_identity.py $<TARGET_FILE:aeroframe_cli>)
 
+# --chunk K/N: the parts concatenated are one run, for every input format
+# and every concatenable output, in 1, 2, 3, 8 parts and more parts than rows.
+add_test(NAME chunk.identity
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/chunk_identity.py $<TARGET_FILE:aeroframe_cli>)
+
 # Scale-out: GNU parallel --pipe over chunks gives the bytes of one run.
 add_test(NAME scaleout.parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scaleout.sh $<TARGET_FILE:aeroframe_cli>)
 

@@ -41,16 +41,16 @@ def rows(n, rng, late):
         yield i, v, kind
 
 
-def write_inputs(d, n, late):
+def write_inputs(d, n, late, notes=True):
     rng = random.Random(18)
     data = list(rows(n, rng, late))
-    d = os.path.join(d, "late" if late else "sprinkled")
+    d = os.path.join(d, ("late" if late else "sprinkled") + ("" if notes else "-plain"))
     os.mkdir(d)
     paths = {}
     with open(os.path.join(d, "in.csv"), "w") as f:
         f.write(",".join(NAMES + ["note"]) + "\n")
         for i, v, kind in data:
-            note = f'"two\nlines {i}"' if i % 1000 == 7 else f"n{i}"
+            note = f'"two\nlines {i}"' if i % 1000 == 7 and notes else f"n{i}"
             if kind == 2:
                 f.write(",".join(v[:4]) + "\n")  # a field short
             else:

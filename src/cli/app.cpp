@@ -344,6 +344,11 @@ io::RunOptions run_options(const Globals& g) {
   }
   opt.stdin_is_terminal = ::isatty(0) != 0;
   opt.line_offset = g.line_offset;
+  if (!g.chunk.empty()) {
+    const auto [k, n] = parse_chunk(g.chunk);
+    opt.chunk_index = k;
+    opt.chunk_parts = n;
+  }
   opt.threads = g.threads > 0 ? g.threads : io::available_cores();
   return opt;
 }
@@ -454,6 +459,9 @@ int run(int argc, const char* const* argv) {
       ->group(batch_g);
   root.add_option("--threads", g.threads, "worker threads for batch input and sweeps (default: the cores available)")
       ->transform(number_in(threads_range))
+      ->group(batch_g);
+  root.add_option("--chunk", g.chunk, "K/N: only the K-th of N parts of --input FILE (0 <= K < N), at line starts; "
+                  "the N outputs concatenated are one run's")
       ->group(batch_g);
   root.add_option("--line-offset", g.line_offset, "add N to the line numbers of messages (a chunk's place in its file)")
       ->transform(number_in(line_offset_range))

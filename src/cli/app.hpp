@@ -41,6 +41,7 @@ struct Globals {
   std::string gimbal = "zero-last";
   int threads = 0;  ///< 0: automatic
   std::uint64_t line_offset = 0;
+  std::string chunk;  ///< --chunk K/N
   std::string plot, plot_x, plot_output;
 };
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "aeroframe/io/number.hpp"
+#include "aeroframe/io/spec.hpp"  // UsageError
 
 namespace aeroframe::cli {
 
@@ -26,6 +27,19 @@ CLI::Validator number_in(NumberRange range) {
         return {};
       },
       range.integer ? "INT" : "NUMBER");
+}
+
+std::pair<std::uint64_t, std::uint64_t> parse_chunk(const std::string& text) {
+  const auto slash = text.find('/');
+  double k = -1, n = -1;
+  const bool ok = slash != std::string::npos && io::parse_number(text.substr(0, slash), k) == io::NumStatus::ok &&
+                  io::parse_number(text.substr(slash + 1), n) == io::NumStatus::ok && k == std::floor(k) &&
+                  n == std::floor(n) && k >= 0 && n >= 1 && k < n && n <= 4294967296.0;
+  if (!ok)
+    throw io::UsageError(fmt::format("--chunk {}: give K/N, whole numbers with 0 <= K < N (N at most 2^32): "
+                                     "--chunk 0/4 ... --chunk 3/4",
+                                     io::quote(text)));
+  return {static_cast<std::uint64_t>(k), static_cast<std::uint64_t>(n)};
 }
 
 }  // namespace aeroframe::cli

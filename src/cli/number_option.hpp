@@ -7,6 +7,9 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <string>
+#include <utility>
 #include <limits>
 
 namespace aeroframe::cli {
@@ -29,5 +32,9 @@ inline constexpr NumberRange tol_range{std::numeric_limits<double>::min(), HUGE_
 /// (10 for 1e1, 0.001 for " 1e-3"), so that CLI11's own conversion, which
 /// takes neither exponents for integers nor blanks, sees exactly that value.
 CLI::Validator number_in(NumberRange range);
+
+/// --chunk K/N: two whole numbers, 0 <= K < N <= 2^32, in the syntax of
+/// data.  Throws io::UsageError saying what is wrong.
+std::pair<std::uint64_t, std::uint64_t> parse_chunk(const std::string& text);
 
 }  // namespace aeroframe::cli

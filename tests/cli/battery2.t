@@ -342,3 +342,26 @@ aeroframe: line 2: unterminated quoted field
 1
 1200
 [1]
+
+# --- --chunk K/N: only where the parts can be concatenated
+$ printf 'psi,theta,phi,alpha,beta\n1,2,3,4,5\n' | aeroframe angles --to path --chunk 0/2
+2> aeroframe: --chunk K/N reads the K-th part of a file: give it --input FILE (standard input cannot be split)
+[2]
+
+$ printf 'psi,theta,phi,alpha,beta\n1,2,3,4,5\n' | aeroframe angles --to path --chunk 0/2 -i /dev/stdin
+2> aeroframe: --chunk: /dev/stdin is not a regular file: a pipe or a device cannot be split
+[2]
+
+$ aeroframe angles --to path --chunk 1/2 -i two-rows.csv -f json
+2> aeroframe: --chunk: the parts of a JSON array cannot be concatenated: write NDJSON (-f ndjson), CSV or TSV
+[2]
+
+$ aeroframe angles --to path --chunk 2/2 -i two-rows.csv
+2> aeroframe: --chunk "2/2": give K/N, whole numbers with 0 <= K < N (N at most 2^32): --chunk 0/4 ... --chunk 3/4
+[2]
+
+# part 1 of 2 of two rows: the second row, no header, the file's own line number
+$ aeroframe angles --to path --chunk 1/2 -i two-rows.csv -f csv --fields psi,chi
+,
+2> aeroframe: line 3: psi: not a number: "x"
+[1]

@@ -7,10 +7,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "aeroframe/io/names.hpp"
 #include "aeroframe/io/pipeline.hpp"
@@ -171,8 +173,75 @@ Plan make_plan(const Binding& b, const CommandValues& cv, const InputColumns* in
 
 }  // namespace
 
+namespace {
+
+// --chunk: the file's bytes [lo, hi) of part k of n, over the data that
+// starts at `data` (after the header), both ends moved forward to a line
+// start, and the number of line breaks in [data, lo).
+struct PartOfFile {
+  std::uint64_t lo = 0, hi = 0, newlines_before = 0;
+};
+
+// data + (size - data) * k / n without overflow (n <= 2^32: r * k < 2^64)
+std::uint64_t split_point(std::uint64_t data, std::uint64_t size, std::uint64_t k, std::uint64_t n) {
+  const std::uint64_t span = size - data, q = span / n, r = span % n;
+  return data + q * k + r * k / n;
+}
+
+// Calls f(block, length, offset) over the file's bytes [from, to) (to:
+// UINT64_MAX for the end) until f returns false.
+template <class F>
+void scan_file(int fd, std::uint64_t from, std::uint64_t to, F f) {
+  std::vector<char> block(std::size_t{1} << 20);
+  for (std::uint64_t at = from; at < to;) {
+    const std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(block.size(), to - at));
+    const ssize_t got = ::pread(fd, block.data(), want, static_cast<off_t>(at));
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) throw Error(std::string("read error: ") + std::strerror(errno));
+    if (got == 0) return;
+    if (!f(block.data(), static_cast<std::size_t>(got), at)) return;
+    at += static_cast<std::uint64_t>(got);
+  }
+}
+
+// The first line start at or after b (b itself when a line break precedes it).
+std::uint64_t line_start_from(int fd, std::uint64_t b, std::uint64_t data, std::uint64_t size) {
+  if (b <= data) return data;
+  if (b >= size) return size;
+  std::uint64_t found = size;
+  scan_file(fd, b - 1, size, [&](const char* p, std::size_t n, std::uint64_t at) {
+    const void* nl = std::memchr(p, '\n', n);
+    if (!nl) return true;
+    found = at + static_cast<std::uint64_t>(static_cast<const char*>(nl) - p) + 1;
+    return false;
+  });
+  return found;
+}
+
+PartOfFile part_of_lines(int fd, std::uint64_t data, std::uint64_t size, std::uint64_t k, std::uint64_t n) {
+  PartOfFile part;
+  part.lo = line_start_from(fd, split_point(data, size, k, n), data, size);
+  part.hi = k + 1 == n ? size : line_start_from(fd, split_point(data, size, k + 1, n), data, size);
+  scan_file(fd, data, part.lo, [&](const char* p, std::size_t len, std::uint64_t) {
+    part.newlines_before += static_cast<std::uint64_t>(std::count(p, p + len, '\n'));
+    return true;
+  });
+  return part;
+}
+
+}  // namespace
+
 int run(const Planner& planner, const std::vector<std::pair<std::string, std::string>>& values,
-        const RunOptions& opt) {
+        const RunOptions& options) {
+  RunOptions opt = options;
+  const bool chunked = opt.chunk_parts > 0;
+  if (chunked && (opt.chunk_index >= opt.chunk_parts || opt.chunk_parts > (std::uint64_t{1} << 32)))
+    throw UsageError(fmt::format("--chunk {}/{}: K must be less than N, and N at most 2^32", opt.chunk_index,
+                                 opt.chunk_parts));
+  if (chunked && (opt.input.empty() || opt.input == "-"))
+    throw UsageError("--chunk K/N reads the K-th part of a file: give it --input FILE (standard input cannot be split)");
+  const bool first_part = !chunked || opt.chunk_index == 0;
+  if (!first_part) opt.sink.header = false;  // the header is part 0's
   // --- stage 1: the command line, and whether rows come from the input
   const CommandValues cv = parse_values(values);
   bool batch = !opt.input.empty();
@@ -201,6 +270,8 @@ int run(const Planner& planner, const std::vector<std::pair<std::string, std::st
       check_not_own_output(opt, file->fd);
       reader = std::make_unique<InputReader>(file->fd, opt.chunk_bytes);
       columns = read_columns(*reader, opt.input_format, opt.columns);
+      if (chunked && file->may_block())
+        throw UsageError(fmt::format("--chunk: {} is not a regular file: a pipe or a device cannot be split", opt.input));
     } catch (const UsageError&) {
       throw;
     } catch (const Error& e) {
@@ -234,6 +305,10 @@ int run(const Planner& planner, const std::vector<std::pair<std::string, std::st
 
   // --- stage 3: the record, the sink, the workers' plan
   const Plan plan = make_plan(*binding, cv, batch ? &columns : nullptr, opt);
+  if (chunked && plan.output_format != OutputFormat::csv && plan.output_format != OutputFormat::tsv &&
+      plan.output_format != OutputFormat::ndjson)
+    throw UsageError(fmt::format("--chunk: the parts of {} cannot be concatenated: write NDJSON (-f ndjson), CSV or TSV",
+                                 plan.output_format == OutputFormat::json ? "a JSON array" : "a table"));
   std::unique_ptr<Sink> sink = make_sink(plan.output_format, plan.columns, plan.sink);
   const bool table = plan.output_format == OutputFormat::table;
   if (opt.on_fields) {
@@ -248,16 +323,33 @@ int run(const Planner& planner, const std::vector<std::pair<std::string, std::st
     }
     opt.on_fields(described);
   }
-  for (const auto& w : cv.warnings) diag(opt.err_fd, w);
-  for (const auto& w : binding->warnings) diag(opt.err_fd, w);
+  if (first_part) {  // said once for the whole file: by part 0
+    for (const auto& w : cv.warnings) diag(opt.err_fd, w);
+    for (const auto& w : binding->warnings) diag(opt.err_fd, w);
+  }
 
   // --- stage 4: the rows, through the pipeline
   std::shared_ptr<ChunkSource> source;
+  const InputReader* chunk_reader = nullptr;  // its JSON array broke in an earlier part
   if (batch) {
     const bool may_block = file->may_block();
     if (may_block) file->owned = false;  // a reader left blocked keeps its descriptor
     const bool elements = columns.format == InputFormat::json;
     reader->set_quoted_records(columns.format == InputFormat::csv);
+    if (chunked) {
+      struct stat st {};
+      if (::fstat(file->fd, &st) != 0) throw Error(fmt::format("cannot read {}: {}", opt.input, std::strerror(errno)));
+      const auto size = static_cast<std::uint64_t>(st.st_size), data = reader->offset();
+      const std::uint64_t k = opt.chunk_index, n = opt.chunk_parts;
+      if (elements) {
+        reader->restrict_elements(k == 0 ? 0 : split_point(data, size, k, n),
+                                  k + 1 == n ? UINT64_MAX : split_point(data, size, k + 1, n), k + 1 == n);
+      } else {
+        const PartOfFile part = part_of_lines(file->fd, data, size, k, n);
+        reader->restrict_lines(part.lo, part.hi, reader->line() + part.newlines_before);
+      }
+    }
+    chunk_reader = reader.get();
     source = std::make_shared<InputChunks>(std::move(reader), elements, may_block, std::move(file));
   } else {
     source = std::make_shared<SweepChunks>(plan.sweep_rows);
@@ -299,6 +391,7 @@ int run(const Planner& planner, const std::vector<std::pair<std::string, std::st
     diag(opt.err_fd, e.what());
     return 1;
   }
+  if (chunk_reader && chunk_reader->broken_before()) return 1;
   return result.failed ? 1 : status;
 }
 

@@ -46,6 +46,10 @@ struct RunOptions {
   /// than `cores` (0: the cores available to the process).
   int threads = 1;
   int cores = 0;
+  /// --chunk K/N (chunk_parts 0: none): the K-th of N byte ranges of the
+  /// input file, each moved forward to a line start (a JSON array: an
+  /// element start), so that the N outputs concatenated are one run's.
+  std::uint64_t chunk_index = 0, chunk_parts = 0;
   /// Added to batch line numbers in messages and error records
   /// (--line-offset: the place of a chunk in the whole file).
   std::uint64_t line_offset = 0;

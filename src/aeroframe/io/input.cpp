@@ -38,9 +38,15 @@ bool InputReader::fill() {
     if (pending_.size() < end_ + chunk_ + padding) pending_.resize(end_ + chunk_ + padding);
   }
   for (;;) {
-    const ssize_t n = ::read(fd_, pending_.data() + end_, chunk_);
+    const std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(chunk_, limit_ - read_));
+    if (want == 0) {
+      eof_ = true;
+      return false;
+    }
+    const ssize_t n = ::read(fd_, pending_.data() + end_, want);
     if (n > 0) {
       end_ += static_cast<std::size_t>(n);
+      read_ += static_cast<std::uint64_t>(n);
       return true;
     }
     if (n == 0) {
@@ -62,6 +68,21 @@ std::string_view InputReader::peek(std::size_t n) {
     v.remove_prefix(3);
   }
   return v;
+}
+
+void InputReader::restrict_lines(std::uint64_t lo, std::uint64_t hi, std::uint64_t line) {
+  if (::lseek(fd_, static_cast<off_t>(lo), SEEK_SET) < 0) throw Error(std::string("cannot seek the input: ") + std::strerror(errno));
+  begin_ = end_ = framed_ = 0;
+  read_ = lo;
+  limit_ = hi;
+  line_ = line;
+  eof_ = lo >= hi;
+}
+
+void InputReader::restrict_elements(std::uint64_t lo, std::uint64_t hi, bool last_part) {
+  elements_lo_ = lo;
+  elements_hi_ = hi;
+  last_part_ = last_part;
 }
 
 bool InputReader::at_end() { return begin_ == end_ && !fill(); }
@@ -181,6 +202,35 @@ bool InputReader::next_elements(Chunk& c) {
     bool ok = framer_.feed(pending_.data() + framed_, end_ - framed_, framed_, found, error);
     framed_ = end_;
     if (ok && eof_ && !framer_.finish(error)) ok = false;  // at the end, the array must be closed
+    // --chunk: the elements that start in this part only
+    const std::uint64_t base = read_ - end_;  // the file offset of pending_[0]
+    bool past = false;
+    std::size_t keep = 0;
+    for (const Element& e : found) {
+      const std::uint64_t at = base + e.offset;
+      if (at >= elements_hi_) {
+        past = true;
+        break;
+      }
+      last_good_ = at + e.length;
+      if (at >= elements_lo_) found[keep++] = e;
+    }
+    const bool dropped = keep < found.size() && !past;
+    found.resize(keep);
+    if (past) {  // the next part's first element: this part ends before it
+      ok = true;
+      error.clear();
+      broken_ = true;
+      if (found.empty()) return false;
+    } else if (!ok && (last_good_ < elements_lo_ || (last_good_ >= elements_hi_ && !last_part_))) {
+      broken_before_ = last_good_ < elements_lo_;  // said by the part that holds it
+      broken_ = true;
+      if (found.empty()) return false;
+      ok = true;
+      error.clear();
+    } else if (ok && found.empty() && dropped) {  // elements of an earlier part: consumed, not handed out
+      begin_ = framer_.state() == JsonArrayFramer::State::in_element ? framer_.element_start() : end_;
+    }
     if (!found.empty() || !ok) {
       // the complete elements; an element that goes on stays for the next chunk
       const bool partial = ok && framer_.state() == JsonArrayFramer::State::in_element;

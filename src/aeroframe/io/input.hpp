@@ -83,6 +83,20 @@ class InputReader {
   /// With count_lines, the lines are counted here and line() moves on
   /// (threads); else the caller counts them.  False at the end.
   bool next_lines(Chunk& c, bool count_lines);
+  /// The file offset of the next byte (of what peek shows).
+  std::uint64_t offset() const { return read_ - (end_ - begin_); }
+  /// --chunk, lines: from here on only the file's bytes [lo, hi), lo and
+  /// hi at line starts, the line at lo numbered `line`.  What is pending is
+  /// dropped; the input must be a file (it seeks).  Throws Error.
+  void restrict_lines(std::uint64_t lo, std::uint64_t hi, std::uint64_t line);
+  /// --chunk, a JSON array: only the elements that start in [lo, hi) are
+  /// handed out; the array is still framed from its start, so that every
+  /// part knows where elements begin.  A break in the array is said by the
+  /// part that holds the end of the last good element before it; the parts
+  /// after it end with no element and broken() true.
+  void restrict_elements(std::uint64_t lo, std::uint64_t hi, bool last_part);
+  /// True when a part of a JSON array ended at a break said by an earlier part.
+  bool broken_before() const { return broken_before_; }
   /// CSV records: a chunk is cut only where no quoted field is open, so
   /// that a record whose quoted field holds a line break stays whole.
   void set_quoted_records(bool on) { quoted_ = on; }
@@ -100,6 +114,11 @@ class InputReader {
   bool eof_ = false, broken_ = false;
   bool may_wait_ = true;
   bool quoted_ = false;
+  std::uint64_t read_ = 0;                      // bytes read from fd_ (its offset)
+  std::uint64_t limit_ = UINT64_MAX;            // read no further (--chunk)
+  std::uint64_t elements_lo_ = 0, elements_hi_ = UINT64_MAX;  // --chunk of a JSON array
+  bool last_part_ = true, broken_before_ = false;
+  std::uint64_t last_good_ = 0;                 // the file offset past the last good element
   std::uint64_t line_ = 1;
   JsonArrayFramer framer_;
   std::size_t framed_ = 0;  // pending_ bytes [begin_, framed_) are already fed to the framer
