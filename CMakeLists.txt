@@ -158,6 +158,25 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/aeroframeConfig.cmake ${CMAKE_CURRENT_
 # MIT: the licence goes with every install, the library alone included.
 install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
+# A Debian package of all of it: cpack --config build/CPackConfig.cmake
+# writes aeroframe_VERSION_ARCH.deb (its dependencies from dpkg-shlibdeps,
+# Debian package dpkg-dev); then apt install ./aeroframe_*.deb.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME aeroframe)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_VENDOR "the aeroframe authors")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "flight-mechanics reference frames: transfer matrices, angle sets, rates")
+set(CPACK_PACKAGE_DESCRIPTION "aeroframe converts between the reference frames of flight mechanics (earth, body,\n\
+aerodynamic, stability): transfer matrices, attitude, path and incidence angles, rates, resolved\n\
+vectors and fin loads, from the command line over CSV, TSV, NDJSON and JSON rows, or as a C++ library.")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "the aeroframe authors <aeroframe@users.noreply.github.com>")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "gnuplot-nox")
+include(CPack)
+
 if(AEROFRAME_TESTS)
   enable_testing()
   add_subdirectory(tests)
