@@ -8,7 +8,7 @@
 CSV, TSV, NDJSON and JSON-array inputs of N rows (default 200000) with bad
 rows sprinkled over them (threads_identity.py's, without CSV fields quoted
 over two lines: a part starts at a line start), each written as CSV, TSV and
-NDJSON, split into 1, 2, 3 and 8 parts: stdout and stderr concatenated equal
+NDJSON, split into 1, 2, 3, 7 and 64 parts: stdout and stderr concatenated equal
 one run's, and the worst status of the parts is one run's status.  Also a
 file of three rows in 16 parts (empty parts), a JSON array that breaks off
 (said once, by the part that holds the break), and a header-only file.
@@ -61,7 +61,7 @@ def main():
         for fmt, path in inputs.items():
             for out in ("csv", "tsv", "ndjson"):
                 results.append(compare(binary, f"{fmt} -> {out}", ["angles", "--to", "path", "--input", path, "-f", out],
-                                       [1, 2, 3, 8]))
+                                       [1, 2, 3, 7, 64]))
         small = os.path.join(d, "small.csv")
         with open(small, "w") as f:
             f.write("psi,theta,phi,alpha,beta\n1,2,3,4,5\nx,2,3,4,5\n10,20,30,4,5\n")
@@ -75,7 +75,7 @@ def main():
             text = f.read()
             o.write(text[: len(text) * 2 // 3])  # cut inside an element
         results.append(compare(binary, "a JSON array that breaks off",
-                               ["angles", "--to", "path", "--input", broken, "-f", "ndjson"], [1, 2, 3, 8]))
+                               ["angles", "--to", "path", "--input", broken, "-f", "ndjson"], [1, 2, 3, 7, 64]))
     failed = results.count(False)
     print(f"{len(results) - failed} passed, {failed} failed")
     return 1 if failed else 0
