@@ -89,7 +89,7 @@ TEST_CASE("usage errors: a value twice, a bad number, a column also given as opt
   CHECK_THROWS_WITH(run_toy("", opt, {{"x", "1q"}, {"y", "2"}}), Equals("x: not a number: \"1q\""));
   CHECK_THROWS_WITH(run_toy("x,y\n1,2\n", opt, {{"x", "1"}}), Contains("x is given both as a column and as --x"));
   CHECK_THROWS_WITH(run_toy("x\n1\n", opt, {{"y", "0:1:1"}}), Contains("cannot be combined with batch"));
-  CHECK_THROWS_WITH(run_toy("x\n1\n", opt, {{"y", "1"}, {"z", "2"}}), Contains("this command does not use z (it takes x, y)"));
+  CHECK_THROWS_WITH(run_toy("x\n1\n", opt, {{"y", "1"}, {"z", "0:2:1"}}), Contains("cannot be combined with batch"));
   CHECK_THROWS_AS(run_toy("", opt, {{"x", "1"}}), MissingInputs);
 }
 

@@ -308,8 +308,11 @@ TEST_CASE("bind_columns: command-line values, and a column also given on the com
                     Equals("theta is given both as a column and as --theta"));
   CHECK_THROWS_WITH(bind(euler_planner(), {"psi", "Pitch"}, {map_entry("theta", "Pitch")}, {}, {{"theta", "5"}}),
                     Equals("theta is given both as a column and as --theta"));
-  CHECK_THROWS_WITH(bind(euler_planner(), {"psi", "theta"}, {}, {}, {{"z", "5"}}),
-                    Equals("this command does not use z (it takes psi, theta)"));
+  // a value the command does not use: said, and left
+  const Binding unused = bind(euler_planner(), {"psi", "theta"}, {}, {}, {{"z", "5"}});
+  REQUIRE(unused.warnings.size() == 1);
+  CHECK(unused.warnings[0] == "warning: z is not used here (this takes psi, theta); it is ignored");
+  CHECK(unused.sources.size() == 2);
   // no input: constants and sweeps
   const InputColumns* none = nullptr;
   const CommandValues cv = parse_values({{"theta", "0:10:5"}, {"psi", "30"}});

@@ -237,7 +237,9 @@ io::Out declare_representations(io::Spec& spec, const std::vector<Representation
         break;
       }
       case Representation::euler:
-        for (const char* n : {"angle1", "angle2", "angle3"}) out.push_back(io::angle(n));
+        // a first rotation about z is a heading: --heading 360 puts it in [0, 360)
+        out.push_back(io::angle("angle1", r.seq.name().front() == 'z' ? io::Wrap::heading : io::Wrap::none));
+        for (const char* n : {"angle2", "angle3"}) out.push_back(io::angle(n));
         out.push_back(io::flag(
             "gimbal_lock", fmt::format("gimbal lock in {}: only the sum or difference of angle1 and angle3 is "
                                        "defined; {} set to 0 (--gimbal {})",

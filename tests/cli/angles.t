@@ -117,8 +117,15 @@ $ aeroframe angles --to attitude --chi 1 --gamma 2 --mu 3 --alpha 4 --beta 5 --a
 2> aeroframe: --approx and --compare: the reference has no small-angle form for --to attitude
 [2]
 
-$ aeroframe angles --to path --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2 --u 1
-2> aeroframe: this command does not use u (it takes psi, theta, phi, alpha, beta)
+# an option the chosen way does not use: said, and the output is that without it
+$ aeroframe angles --to path --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2 --u 1 -f csv --fields chi
+chi
+30.17267395694543
+2> aeroframe: warning: u is not used here (this takes psi, theta, phi, alpha, beta); it is ignored
+
+# ... but a sweep of it would repeat every row
+$ aeroframe angles --to path --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2 --u 1:3:1
+2> aeroframe: u is swept but not used here (this takes psi, theta, phi, alpha, beta)
 [2]
 
 $ aeroframe angles --psi 30

@@ -296,9 +296,16 @@ Binding bind_columns(const Planner& planner, const CommandValues& values, const 
     const MissingInputs e(fmt::format("missing input {}", fmt::join(lacking, ", ")), {lacking});
     throw MissingInputs(with_hint(e, input), e.missing);
   }
-  for (const auto& n : values.names)
-    if (!has(input_names, n))
-      throw UsageError(fmt::format("this command does not use {} (it takes {})", n, fmt::join(input_names, ", ")));
+  // a value the chosen way does not use is said and left (a peer's operating
+  // point carries alpha and beta for every hop); a sweep of it would repeat
+  // every row, so that stays an error
+  for (std::size_t k = 0; k < values.names.size(); ++k) {
+    const std::string& n = values.names[k];
+    if (has(input_names, n)) continue;
+    if (values.sweep[k] >= 0)
+      throw UsageError(fmt::format("{} is swept but not used here (this takes {})", n, fmt::join(input_names, ", ")));
+    b.warnings.push_back(fmt::format("warning: {} is not used here (this takes {}); it is ignored", n, fmt::join(input_names, ", ")));
+  }
   b.sources.assign(inputs.size(), SlotSource{});
   b.column_of.assign(inputs.size(), -1);
   b.sweep_slot.assign(values.sweeps.size(), 0);
