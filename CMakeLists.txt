@@ -56,6 +56,7 @@ add_library(aeroframe
   src/aeroframe/frames.cpp
   src/aeroframe/conversions.cpp
   src/aeroframe/rates.cpp
+  src/aeroframe/quaternion_rates.cpp
   src/aeroframe/forces.cpp
   src/aeroframe/symbolic.cpp
   src/aeroframe/validate.cpp)
@@ -141,6 +142,7 @@ install(FILES
   src/aeroframe/forces.hpp
   src/aeroframe/frames.hpp
   src/aeroframe/rates.hpp
+  src/aeroframe/quaternion_rates.hpp
   src/aeroframe/rotation.hpp
   src/aeroframe/representations.hpp
   src/aeroframe/symbolic.hpp

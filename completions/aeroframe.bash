@@ -60,7 +60,8 @@ _aeroframe() {
       ;;
     rates)
       case "$prev" in
-        --to) COMPREPLY=($(compgen -W "body euler aero path" -- "$cur")); return ;;
+        --to) COMPREPLY=($(compgen -W "body euler aero path quatdot" -- "$cur")); return ;;
+        --psi) COMPREPLY=(); return ;;
         --phi) COMPREPLY=(); return ;;
         --theta) COMPREPLY=(); return ;;
         --quat) COMPREPLY=(); return ;;
@@ -85,8 +86,12 @@ _aeroframe() {
         --pa) COMPREPLY=(); return ;;
         --qa) COMPREPLY=(); return ;;
         --ra) COMPREPLY=(); return ;;
+        --q0dot) COMPREPLY=(); return ;;
+        --q1dot) COMPREPLY=(); return ;;
+        --q2dot) COMPREPLY=(); return ;;
+        --q3dot) COMPREPLY=(); return ;;
       esac
-      opts="-h --help --to --phi --theta --quat --dcm --axis-angle --rotvec --mu --gamma --alpha --beta --phidot --thetadot --psidot --mudot --gammadot --chidot --alphadot --betadot --p --q --r --pa --qa --ra --approx --compare"
+      opts="-h --help --to --psi --phi --theta --quat --dcm --axis-angle --rotvec --mu --gamma --alpha --beta --phidot --thetadot --psidot --mudot --gammadot --chidot --alphadot --betadot --p --q --r --pa --qa --ra --q0dot --q1dot --q2dot --q3dot --approx --compare"
       ;;
     resolve)
       case "$prev" in

@@ -24,6 +24,7 @@ add_executable(unit_tests
   test_compute.cpp
   test_conversions.cpp
   test_rates.cpp
+  test_quaternion_rates.cpp
   test_forces.cpp
   test_umbrella.cpp)
 target_link_libraries(unit_tests PRIVATE aeroframe_io Catch2::Catch2)
@@ -41,6 +42,10 @@ endforeach()
 # The README's console examples, run as they are written.
 add_test(NAME readme.examples
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden.py $<TARGET_FILE:aeroframe_cli> ${PROJECT_SOURCE_DIR}/README.md)
+# doc/coming-from.md's worked lines (MATLAB, scipy, JSBSim, AeroSandbox,
+# PyFME, Eigen), run as they are written: the page cannot go stale.
+add_test(NAME doc.coming_from
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden.py $<TARGET_FILE:aeroframe_cli> ${PROJECT_SOURCE_DIR}/doc/coming-from.md)
 
 # Shell integration: completions regenerated and loaded by each shell, the
 # man page linted, its options complete, its EXAMPLES run.

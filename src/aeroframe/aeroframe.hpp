@@ -10,6 +10,7 @@
 //   frames.hpp           the frames 0 b i a, transfer(), resolve()
 //   conversions.hpp      between the angle sets, and from velocities
 //   rates.hpp            body, Euler and aerodynamic rates
+//   quaternion_rates.hpp the derivative of the attitude quaternion, and back
 //   forces.hpp           coefficient sets, the fin problem
 //   symbolic.hpp         transfer matrices as formulas
 //   version.hpp          the version string
@@ -21,6 +22,7 @@
 #include "aeroframe/error.hpp"
 #include "aeroframe/forces.hpp"
 #include "aeroframe/frames.hpp"
+#include "aeroframe/quaternion_rates.hpp"
 #include "aeroframe/rates.hpp"
 #include "aeroframe/representations.hpp"
 #include "aeroframe/rotation.hpp"

@@ -4,6 +4,8 @@
 // rates, and aerodynamic rates from body rates (exact and small-angle).
 #include <fmt/format.h>
 
+#include "aeroframe/frames.hpp"
+#include "aeroframe/quaternion_rates.hpp"
 #include "aeroframe/rates.hpp"
 #include "app.hpp"
 #include "representations.hpp"
@@ -56,9 +58,57 @@ io::Spec body_to_euler(const Names& angles, const Names& in, const Names& out, c
   return s;
 }
 
+const Names quat_names = {"q0", "q1", "q2", "q3"}, quatdot_names = {"q0dot", "q1dot", "q2dot", "q3dot"};
+
+// The attitude quaternion of a row: --quat as given (its sign kept: q and
+// qdot go together), or that of psi theta phi (the canonical one, q0 >= 0).
+struct AttitudeQuat {
+  std::vector<io::In> in;
+  bool given = false, normalize = false;
+  AttitudeQuat(io::Spec& s, const io::Known& known, bool norm) : normalize(norm) {
+    given = io::all_known(quat_names, known);
+    for (const auto& n : given ? quat_names : Names{"psi", "theta", "phi"})
+      in.push_back(s.input(given ? io::plain(n) : angle_in(n)));
+  }
+  Quaternion operator()(io::RowRef r) const {
+    if (!given) return quaternion(T_b0({r[in[0]], r[in[1]], r[in[2]]}));
+    const Quaternion q{r[in[0]], r[in[1]], r[in[2]], r[in[3]]};
+    if (!normalize) return q;
+    const Quaternion u = unit(q);  // --normalize: any non-zero q, made unit with its sign
+    return u.q0 * q.q0 + u.q1 * q.q1 + u.q2 * q.q2 + u.q3 * q.q3 < 0 ? Quaternion{-u.q0, -u.q1, -u.q2, -u.q3} : u;
+  }
+};
+
+io::Spec quaternion_to_rates(const io::Known& known, double tol, bool normalize) {
+  io::Spec s;
+  const AttitudeQuat att(s, known, normalize);
+  const RatesIn w(s, {"p", "q", "r"});
+  std::vector<io::Out> out;
+  for (const auto& n : quatdot_names) out.push_back(s.output(io::plain(n)));
+  s.kernel = [=](io::RowRef r) {
+    const QuaternionRates d = quaternion_rates(att(r), {r[w.a], r[w.b], r[w.c]}, tol);
+    r[out[0]] = d.q0dot, r[out[1]] = d.q1dot, r[out[2]] = d.q2dot, r[out[3]] = d.q3dot;
+  };
+  return s;
+}
+
+io::Spec rates_from_quaternion(const io::Known& known, double tol, bool normalize) {
+  io::Spec s;
+  const AttitudeQuat att(s, known, normalize);
+  std::vector<io::In> d;
+  for (const auto& n : quatdot_names) d.push_back(s.input(io::plain(n)));
+  const RatesOut o(s, {"p", "q", "r"});
+  s.kernel = [=](io::RowRef r) {
+    const BodyRates b = body_rates(att(r), QuaternionRates{r[d[0]], r[d[1]], r[d[2]], r[d[3]]}, tol);
+    o(r, b.p, b.q, b.r);
+  };
+  return s;
+}
+
 io::Planner planner(const Rates& rt, const Globals& g) {
   const Approximation mode = approximation(rt.approx, rt.compare);
   const double tol = g.tol;
+  const bool normalize = g.normalize;
   const std::string to = rt.to;
   return [=](const io::Known& known) -> io::Spec {
     auto exact_only = [&] {
@@ -69,6 +119,27 @@ io::Planner planner(const Rates& rt, const Globals& g) {
     auto require = [&](const char* what, const Names& in) {
       if (!io::all_known(in, known)) io::throw_missing(what, {in}, known);
     };
+    if (to == "quatdot") {
+      exact_only();
+      const Names angles = {"psi", "theta", "phi"}, body = {"p", "q", "r"};
+      if (!(io::all_known(quat_names, known) || io::all_known(angles, known)) || !io::all_known(body, known)) {
+        Names missing;
+        for (const auto& n : io::all_known(quat_names, known) ? body : Names{"psi", "theta", "phi", "p", "q", "r"})
+          if (!io::has(known, n)) missing.push_back(n);
+        throw io::MissingInputs("rates --to quatdot needs the attitude (--psi --theta --phi, or --quat, --dcm, "
+                                "--axis-angle, --rotvec) and --p --q --r (missing " + fmt::format("{}", fmt::join(missing, ", ")) + ")",
+                                {angles, body});
+      }
+      return quaternion_to_rates(known, tol, normalize);
+    }
+    if (to == "body" && io::all_known(quatdot_names, known)) {
+      exact_only();
+      if (!io::all_known(quat_names, known))  // q and qdot go together, sign and all: only --quat
+        throw io::MissingInputs("rates --to body from --q0dot ... --q3dot needs the attitude as --quat q0,q1,q2,q3 "
+                                "(the quaternion whose derivative they are)",
+                                {quat_names});
+      return rates_from_quaternion(known, tol, normalize);
+    }
     if (to == "body") {
       require("rates --to body", {"phi", "theta", "phidot", "thetadot", "psidot"});
       exact_only();
@@ -116,14 +187,18 @@ Command& add_rates(CLI::App& root, Globals&, Commands& all) {
 --to aero:  --alpha --beta --alphadot --betadot --p --q --r -> pa qa ra (--approx, --compare)
             --mu --gamma --mudot --gammadot --chidot -> pa qa ra
 --to path:  --mu --gamma --pa --qa --ra -> mudot gammadot chidot (singular at cos gamma = 0)
+--to quatdot: the attitude (--psi --theta --phi, or --quat, --dcm ...) --p --q --r -> q0dot q1dot q2dot q3dot
+            (qdot = 1/2 q (x) (0, omega), per second; --quat keeps its sign, the others give q0 >= 0)
+--to body:  --quat --q0dot --q1dot --q2dot --q3dot -> p q r
 Rates are in the angle unit per second (deg/s, or rad/s with --units rad).
 Example:
   aeroframe rates --to body --phi 30 --theta 10 --phidot 1 --thetadot 2 --psidot 3)");
   CLI::App* app = r.app;
-  app->add_option("--to", r.to, "body|euler|aero|path: what is wanted")
+  app->add_option("--to", r.to, "body|euler|aero|path|quatdot: what is wanted")
       ->required()
-      ->transform(CLI::IsMember({"body", "euler", "aero", "path"}, CLI::ignore_case))
+      ->transform(CLI::IsMember({"body", "euler", "aero", "path", "quatdot"}, CLI::ignore_case))
       ->group("Inputs");
+  add_value(r, "psi", "yaw angle (--to quatdot) [angle]");
   add_value(r, "phi", "roll angle [angle]");
   add_value(r, "theta", "pitch angle [angle]");
   add_rotation_options(r, "the attitude T_b0");
@@ -135,10 +210,20 @@ Example:
     add_value(r, n, std::string("rate of ") + std::string(n).substr(0, std::string(n).size() - 3) + " [angle/s]");
   for (const char* n : {"p", "q", "r"}) add_value(r, n, std::string("body rate ") + n + " [angle/s]");
   for (const char* n : {"pa", "qa", "ra"}) add_value(r, n, std::string("aerodynamic rate ") + n + " [angle/s]");
+  for (const char* n : {"q0dot", "q1dot", "q2dot", "q3dot"})
+    add_value(r, n, std::string("rate of the attitude quaternion's ") + std::string(n).substr(0, 2) + " [1/s]");
   app->add_flag("--approx", r.approx, "small-angle forms: pa ~ p + r alpha, qa ~ q - alphadot, ra ~ r - p alpha + betadot")
       ->group("Output");
   app->add_flag("--compare", r.compare, "exact, approximate and their difference")->group("Output");
-  r.planner = [&r](const Globals& g) { return with_attitude_forms(planner(r, g), g); };
+  // quaternion kinematics take --quat as it is (its sign goes with qdot's);
+  // every other way reads any attitude form as psi theta phi
+  r.planner = [&r](const Globals& g) {
+    const io::Planner inner = planner(r, g), forms = with_attitude_forms(inner, g);
+    return io::Planner([&r, inner, forms](const io::Known& known) {
+      const bool kinematics = r.to == "quatdot" || (r.to == "body" && io::all_known(quatdot_names, known));
+      return kinematics && io::all_known(quat_names, known) ? inner(known) : forms(known);
+    });
+  };
   return r;
 }
 

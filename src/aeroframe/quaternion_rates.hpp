@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
+// Quaternion kinematics (doc/conventions.md §5): the time derivative of the
+// attitude quaternion from the body rates, and back.
+//
+// q is the attitude T_b0 as a unit quaternion, scalar first, as everywhere
+// in aeroframe (T_b0 = quat2dcm(q), MATLAB's convention), and omega =
+// (p, q, r) the body rates Omega_b0 in Rb.  Then
+//     q' = 1/2 q (x) (0, omega)        (Hamilton product, omega in rad/s)
+// which is JSBSim's and Stevens & Lewis's relation.  q and -q are the same
+// attitude and give q' and -q': nothing here makes q canonical, so a
+// simulation's q (q0 < 0 included) keeps its sign.
+#pragma once
+
+#include "aeroframe/rates.hpp"
+#include "aeroframe/representations.hpp"
+
+namespace aeroframe {
+
+/// The derivative of the attitude quaternion, per second.
+struct QuaternionRates {
+  double q0dot, q1dot, q2dot, q3dot;
+};
+
+/// q' = 1/2 q (x) (0, omega).
+/// @param q the attitude T_b0, | |q| - 1 | <= tol (taken as q / |q|, sign kept).
+/// @param body (p, q, r) in Rb, degrees/s, finite.
+/// @param tol the accepted distance of |q| from 1 (1e-9 as a rule).
+/// @return q', per second; q . q' = 0.
+/// @throws Error for a non-finite input, and (Parameter::tolerance) when
+///   | |q| - 1 | > tol.
+QuaternionRates quaternion_rates(const Quaternion& q, const BodyRates& body, double tol = 1e-9);
+
+/// omega = 2 q* (x) q' (its vector part): the body rates of a quaternion
+/// and its derivative.
+/// @param q the attitude T_b0, | |q| - 1 | <= tol (taken as q / |q|).
+/// @param qdot q', per second, finite, tangent to the unit sphere:
+///   |q . q'| <= tol |q'| (a q' with a part along q changes |q|, which no
+///   rotation does).
+/// @param tol as above.
+/// @return (p, q, r) in Rb, degrees/s.
+/// @throws Error for a non-finite input; Error (Parameter::tolerance) when
+///   |q| is off 1 or q' not tangent, by more than tol.
+BodyRates body_rates(const Quaternion& q, const QuaternionRates& qdot, double tol = 1e-9);
+
+}  // namespace aeroframe

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
+// Quaternion kinematics against the time derivative of the quaternion of a
+// rotating attitude, taken by central differences: the attitude moves with
+// given Euler rates, its body rates come from the Euler-rate relation
+// (rates.hpp, tested on its own), and its quaternion from T_b0.
+#include "aeroframe/quaternion_rates.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "aeroframe/error.hpp"
+#include "aeroframe/frames.hpp"
+
+using namespace aeroframe;
+using Catch::Matchers::Contains;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+
+Quaternion q_of(const Attitude& a) { return quaternion(T_b0(a)); }
+
+double dot(const Quaternion& a, const QuaternionRates& d) {
+  return a.q0 * d.q0dot + a.q1 * d.q1dot + a.q2 * d.q2dot + a.q3 * d.q3dot;
+}
+
+}  // namespace
+
+TEST_CASE("quaternion_rates is the derivative of the attitude quaternion (central differences)") {
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> angle(-170, 170), pitch(-80, 80), rate(-50, 50);
+  for (int i = 0; i < 500; ++i) {
+    const Attitude a{angle(rng), pitch(rng), angle(rng)};
+    const EulerRates e{rate(rng), rate(rng), rate(rng)};  // degrees/s
+    const BodyRates w = body_rates(a.phi, a.theta, e);
+    const double h = 1e-5;  // s
+    auto at = [&](double t) { return q_of({a.psi + e.psidot * t, a.theta + e.thetadot * t, a.phi + e.phidot * t}); };
+    Quaternion q = at(0), qp = at(h), qm = at(-h);
+    // the canonical quaternions of nearby attitudes share their sign, except across q0 = 0
+    if (qp.q0 * q.q0 + qp.q1 * q.q1 + qp.q2 * q.q2 + qp.q3 * q.q3 < 0) qp = {-qp.q0, -qp.q1, -qp.q2, -qp.q3};
+    if (qm.q0 * q.q0 + qm.q1 * q.q1 + qm.q2 * q.q2 + qm.q3 * q.q3 < 0) qm = {-qm.q0, -qm.q1, -qm.q2, -qm.q3};
+    const QuaternionRates d = quaternion_rates(q, w);
+    const QuaternionRates fd{(qp.q0 - qm.q0) / (2 * h), (qp.q1 - qm.q1) / (2 * h), (qp.q2 - qm.q2) / (2 * h),
+                             (qp.q3 - qm.q3) / (2 * h)};
+    const double size = std::sqrt(fd.q0dot * fd.q0dot + fd.q1dot * fd.q1dot + fd.q2dot * fd.q2dot + fd.q3dot * fd.q3dot);
+    INFO("psi theta phi " << a.psi << " " << a.theta << " " << a.phi);
+    CHECK_THAT(d.q0dot, WithinAbs(fd.q0dot, 1e-7 * size));
+    CHECK_THAT(d.q1dot, WithinAbs(fd.q1dot, 1e-7 * size));
+    CHECK_THAT(d.q2dot, WithinAbs(fd.q2dot, 1e-7 * size));
+    CHECK_THAT(d.q3dot, WithinAbs(fd.q3dot, 1e-7 * size));
+    // tangent to the unit sphere, and back to the body rates
+    CHECK_THAT(dot(q, d), WithinAbs(0, 1e-15 * (size + 1)));
+    const BodyRates back = body_rates(q, d);
+    const double wsize = std::hypot(w.p, w.q, w.r);
+    CHECK_THAT(back.p, WithinAbs(w.p, 1e-14 * wsize));
+    CHECK_THAT(back.q, WithinAbs(w.q, 1e-14 * wsize));
+    CHECK_THAT(back.r, WithinAbs(w.r, 1e-14 * wsize));
+  }
+}
+
+TEST_CASE("quaternion_rates: hand values, -q gives -qdot, and the checks") {
+  // a roll at p = 180 deg/s from level, north: q = (1, 0, 0, 0), qdot = 1/2 (0, pi, 0, 0)
+  const QuaternionRates d = quaternion_rates({1, 0, 0, 0}, {180, 0, 0});
+  CHECK_THAT(d.q0dot, WithinAbs(0, 0));
+  CHECK_THAT(d.q1dot, WithinAbs(M_PI / 2, 1e-15));
+  CHECK_THAT(d.q2dot, WithinAbs(0, 0));
+  // yaw at r = 90 deg/s from psi = 90: q = (cos 45, 0, 0, sin 45), qdot = 1/2 q (x) (0, 0, 0, pi/2)
+  const double c = std::sqrt(0.5);
+  const QuaternionRates y = quaternion_rates({c, 0, 0, c}, {0, 0, 90});
+  CHECK_THAT(y.q0dot, WithinAbs(-c * M_PI / 4, 1e-15));
+  CHECK_THAT(y.q3dot, WithinAbs(c * M_PI / 4, 1e-15));
+  // q and -q are the same attitude: the sign of q is kept (JSBSim's q0 < 0)
+  const QuaternionRates n = quaternion_rates({-c, 0, 0, -c}, {0, 0, 90});
+  CHECK(n.q0dot == -y.q0dot);
+  CHECK(n.q3dot == -y.q3dot);
+  const BodyRates back = body_rates({-c, 0, 0, -c}, n);
+  CHECK_THAT(back.r, WithinAbs(90, 1e-13));
+  CHECK_THROWS_WITH(quaternion_rates({0.9, 0, 0, 0}, {1, 2, 3}), Contains("not a unit quaternion"));
+  CHECK_THROWS_WITH(quaternion_rates({1, 0, 0, 0}, {NAN, 2, 3}), Contains("p is not a finite number"));
+  CHECK_THROWS_WITH(body_rates(Quaternion{1, 0, 0, 0}, QuaternionRates{0.5, 0, 0, 0}), Contains("changes |q|"));
+  try {
+    body_rates(Quaternion{1, 0, 0, 0}, QuaternionRates{0.5, 0, 0, 0});
+  } catch (const Error& e) {
+    CHECK(e.parameter() == Error::Parameter::tolerance);
+  }
+}
