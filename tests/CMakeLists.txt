@@ -73,7 +73,7 @@ add_test(NAME threads.identity
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/threads_identity.py $<TARGET_FILE:aeroframe_cli>)
 
 # --chunk K/N: the parts concatenated are one run, for every input format
-# and every concatenable output, in 1, 2, 3, 8 parts and more parts than rows.
+# and every concatenable output, in 1, 2, 3, 7, 64 parts and more parts than rows.
 add_test(NAME chunk.identity
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/chunk_identity.py $<TARGET_FILE:aeroframe_cli>)
 

@@ -6,12 +6,13 @@
     chunk_identity.py BINARY [--rows N]
 
 CSV, TSV, NDJSON and JSON-array inputs of N rows (default 200000) with bad
-rows sprinkled over them (threads_identity.py's, without CSV fields quoted
-over two lines: a part starts at a line start), each written as CSV, TSV and
-NDJSON, split into 1, 2, 3, 7 and 64 parts: stdout and stderr concatenated equal
-one run's, and the worst status of the parts is one run's status.  Also a
-file of three rows in 16 parts (empty parts), a JSON array that breaks off
-(said once, by the part that holds the break), and a header-only file.
+rows sprinkled over them (threads_identity.py's), each written as CSV, TSV
+and NDJSON, split into 1, 2, 3, 7 and 64 parts: stdout and stderr
+concatenated equal one run's, and the worst status of the parts is one run's
+status.  Also a CSV whose kept notes are quoted over two lines (a part starts
+at a record start, not inside a field), a file of three rows in 16 parts
+(empty parts), a JSON array that breaks off (said once, by the part that
+holds the break), and a header-only file.
 """
 import argparse
 import os
@@ -62,6 +63,9 @@ def main():
             for out in ("csv", "tsv", "ndjson"):
                 results.append(compare(binary, f"{fmt} -> {out}", ["angles", "--to", "path", "--input", path, "-f", out],
                                        [1, 2, 3, 7, 64]))
+        quoted = write_inputs(d, args.rows // 4, False, notes=True)["csv"]
+        results.append(compare(binary, "csv with notes quoted over two lines, kept",
+                               ["angles", "--to", "path", "--input", quoted, "--keep", "note", "-f", "csv"], [1, 2, 3, 7, 64]))
         small = os.path.join(d, "small.csv")
         with open(small, "w") as f:
             f.write("psi,theta,phi,alpha,beta\n1,2,3,4,5\nx,2,3,4,5\n10,20,30,4,5\n")

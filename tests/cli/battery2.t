@@ -365,3 +365,15 @@ $ aeroframe angles --to path --chunk 1/2 -i two-rows.csv -f csv --fields psi,chi
 ,
 2> aeroframe: line 3: psi: not a number: "x"
 [1]
+
+# a CSV field quoted over lines stays whole across a part boundary
+$ for k in 0 1; do aeroframe matrix x -i quoted-lines.csv -f csv --fields angle,note --keep note --chunk $k/2; done
+angle,note
+1,"a
+b
+c"
+2,d
+
+$ aeroframe angles --to path -i two-rows.csv --chunk 0/2 --on-error abort
+2> aeroframe: --chunk with --on-error abort: the parts after the first bad row would still write theirs; use record or skip (and the status of each part)
+[2]

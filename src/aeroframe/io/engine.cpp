@@ -229,6 +229,57 @@ PartOfFile part_of_lines(int fd, std::uint64_t data, std::uint64_t size, std::ui
   return part;
 }
 
+bool has_quote(int fd, std::uint64_t from, std::uint64_t to) {
+  bool found = false;
+  scan_file(fd, from, to, [&](const char* p, std::size_t len, std::uint64_t) {
+    found = std::memchr(p, '"', len) != nullptr;
+    return !found;
+  });
+  return found;
+}
+
+// The first record start at or after b in a CSV file whose quoted fields may
+// hold line breaks: a line start may lie inside a field, so the records are
+// found as one run finds them (the reader's cuts, the workers' records),
+// from the data's start.  The offset and the line number there.
+std::pair<std::uint64_t, std::uint64_t> record_start_from(int fd, std::uint64_t data, std::uint64_t size,
+                                                          std::uint64_t line, std::uint64_t b) {
+  if (b <= data) return {data, line};
+  InputReader r(fd, std::size_t{1} << 20);
+  r.set_quoted_records(true);
+  r.restrict_lines(data, size, line);
+  Chunk c;
+  for (std::uint64_t base = r.offset(); r.next_lines(c, true); base = r.offset()) {
+    const std::string_view text = c.text();
+    std::uint64_t n = c.first_line;
+    for (std::size_t pos = 0; pos < text.size();) {
+      if (base + pos >= b) return {base + pos, n};
+      std::string_view l;
+      next_line(text, pos, l);
+      std::uint64_t more = 0;
+      if (!skippable(l) && std::memchr(l.data(), '"', l.size()) && csv_ends_open(l, false))
+        extend_csv_record(text, pos, l, more, UINT64_MAX);
+      n += 1 + more;
+    }
+  }
+  return {size, r.line()};
+}
+
+// Part k of n of a CSV file: by line starts where no quote comes before the
+// cut, by record starts where one does.
+PartOfFile part_of_csv(int fd, std::uint64_t data, std::uint64_t size, std::uint64_t line, std::uint64_t k,
+                       std::uint64_t n) {
+  const std::uint64_t b = split_point(data, size, k, n), e = k + 1 == n ? size : split_point(data, size, k + 1, n);
+  // no quote up to the end of the line that holds the cut: every line start is a record start
+  if (!has_quote(fd, data, line_start_from(fd, e, data, size))) return part_of_lines(fd, data, size, k, n);
+  PartOfFile part;
+  const auto [lo, lo_line] = record_start_from(fd, data, size, line, b);
+  part.lo = lo;
+  part.newlines_before = lo_line - line;
+  part.hi = k + 1 == n ? size : record_start_from(fd, data, size, line, e).first;
+  return part;
+}
+
 }  // namespace
 
 int run(const Planner& planner, const std::vector<std::pair<std::string, std::string>>& values,
@@ -240,6 +291,9 @@ int run(const Planner& planner, const std::vector<std::pair<std::string, std::st
                                  opt.chunk_parts));
   if (chunked && (opt.input.empty() || opt.input == "-"))
     throw UsageError("--chunk K/N reads the K-th part of a file: give it --input FILE (standard input cannot be split)");
+  if (chunked && opt.on_error == OnError::abort)
+    throw UsageError("--chunk with --on-error abort: the parts after the first bad row would still write theirs; "
+                     "use record or skip (and the status of each part)");
   const bool first_part = !chunked || opt.chunk_index == 0;
   if (!first_part) opt.sink.header = false;  // the header is part 0's
   // --- stage 1: the command line, and whether rows come from the input
@@ -345,7 +399,9 @@ int run(const Planner& planner, const std::vector<std::pair<std::string, std::st
         reader->restrict_elements(k == 0 ? 0 : split_point(data, size, k, n),
                                   k + 1 == n ? UINT64_MAX : split_point(data, size, k + 1, n), k + 1 == n);
       } else {
-        const PartOfFile part = part_of_lines(file->fd, data, size, k, n);
+        const PartOfFile part = columns.format == InputFormat::csv
+                                    ? part_of_csv(file->fd, data, size, reader->line(), k, n)
+                                    : part_of_lines(file->fd, data, size, k, n);
         reader->restrict_lines(part.lo, part.hi, reader->line() + part.newlines_before);
       }
     }
