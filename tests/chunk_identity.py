@@ -10,7 +10,8 @@ rows sprinkled over them (threads_identity.py's), each written as CSV, TSV
 and NDJSON, split into 1, 2, 3, 7 and 64 parts: stdout and stderr
 concatenated equal one run's, and the worst status of the parts is one run's
 status.  Also a CSV whose kept notes are quoted over two lines (a part starts
-at a record start, not inside a field), a file of three rows in 16 parts
+at a record start, not inside a field), one with a quote never closed (the
+1000-line rule decided as in one run), a file of three rows in 16 parts
 (empty parts), a JSON array that breaks off (said once, by the part that
 holds the break), and a header-only file.
 """
@@ -66,6 +67,12 @@ def main():
         quoted = write_inputs(d, args.rows // 4, False, notes=True)["csv"]
         results.append(compare(binary, "csv with notes quoted over two lines, kept",
                                ["angles", "--to", "path", "--input", quoted, "--keep", "note", "-f", "csv"], [1, 2, 3, 7, 64]))
+        unbalanced = os.path.join(d, "unbalanced.csv")  # a quote never closed: its first line alone is the bad record
+        with open(unbalanced, "w") as f:
+            f.write("psi,theta,phi,alpha,beta,note\n1,2,3,4,5,a\n4,5,6,1,1,\"open\n")
+            f.writelines(f"{i},1,2,3,4,n{i}\n" for i in range(1200))
+        results.append(compare(binary, "an unbalanced quote, 1200 lines before the end",
+                               ["angles", "--to", "path", "--input", unbalanced, "--keep", "note", "-f", "csv"], [1, 2, 3, 7, 64]))
         small = os.path.join(d, "small.csv")
         with open(small, "w") as f:
             f.write("psi,theta,phi,alpha,beta\n1,2,3,4,5\nx,2,3,4,5\n10,20,30,4,5\n")

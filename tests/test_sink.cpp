@@ -491,3 +491,13 @@ TEST_CASE("json_string: lead bytes 0xF5-0xFF are never valid", "[sink]") {
   CHECK(json_string("\xFF\xBF\xBF") == "\"" + fffd + fffd + fffd + "\"");
   CHECK(valid_json(json_string("\xF8\x88\x80\x80")));
 }
+
+TEST_CASE("write_cell: a kept quoted CSV field that is not well formed is quoted again, not copied", "[sink]") {
+  using F = OutputFormat;
+  auto q = [](std::string_view raw) { return Cell{raw, Cell::Kind::csv_quoted}; };
+  CHECK(cell(q("\"a,b\""), F::csv) == "\"a,b\"");              // well formed: as it was
+  CHECK(cell(q("  \"x \"\"y\"\"\""), F::csv) == "  \"x \"\"y\"\"\"");
+  CHECK(cell(q("\"a\n1,2,3"), F::csv) == "\"\"\"a\n1,2,3\"");  // never closed: its bytes, quoted
+  CHECK(cell(q("\"a\"b"), F::csv) == "\"\"\"a\"\"b\"");         // junk after the closing quote
+  CHECK(cell(q("\"a\"\""), F::csv) == "\"\"\"a\"\"\"\"\"");     // the last quote is an escaped one
+}

@@ -560,6 +560,7 @@ int run(int argc, const char* const* argv) {
       io::RunOptions opt = run_options(g);
       if (!g.plot.empty() || !g.plot_x.empty() || !g.plot_output.empty()) {
         if (g.plot.empty()) throw io::UsageError("--plot-x and --plot-output go with --plot FIELDS");
+        if (!g.chunk.empty()) throw io::UsageError("--chunk and --plot: the plots of the parts do not make the plot of the file");
         return run_plot(c->planner(g), values, opt, g, "aeroframe " + command_line);
       }
       return io::run(c->planner(g), values, opt);

@@ -22,8 +22,10 @@ CLI::Validator number_in(NumberRange range) {
         if (!(v >= range.lo && v <= range.hi))
           return range.hi == HUGE_VAL ? fmt::format("{} must be a positive number", text)
                                       : fmt::format("{} must be from {} to {}", text, range.lo, range.hi);
-        // shortest round trip for a double; an integer's digits (|v| < 2^53: exact)
-        text = range.integer ? fmt::format("{}", static_cast<std::int64_t>(v)) : fmt::format("{}", v);
+        // what CLI11 reads back exactly: an integer's digits (|v| < 2^53), a
+        // double in hexadecimal (CLI11 reads through strtold and rounds again,
+        // so even the shortest decimal of v could come back as its neighbour)
+        text = range.integer ? fmt::format("{}", static_cast<std::int64_t>(v)) : fmt::format("{:a}", v);
         return {};
       },
       range.integer ? "INT" : "NUMBER");

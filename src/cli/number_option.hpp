@@ -24,13 +24,14 @@ inline constexpr NumberRange threads_range{1, 1024, true};
 /// Integers beyond 2^53 - 1 are not all doubles: a larger text could not be
 /// told from its neighbour.
 inline constexpr NumberRange line_offset_range{0, 9007199254740991.0, true};
-inline constexpr NumberRange tol_range{std::numeric_limits<double>::min(), HUGE_VAL, false};
+inline constexpr NumberRange tol_range{std::numeric_limits<double>::denorm_min(), HUGE_VAL, false};
 
 /// A numeric option's value in the syntax of data (io::parse_number: no
 /// hex, no nan or inf, blanks around it), within the range, whole when
 /// asked.  A transform: the text is replaced by the value it was read as
-/// (10 for 1e1, 0.001 for " 1e-3"), so that CLI11's own conversion, which
-/// takes neither exponents for integers nor blanks, sees exactly that value.
+/// (10 for 1e1; a double in hexadecimal), so that CLI11's own conversion,
+/// which takes neither exponents for integers nor blanks and reads doubles
+/// through long double, sees exactly that value.
 CLI::Validator number_in(NumberRange range);
 
 /// --chunk K/N: two whole numbers, 0 <= K < N <= 2^32, in the syntax of

@@ -119,7 +119,16 @@ io::Planner planner(const Rates& rt, const Globals& g) {
     auto require = [&](const char* what, const Names& in) {
       if (!io::all_known(in, known)) io::throw_missing(what, {in}, known);
     };
+    // quaternion kinematics: q is --quat (or psi theta phi, never both), the
+    // body rates come from p q r or from qdot, never both
+    auto once = [&](const char* subject, const Names& a, const char* as_a, const Names& b, const char* as_b) {
+      bool any_b = false;
+      for (const auto& n : b) any_b = any_b || io::has(known, n);
+      if (io::all_known(a, known) && any_b)
+        throw io::UsageError(fmt::format("the {} is given twice: as {} and as {}", subject, as_a, as_b));
+    };
     if (to == "quatdot") {
+      once("attitude", quat_names, "a quaternion", {"psi", "theta", "phi"}, "psi theta phi");
       exact_only();
       const Names angles = {"psi", "theta", "phi"}, body = {"p", "q", "r"};
       if (!(io::all_known(quat_names, known) || io::all_known(angles, known)) || !io::all_known(body, known)) {
@@ -133,6 +142,8 @@ io::Planner planner(const Rates& rt, const Globals& g) {
       return quaternion_to_rates(known, tol, normalize);
     }
     if (to == "body" && io::all_known(quatdot_names, known)) {
+      once("attitude", quat_names, "a quaternion", {"psi", "theta", "phi"}, "psi theta phi");
+      once("rate of the attitude", quatdot_names, "qdot", {"phidot", "thetadot", "psidot"}, "Euler rates");
       exact_only();
       if (!io::all_known(quat_names, known))  // q and qdot go together, sign and all: only --quat
         throw io::MissingInputs("rates --to body from --q0dot ... --q3dot needs the attitude as --quat q0,q1,q2,q3 "

@@ -151,9 +151,9 @@ io::Spec with_attitude_forms(const io::Known& known, const io::Planner& inner, d
     if (!rotation) rotation = rot->declare(spec);
     from.push_back(-1 - static_cast<int>(a - attitude_names.begin()));
   }
-  if (!rotation)
-    throw io::UsageError(
-        fmt::format("{} stands for the attitude (psi theta phi), and this needs none", describe(rot->form)));
+  // a way that needs no attitude: the form's components are values it does
+  // not use, said and ignored as any other (bind_columns)
+  if (!rotation) return in;
   for (const auto& f : in.outputs()) spec.output(f);  // the same order: the inner kernel's handles hold
   const std::size_t n = from.size();
   if (n > 32) throw Error("internal: too many inputs");

@@ -377,3 +377,16 @@ c"
 $ aeroframe angles --to path -i two-rows.csv --chunk 0/2 --on-error abort
 2> aeroframe: --chunk with --on-error abort: the parts after the first bad row would still write theirs; use record or skip (and the status of each part)
 [2]
+
+# a kept quoted field that was never closed is written as valid CSV (its bytes, quoted again)
+$ printf 'note,psi,theta,phi\n"a\n1,2,3\n' | aeroframe angles --to path --alpha 5 --beta 2 --keep note -f csv --fields note,chi
+note,chi
+"""a
+1,2,3",
+2> aeroframe: line 2: unterminated quoted field
+[1]
+
+# --plot cannot be split
+$ aeroframe angles --to path -i two-rows.csv --chunk 0/2 --plot chi
+2> aeroframe: --chunk and --plot: the plots of the parts do not make the plot of the file
+[2]

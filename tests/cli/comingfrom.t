@@ -120,3 +120,21 @@ p
 $ aeroframe rates --to body --psi 0 --theta 0 --phi 0 --q0dot 0 --q1dot 1 --q2dot 0 --q3dot 0
 2> aeroframe: rates --to body from --q0dot ... --q3dot needs the attitude as --quat q0,q1,q2,q3 (the quaternion whose derivative they are) (and standard input has no rows)
 [2]
+
+# an attitude given twice is an error in kinematics as everywhere
+$ aeroframe rates --to quatdot --quat 1,0,0,0 --psi 90 --theta 0 --phi 0 --p 180 --q 0 --r 0
+2> aeroframe: the attitude is given twice: as a quaternion and as psi theta phi
+[2]
+
+$ aeroframe rates --to body --quat 1,0,0,0 --q0dot 0 --q1dot 1 --q2dot 0 --q3dot 0 --phidot 1
+2> aeroframe: the rate of the attitude is given twice: as qdot and as Euler rates
+[2]
+
+# an attitude form that the way does not use: said and ignored, as any unused value
+$ aeroframe resolve --from b --to i --alpha 0 --x 1 --y 2 --z 3 --quat 1,0,0,0 -f csv --fields x_i,y_i,z_i
+x_i,y_i,z_i
+1,2,3
+2> aeroframe: warning: q0 is not used here (this takes x, y, z, alpha); it is ignored
+2> aeroframe: warning: q1 is not used here (this takes x, y, z, alpha); it is ignored
+2> aeroframe: warning: q2 is not used here (this takes x, y, z, alpha); it is ignored
+2> aeroframe: warning: q3 is not used here (this takes x, y, z, alpha); it is ignored

@@ -158,9 +158,14 @@ $ aeroframe matrix zyx 1 2 3 --quat 1,0,0,0
 2> aeroframe: --quat is the rotation itself: give it without zyx (with a frame pair it is the attitude, T_b0)
 [2]
 
-$ aeroframe matrix i/a --quat 1,0,0,0 --beta 2
-2> aeroframe: a quaternion stands for the attitude (psi theta phi), and this needs none
-[2]
+# a quaternion of the attitude for a pair that needs none: said and ignored
+$ aeroframe matrix i/a --quat 1,0,0,0 --beta 2 -f csv --fields m11,m12
+m11,m12
+0.9993908270190958,-0.03489949670250097
+2> aeroframe: warning: q0 is not used here (this takes beta); it is ignored
+2> aeroframe: warning: q1 is not used here (this takes beta); it is ignored
+2> aeroframe: warning: q2 is not used here (this takes beta); it is ignored
+2> aeroframe: warning: q3 is not used here (this takes beta); it is ignored
 
 $ aeroframe angles --to path --psi 30 --quat 1,0,0,0 --alpha 5 --beta 2
 2> aeroframe: the attitude is given twice: as psi and as a quaternion

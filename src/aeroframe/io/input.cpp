@@ -38,12 +38,7 @@ bool InputReader::fill() {
     if (pending_.size() < end_ + chunk_ + padding) pending_.resize(end_ + chunk_ + padding);
   }
   for (;;) {
-    const std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(chunk_, limit_ - read_));
-    if (want == 0) {
-      eof_ = true;
-      return false;
-    }
-    const ssize_t n = ::read(fd_, pending_.data() + end_, want);
+    const ssize_t n = ::read(fd_, pending_.data() + end_, chunk_);
     if (n > 0) {
       end_ += static_cast<std::size_t>(n);
       read_ += static_cast<std::uint64_t>(n);
@@ -74,9 +69,8 @@ void InputReader::restrict_lines(std::uint64_t lo, std::uint64_t hi, std::uint64
   if (::lseek(fd_, static_cast<off_t>(lo), SEEK_SET) < 0) throw Error(std::string("cannot seek the input: ") + std::strerror(errno));
   begin_ = end_ = framed_ = 0;
   read_ = lo;
-  limit_ = hi;
+  stop_at_ = hi;
   line_ = line;
-  eof_ = lo >= hi;
 }
 
 void InputReader::restrict_elements(std::uint64_t lo, std::uint64_t hi, bool last_part) {
@@ -163,6 +157,7 @@ std::size_t InputReader::record_cut(std::string_view text, std::size_t whole_lin
 bool InputReader::next_lines(Chunk& c, bool count_lines) {
   c.reset();
   peek(0);  // the BOM
+  if (offset() >= stop_at_) return false;
   for (;;) {
     // whole lines: up to the last newline of what is pending
     const char* const b = pending_.data() + begin_;
@@ -170,6 +165,9 @@ bool InputReader::next_lines(Chunk& c, bool count_lines) {
     const void* nl = n ? memrchr(b, '\n', n) : nullptr;
     std::size_t take = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - b) + 1 : eof_ ? n : 0;
     if (quoted_ && take) take = record_cut(std::string_view(b, n), nl ? take : 0);
+    // --chunk: the part ends at a record start; what follows was read only to
+    // decide records as one run does (a quoted field open for 1000 lines)
+    if (take && offset() + take > stop_at_) take = static_cast<std::size_t>(stop_at_ - offset());
     if (take) {
       c.first_line = line_;
       if (count_lines) line_ += static_cast<std::uint64_t>(std::count(b, b + take, '\n')) + (b[take - 1] == '\n' ? 0 : 1);

@@ -85,9 +85,11 @@ class InputReader {
   bool next_lines(Chunk& c, bool count_lines);
   /// The file offset of the next byte (of what peek shows).
   std::uint64_t offset() const { return read_ - (end_ - begin_); }
-  /// --chunk, lines: from here on only the file's bytes [lo, hi), lo and
-  /// hi at line starts, the line at lo numbered `line`.  What is pending is
-  /// dropped; the input must be a file (it seeks).  Throws Error.
+  /// --chunk, lines: from here on only the lines of the file's bytes
+  /// [lo, hi), lo and hi at record starts, the line at lo numbered `line`
+  /// (the bytes after hi are read, not handed out, so that records are cut
+  /// as in one run).  What is pending is dropped; the input must be a file
+  /// (it seeks).  Throws Error.
   void restrict_lines(std::uint64_t lo, std::uint64_t hi, std::uint64_t line);
   /// --chunk, a JSON array: only the elements that start in [lo, hi) are
   /// handed out; the array is still framed from its start, so that every
@@ -115,7 +117,7 @@ class InputReader {
   bool may_wait_ = true;
   bool quoted_ = false;
   std::uint64_t read_ = 0;                      // bytes read from fd_ (its offset)
-  std::uint64_t limit_ = UINT64_MAX;            // read no further (--chunk)
+  std::uint64_t stop_at_ = UINT64_MAX;          // hand out no line from here on (--chunk)
   std::uint64_t elements_lo_ = 0, elements_hi_ = UINT64_MAX;  // --chunk of a JSON array
   bool last_part_ = true, broken_before_ = false;
   std::uint64_t last_good_ = 0;                 // the file offset past the last good element

@@ -170,6 +170,23 @@ void put_csv_text(Buffer& out, std::string_view s) {
   else out.put(s);
 }
 
+// Whether a quoted CSV field as read is well formed: blanks, a quote, the
+// content with its quotes doubled, the closing quote last.  An unterminated
+// field ("a) or junk after the closing quote ("a"b) is not: copied as it was,
+// it would make the output's quotes unbalanced.
+bool well_formed_quoted(std::string_view raw) {
+  std::size_t i = 0;
+  while (i < raw.size() && raw[i] == ' ') ++i;
+  if (i == raw.size() || raw[i] != '"') return false;
+  for (++i; i < raw.size(); ++i) {
+    if (raw[i] != '"') continue;
+    if (i + 1 == raw.size()) return true;  // the closing quote, last
+    if (raw[i + 1] != '"') return false;   // something after the closing quote
+    ++i;                                   // "" inside
+  }
+  return false;  // never closed
+}
+
 // A cell's text as a person reads it (TSV, table): quotes and escapes removed.
 std::string plain_text(const Cell& c) {
   switch (c.kind) {
@@ -188,7 +205,8 @@ void write_cell(Buffer& out, const Cell& c, OutputFormat format) {
   }
   switch (format) {
     case OutputFormat::csv:
-      if (c.kind == Cell::Kind::csv_quoted) out.put(c.text);  // a CSV field into CSV, as it was
+      if (c.kind == Cell::Kind::csv_quoted && well_formed_quoted(c.text)) out.put(c.text);  // a CSV field into CSV, as it was
+      else if (c.kind == Cell::Kind::csv_quoted) put_csv_text(out, c.text);  // its bytes, quoted again
       else if (c.kind == Cell::Kind::json) put_csv_text(out, json_text(c.text));
       else put_csv_text(out, c.text);
       return;
