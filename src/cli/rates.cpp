@@ -77,6 +77,13 @@ struct AttitudeQuat {
     const Quaternion u = unit(q);  // --normalize: any non-zero q, made unit with its sign
     return u.q0 * q.q0 + u.q1 * q.q1 + u.q2 * q.q2 + u.q3 * q.q3 < 0 ? Quaternion{-u.q0, -u.q1, -u.q2, -u.q3} : u;
   }
+  // |q| as given, by which --normalize divides q and so its derivative (1 otherwise)
+  double scale(io::RowRef r) const {
+    if (!given || !normalize) return 1;
+    const Quaternion q{r[in[0]], r[in[1]], r[in[2]], r[in[3]]}, u = (*this)(r);
+    const double dot = u.q0 * q.q0 + u.q1 * q.q1 + u.q2 * q.q2 + u.q3 * q.q3;  // |q|, u being q / |q|
+    return dot;
+  }
 };
 
 io::Spec quaternion_to_rates(const io::Known& known, double tol, bool normalize) {
@@ -99,7 +106,8 @@ io::Spec rates_from_quaternion(const io::Known& known, double tol, bool normaliz
   for (const auto& n : quatdot_names) d.push_back(s.input(io::plain(n)));
   const RatesOut o(s, {"p", "q", "r"});
   s.kernel = [=](io::RowRef r) {
-    const BodyRates b = body_rates(att(r), QuaternionRates{r[d[0]], r[d[1]], r[d[2]], r[d[3]]}, tol);
+    const double k = att.scale(r);  // a q of any size with --normalize: qdot / |q| goes with q / |q|
+    const BodyRates b = body_rates(att(r), QuaternionRates{r[d[0]] / k, r[d[1]] / k, r[d[2]] / k, r[d[3]] / k}, tol);
     o(r, b.p, b.q, b.r);
   };
   return s;

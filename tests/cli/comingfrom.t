@@ -138,3 +138,8 @@ x_i,y_i,z_i
 2> aeroframe: warning: q1 is not used here (this takes x, y, z, alpha); it is ignored
 2> aeroframe: warning: q2 is not used here (this takes x, y, z, alpha); it is ignored
 2> aeroframe: warning: q3 is not used here (this takes x, y, z, alpha); it is ignored
+
+# --normalize takes q of any size as q / |q|, and its derivative as qdot / |q|: q = 2 (1, 0, 0, 0), qdot = 2 (0, pi/2, 0, 0)
+$ aeroframe rates --to body --quat 2,0,0,0 --q0dot 0 --q1dot 3.141592653589793 --q2dot 0 --q3dot 0 --normalize -f csv --fields p,q,r
+p,q,r
+180,0,0
