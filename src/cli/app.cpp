@@ -365,6 +365,10 @@ std::string parse_message(const CLI::ParseError& e) {
     return fmt::format("unknown option or extra argument{}: {} (the command's --help lists its options)",
                        words.size() > 1 ? "s" : "", fmt::join(words, " "));
   }
+  // "--beta: At Most 1 required but received 2": an option given twice
+  const std::string_view twice = ": At Most 1 required but received ";
+  if (const auto at = m.find(twice); at != std::string::npos)
+    return fmt::format("{} is given {} times: give it once", m.substr(0, at), m.substr(at + twice.size()));
   return m;
 }
 

@@ -430,7 +430,7 @@ $ aeroframe matrix x 30 --fields m99
 [2]
 
 $ aeroframe matrix b/0 --psi 1 --psi 2 --theta 0 --phi 0
-2> aeroframe: --psi: At Most 1 required but received 2
+2> aeroframe: --psi is given 2 times: give it once
 2> Run 'aeroframe --help' or 'aeroframe COMMAND --help' for more.
 [2]
 
