@@ -132,6 +132,11 @@ $ aeroframe matrix x 30 --tol 0
 2> Run 'aeroframe --help' or 'aeroframe COMMAND --help' for more.
 [2]
 
+# a subnormal --tol is positive, and taken as it is (through CLI11 exactly: a double given to it in hexadecimal)
+$ aeroframe matrix x 30 --tol 5e-324 -f csv --fields m22
+m22
+0.8660254037844386
+
 $ aeroframe matrix x 30 --line-offset -3
 2> aeroframe: --line-offset: -3 must be from 0 to 9007199254740991
 2> Run 'aeroframe --help' or 'aeroframe COMMAND --help' for more.
