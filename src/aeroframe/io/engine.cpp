@@ -252,14 +252,11 @@ std::pair<std::uint64_t, std::uint64_t> record_start_from(int fd, std::uint64_t 
   for (std::uint64_t base = r.offset(); r.next_lines(c, true); base = r.offset()) {
     const std::string_view text = c.text();
     std::uint64_t n = c.first_line;
-    for (std::size_t pos = 0; pos < text.size();) {
+    std::string_view record;
+    std::uint64_t more = 0;
+    for (std::size_t pos = 0; pos < text.size(); n += 1 + more) {
       if (base + pos >= b) return {base + pos, n};
-      std::string_view l;
-      next_line(text, pos, l);
-      std::uint64_t more = 0;
-      if (!skippable(l) && std::memchr(l.data(), '"', l.size()) && csv_ends_open(l, false))
-        extend_csv_record(text, pos, l, more, UINT64_MAX);
-      n += 1 + more;
+      next_record(text, pos, record, more, true);
     }
   }
   return {size, r.line()};

@@ -131,6 +131,14 @@ QuotedRecord extend_csv_record(std::string_view text, std::size_t& pos, std::str
   return QuotedRecord::open_at_end;
 }
 
+bool next_record(std::string_view text, std::size_t& pos, std::string_view& record, std::uint64_t& more, bool quoted) {
+  more = 0;
+  if (!next_line(text, pos, record)) return false;
+  if (quoted && !skippable(record) && std::memchr(record.data(), '"', record.size()) && csv_ends_open(record, false))
+    extend_csv_record(text, pos, record, more, UINT64_MAX);
+  return true;
+}
+
 // How much of text (the pending bytes; its first `whole_lines` bytes end
 // with a newline) makes whole CSV records: a cut inside a quoted field would
 // split a record between two chunks.  0: none yet, read more.

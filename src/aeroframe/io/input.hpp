@@ -162,6 +162,15 @@ constexpr std::uint64_t max_quoted_lines = 1000;
 QuotedRecord extend_csv_record(std::string_view text, std::size_t& pos, std::string_view& line, std::uint64_t& added,
                                std::uint64_t max_lines);
 
+/// The next record of a chunk's text (cut by next_lines) from pos: a line,
+/// or, for CSV (`quoted`), a line that leaves a quoted field open together
+/// with the lines up to the one that closes it (the chunk ends where no
+/// field is open, so the record ends in it).  `more` is the number of lines
+/// after the first.  A blank or comment line is a record of its own.  This
+/// is how the workers read a chunk, and how --chunk finds record starts.
+/// False at the end.
+bool next_record(std::string_view text, std::size_t& pos, std::string_view& record, std::uint64_t& more, bool quoted);
+
 /// A line that holds no row: blank, or a # comment.
 inline bool skippable(std::string_view line) {
   std::size_t i = 0;

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
 
 namespace aeroframe::io {
 
@@ -65,15 +64,10 @@ bool Worker::process(Chunk& c) {
       const std::string_view text = c.text();
       std::size_t pos = 0;
       std::string_view line;
-      std::uint64_t n = c.first_line;
-      for (; next_line(text, pos, line); ++n) {
-        ++c.lines;
+      std::uint64_t more = 0;  // a quoted CSV field's line breaks: the record's lines after its first
+      for (std::uint64_t n = c.first_line; next_record(text, pos, line, more, quoted_records_); n += 1 + more) {
+        c.lines += 1 + more;
         if (skippable(line)) continue;
-        // a quoted field may hold line breaks: the record goes on (the reader
-        // cut the chunk where no field was open, so it ends in this chunk)
-        std::uint64_t more = 0;
-        if (quoted_records_ && std::memchr(line.data(), '"', line.size()) && csv_ends_open(line, false))
-          extend_csv_record(text, pos, line, more, UINT64_MAX);
         row_.line = n;
         if (delimited_) {
           delimited_->parse(line, row_);
@@ -82,8 +76,6 @@ bool Worker::process(Chunk& c) {
           json_->parse(line.data(), line.size(), c.bytes.size() - at, row_);
         }
         if (!handle(c, n)) return false;
-        n += more;
-        c.lines += more;
       }
       break;
     }
