@@ -45,10 +45,6 @@ NumStatus parse_number_careful(std::string_view t, double& out) {
   return NumStatus::ok;
 }
 
-namespace {
-
-// The length of the valid UTF-8 sequence at s[i] (no overlongs, no
-// surrogates), or 0.
 std::size_t utf8_length(std::string_view s, std::size_t i) {
   const auto c = static_cast<unsigned char>(s[i]);
   const std::size_t len = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
@@ -59,8 +55,6 @@ std::size_t utf8_length(std::string_view s, std::size_t i) {
   if ((c == 0xE0 && d < 0xA0) || (c == 0xED && d >= 0xA0) || (c == 0xF0 && d < 0x90) || (c == 0xF4 && d >= 0x90)) return 0;
   return len;
 }
-
-}  // namespace
 
 std::string quote(std::string_view text) {
   // at most 60 characters (a 10 MB header name is not echoed whole);

@@ -83,6 +83,10 @@ inline NumStatus parse_number(std::string_view text, double& out) {
 /// "not a number: \"abc\"" and so on; the text is quoted, cut at 40 bytes.
 std::string describe(NumStatus status, std::string_view text);
 
+/// The length of the valid UTF-8 sequence that starts at s[i] (2 to 4
+/// bytes; no overlong forms, no surrogates), or 0 when s[i] starts none.
+std::size_t utf8_length(std::string_view s, std::size_t i);
+
 /// `text` quoted for a message: at most 40 bytes, control bytes escaped.
 std::string quote(std::string_view text);
 

@@ -31,20 +31,12 @@ std::string json_string(std::string_view s) {
     } else if (c < 0x80) {
       o += static_cast<char>(c);
       ++i;
-    } else {
-      // validate one UTF-8 sequence (no overlongs, no surrogates)
-      std::size_t len = c >= 0xF0 && c <= 0xF4 ? 4 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xC2 && c <= 0xDF ? 2 : 0;
-      bool ok = len > 0 && i + len <= n;
-      for (std::size_t k = 1; ok && k < len; ++k) ok = (u[i + k] & 0xC0) == 0x80;
-      if (ok && len == 3) ok = !(c == 0xE0 && u[i + 1] < 0xA0) && !(c == 0xED && u[i + 1] >= 0xA0);
-      if (ok && len == 4) ok = !(c == 0xF0 && u[i + 1] < 0x90) && !(c == 0xF4 && u[i + 1] >= 0x90);
-      if (ok) {
-        o.append(s.substr(i, len));
-        i += len;
-      } else {
-        o += "\xEF\xBF\xBD";
-        ++i;
-      }
+    } else if (const std::size_t len = utf8_length(s, i)) {
+      o.append(s.substr(i, len));
+      i += len;
+    } else {  // not UTF-8: the replacement character
+      o += "\xEF\xBF\xBD";
+      ++i;
     }
   }
   return o + "\"";
