@@ -261,12 +261,8 @@ int run_plot(const io::Planner& plan, const std::vector<std::pair<std::string, s
   }
   const int gs = gp.finish();
   // no plot, no file: a failed gnuplot, or rows that all failed, leave none behind
-  auto drop_empty = [&] {
-    struct stat st {};
-    if (!g.plot_output.empty() && ::stat(g.plot_output.c_str(), &st) == 0 && (gs != 0 || st.st_size == 0))
-      ::unlink(g.plot_output.c_str());
-  };
-  drop_empty();
+  if (struct stat st {}; !g.plot_output.empty() && ::stat(g.plot_output.c_str(), &st) == 0 && (gs != 0 || st.st_size == 0))
+    ::unlink(g.plot_output.c_str());
   if (started && gs != 0) {
     std::fprintf(stderr, "aeroframe: gnuplot failed (%s)\n",
                  gs < 0 ? "killed" : fmt::format("exit status {}", gs).c_str());

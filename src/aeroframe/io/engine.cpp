@@ -55,13 +55,18 @@ void open_input(const RunOptions& opt, InputFile& file) {
   if (::fstat(file.fd, &st) == 0 && S_ISDIR(st.st_mode)) throw Error(fmt::format("cannot read {}: it is a directory", opt.input));
 }
 
+// What messages call the input: its file name, or standard input.
+std::string input_name(const RunOptions& opt) {
+  return opt.input.empty() || opt.input == "-" ? "standard input" : opt.input;
+}
+
 // Refuses, as cat does, to read a file that standard output is writing:
 // "-i f.csv >> f.csv" would read its own output until the disk fills.
 void check_not_own_output(const RunOptions& opt, int in_fd) {
   struct stat in {}, out {};
   if (::fstat(in_fd, &in) != 0 || ::fstat(opt.out_fd, &out) != 0) return;
   if (S_ISREG(out.st_mode) && in.st_dev == out.st_dev && in.st_ino == out.st_ino)
-    throw Error(fmt::format("{}: input file is output file", opt.input.empty() || opt.input == "-" ? "standard input" : opt.input));
+    throw Error(fmt::format("{}: input file is output file", input_name(opt)));
 }
 
 // Chunks of whole lines, or of whole JSON array elements.
@@ -333,11 +338,10 @@ int run(const Planner& planner, const std::vector<std::pair<std::string, std::st
     // [], a header alone): the output of no rows (a header, []) and status 0
     // when the command can be planned from what there is; else a usage error.
     if (columns.empty && columns.names.empty()) {
-      const std::string where = opt.input.empty() || opt.input == "-" ? "standard input" : opt.input;
       try {
         binding = bind_columns(planner, cv, &columns, opt.map, opt.keep);
       } catch (const MissingInputs& e) {
-        throw MissingInputs(std::string(e.what()) + " (and " + where + " has no rows)", e.missing);
+        throw MissingInputs(std::string(e.what()) + " (and " + input_name(opt) + " has no rows)", e.missing);
       }
     }
     // JSON keys come from the records read so far: on a pipe, a first good
