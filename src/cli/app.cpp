@@ -5,17 +5,12 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-
-#include <sstream>
-
 #include <algorithm>
 #include <cerrno>
-#include <cmath>
-#include <limits>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <thread>
+#include <sstream>
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
@@ -464,7 +459,7 @@ int run(int argc, const char* const* argv) {
   root.add_option("--threads", g.threads, "worker threads for batch input and sweeps (default: the cores available)")
       ->transform(number_in(threads_range))
       ->group(batch_g);
-  root.add_option("--chunk", g.chunk, "K/N: only the K-th of N parts of --input FILE (0 <= K < N), at line starts; "
+  root.add_option("--chunk", g.chunk, "K/N: only the K-th of N parts of --input FILE (0 <= K < N), cut at record starts; "
                   "the N outputs concatenated are one run's")
       ->group(batch_g);
   root.add_option("--line-offset", g.line_offset, "add N to the line numbers of messages (a chunk's place in its file)")
