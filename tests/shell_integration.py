@@ -79,6 +79,18 @@ def bash_check():
         expect("compopt -o filenames" in open(script).read(), "bash: file names are not marked with compopt -o filenames")
 
 
+def zsh_tab(d, typed, pattern):
+    """An interactive zsh on a pseudo-terminal, with the completions in d:
+    types `typed` and TAB, and waits for `pattern` on the screen; stdout says
+    "completed" when it came, then what was read."""
+    script = (
+        "zmodload zsh/zpty; zpty z zsh -f -i; "
+        f"zpty -w z \"PS1='> '; fpath=({d} \\$fpath); autoload -U compinit; compinit -u -D\"; "
+        f"zpty -w z $'{typed}\\t'; sleep 1; "
+        f"zpty -r z out '{pattern}' && print -r -- completed; print -r -- \"$out\"; zpty -d z")
+    return run(["timeout", "30", "zsh", "-f", "-c", script])
+
+
 def zsh_check():
     need("zsh")
     path = os.path.join(SRC, COMPLETIONS["zsh"])
@@ -90,20 +102,10 @@ def zsh_check():
     expect(r.stdout.split() == ["_aeroframe", "loaded"] and not r.stderr, f"zsh: {r.stdout!r} {r.stderr!r}")
     # one real completion, in an interactive zsh on a pseudo-terminal:
     # 'aeroframe ma<TAB>' must become 'aeroframe matrix'
-    script = (
-        "zmodload zsh/zpty; zpty z zsh -f -i; "
-        f"zpty -w z \"PS1='> '; fpath=({d} \\$fpath); autoload -U compinit; compinit -u -D\"; "
-        "zpty -w z $'aeroframe ma\\t'; sleep 1; "
-        "zpty -r z out '*matrix*' && print -r -- completed; zpty -d z")
-    r = run(["timeout", "30", "zsh", "-f", "-c", script])
+    r = zsh_tab(d, "aeroframe ma", "*matrix*")
     expect("completed" in r.stdout, f"zsh: 'aeroframe ma<TAB>' did not complete to matrix: {r.stdout!r} {r.stderr!r}")
     # the choices of --as hold colons (euler:zyx): 'aeroframe matrix --as euler:zy<TAB>' completes, no parse error
-    script = (
-        "zmodload zsh/zpty; zpty z zsh -f -i; "
-        f"zpty -w z \"PS1='> '; fpath=({d} \\$fpath); autoload -U compinit; compinit -u -D\"; "
-        "zpty -w z $'aeroframe matrix --as euler:zy\\t'; sleep 1; "
-        "zpty -r z out '*euler:zy[xz]*' && print -r -- completed; print -r -- \"$out\"; zpty -d z")
-    r = run(["timeout", "30", "zsh", "-f", "-c", script])
+    r = zsh_tab(d, "aeroframe matrix --as euler:zy", "*euler:zy[xz]*")
     expect("completed" in r.stdout and "parse error" not in r.stdout,
            f"zsh: 'aeroframe matrix --as euler:zy<TAB>': {r.stdout!r} {r.stderr!r}")
 
