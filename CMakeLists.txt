@@ -90,7 +90,8 @@ if(NOT AEROFRAME_LIBRARY_ONLY)
     src/aeroframe/io/worker.cpp
     src/aeroframe/io/pipeline.cpp
     src/aeroframe/io/plan.cpp
-    src/aeroframe/io/engine.cpp)
+    src/aeroframe/io/engine.cpp
+    src/aeroframe/io/drawing.cpp)
   find_package(Threads REQUIRED)
   target_link_libraries(aeroframe_io PUBLIC aeroframe fmt::fmt simdjson::simdjson Threads::Threads)
   aeroframe_warnings(aeroframe_io)
@@ -106,6 +107,8 @@ if(NOT AEROFRAME_LIBRARY_ONLY)
     src/cli/rates.cpp
     src/cli/resolve.cpp
     src/cli/fin.cpp
+    src/cli/draw.cpp
+    src/cli/programs.cpp
     src/cli/plot.cpp
     src/cli/symbolic.cpp
     src/cli/completion.cpp)

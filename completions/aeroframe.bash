@@ -6,7 +6,7 @@ _aeroframe() {
   local sub="" i opts="" pos=""
   for ((i = 1; i < COMP_CWORD; i++)); do
     case "${COMP_WORDS[i]}" in
-      matrix|angles|rates|resolve|fin|completion) sub="${COMP_WORDS[i]}"; break ;;
+      matrix|angles|rates|resolve|fin|draw|completion) sub="${COMP_WORDS[i]}"; break ;;
     esac
   done
   case "$sub" in
@@ -136,6 +136,35 @@ _aeroframe() {
       esac
       opts="-h --help --cy-beta --cx0 --k --beta --cy-beta-per"
       ;;
+    draw)
+      case "$prev" in
+        --psi) COMPREPLY=(); return ;;
+        --theta) COMPREPLY=(); return ;;
+        --phi) COMPREPLY=(); return ;;
+        --quat) COMPREPLY=(); return ;;
+        --dcm) COMPREPLY=(); return ;;
+        --axis-angle) COMPREPLY=(); return ;;
+        --rotvec) COMPREPLY=(); return ;;
+        --chi) COMPREPLY=(); return ;;
+        --gamma) COMPREPLY=(); return ;;
+        --mu) COMPREPLY=(); return ;;
+        --alpha) COMPREPLY=(); return ;;
+        --beta) COMPREPLY=(); return ;;
+        --u) COMPREPLY=(); return ;;
+        --v) COMPREPLY=(); return ;;
+        --w) COMPREPLY=(); return ;;
+        --vn) COMPREPLY=(); return ;;
+        --wn) COMPREPLY=(); return ;;
+        --ve) COMPREPLY=(); return ;;
+        --we) COMPREPLY=(); return ;;
+        --vd) COMPREPLY=(); return ;;
+        --wd) COMPREPLY=(); return ;;
+        --frames) COMPREPLY=(); return ;;
+        --view) COMPREPLY=(); return ;;
+        --output) COMPREPLY=(); return ;;
+      esac
+      opts="-h --help --psi --theta --phi --quat --dcm --axis-angle --rotvec --chi --gamma --mu --alpha --beta --u --v --w --vn --wn --ve --we --vd --wd --frames --view --aircraft --output"
+      ;;
     completion)
       case "$prev" in
       esac
@@ -170,7 +199,7 @@ _aeroframe() {
   if [[ "$cur" == -* ]]; then
     COMPREPLY=($(compgen -W "$opts -h --help --version -f --format --precision --fields --no-header --heading --plot --plot-x --plot-output -i --input --input-format --columns --map --map-file --keep --threads --chunk --line-offset --on-error --units --input-units --output-units --normalize --tol --gimbal" -- "$cur"))
   elif [[ -z "$sub" ]]; then
-    COMPREPLY=($(compgen -W "matrix angles rates resolve fin completion" -- "$cur"))
+    COMPREPLY=($(compgen -W "matrix angles rates resolve fin draw completion" -- "$cur"))
   else
     COMPREPLY=($(compgen -W "$pos" -- "$cur"))
   fi

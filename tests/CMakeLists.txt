@@ -9,6 +9,7 @@ add_executable(unit_tests
   main.cpp
   test_degrees.cpp
   test_rotation.cpp
+  test_drawing.cpp
   test_representations.cpp
   test_symbolic.cpp
   test_frames.cpp
@@ -87,6 +88,19 @@ foreach(check svg png text missing readme)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py $<TARGET_FILE:aeroframe_cli> ${check})
   set_tests_properties(plot.${check} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+
+# aeroframe draw: the axes where the library's matrices put them, read from
+# the pixels of the PNG (needs rsvg-convert and python3-pil for Debian's
+# python3: skipped without), and the README's pictures up to date.
+if(EXISTS /usr/bin/python3)
+  set(AEROFRAME_DEBIAN_PYTHON /usr/bin/python3)
+else()
+  set(AEROFRAME_DEBIAN_PYTHON ${Python3_EXECUTABLE})
+endif()
+add_test(NAME draw.pixels COMMAND ${AEROFRAME_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/draw_test.py $<TARGET_FILE:aeroframe_cli>)
+add_test(NAME draw.readme
+  COMMAND ${AEROFRAME_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/draw_test.py $<TARGET_FILE:aeroframe_cli> readme)
+set_tests_properties(draw.pixels PROPERTIES SKIP_RETURN_CODE 77)
 
 # The LaTeX of matrix --symbolic compiles (skipped without pdflatex).
 add_test(NAME symbolic.latex COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/symbolic_latex.sh $<TARGET_FILE:aeroframe_cli>)

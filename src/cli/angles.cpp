@@ -14,25 +14,6 @@ namespace aeroframe::cli {
 
 namespace {
 
-const Names direction_names = {"chi", "gamma"};
-const Names body_velocity = {"u", "v", "w"};
-const Names ned_velocity = {"vn", "ve", "vd"};
-const Names wind = {"wn", "we", "wd"};
-
-// Checks that attitude, path and incidence close the frame loop (an
-// over-determined row): transfer() throws with the size of the disagreement.
-void check_loop(const Attitude& a, const Path& p, const Incidence& i, double tol) {
-  FrameAngles k{a, p, i.alpha, i.beta};
-  (void)transfer(Frame::aero, Frame::earth, k, tol);
-}
-
-// Any of --wn --we --wd: the wind, the components not given being zero.
-bool wind_given(const io::Known& known) {
-  for (const auto& n : wind)
-    if (io::has(known, n)) return true;
-  return false;
-}
-
 struct Angles : Command {
   std::string to;
   bool approx = false, compare = false;
@@ -157,6 +138,20 @@ io::Planner planner(const Angles& a, const Globals& g) {
 
 }  // namespace
 
+void add_state_values(Command& a) {
+  for (const char* n : {"psi", "theta", "phi"}) add_value(a, n, std::string("attitude angle ") + n + " [angle]");
+  add_rotation_options(a, "the attitude T_b0");
+  for (const char* n : {"chi", "gamma", "mu"}) add_value(a, n, std::string("path angle ") + n + " [angle]");
+  add_value(a, "alpha", "angle of attack [angle]");
+  add_value(a, "beta", "sideslip, > 0 with wind from the right [angle]");
+  for (const char* n : {"u", "v", "w"}) add_value(a, n, std::string("air velocity along ") + n + " body axis (any unit)");
+  const char* const axes[] = {"north", "east", "down"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    add_value(a, ned_velocity[k], std::string("ground velocity ") + axes[k] + " (any unit)");
+    add_value(a, wind[k], std::string("wind velocity ") + axes[k] + ": air velocity = ground - wind; 0 when not given");
+  }
+}
+
 Command& add_angles(CLI::App& root, Globals&, Commands& all) {
   Angles& a = new_command<Angles>(root, all, "angles", "convert between angle sets: attitude, incidence, path, velocities",
       R"(--to path:      --psi --theta --phi --alpha --beta -> chi gamma mu;  --vn --ve --vd [wind] -> V chi gamma
@@ -170,17 +165,7 @@ Example:
       ->required()
       ->transform(CLI::IsMember({"path", "attitude", "incidence", "all"}, CLI::ignore_case))
       ->group("Inputs");
-  for (const char* n : {"psi", "theta", "phi"}) add_value(a, n, std::string("attitude angle ") + n + " [angle]");
-  add_rotation_options(a, "the attitude T_b0");
-  for (const char* n : {"chi", "gamma", "mu"}) add_value(a, n, std::string("path angle ") + n + " [angle]");
-  add_value(a, "alpha", "angle of attack [angle]");
-  add_value(a, "beta", "sideslip, > 0 with wind from the right [angle]");
-  for (const char* n : {"u", "v", "w"}) add_value(a, n, std::string("air velocity along ") + n + " body axis (any unit)");
-  const char* const axes[] = {"north", "east", "down"};
-  for (std::size_t k = 0; k < 3; ++k) {
-    add_value(a, ned_velocity[k], std::string("ground velocity ") + axes[k] + " (any unit)");
-    add_value(a, wind[k], std::string("wind velocity ") + axes[k] + ": air velocity = ground - wind; 0 when not given");
-  }
+  add_state_values(a);
   app->add_flag("--approx", a.approx, "the slides' small-angle formulas instead of the exact ones")->group("Output");
   app->add_flag("--compare", a.compare, "exact, approximate and their difference (NAME, NAME_approx, NAME_diff)")
       ->group("Output");

@@ -275,6 +275,8 @@ io::ColumnMap load_map_file(const std::string& spec) {
   throw io::UsageError(fmt::format("--map-file {}: {}", spec, std::strerror(errno)));
 }
 
+}  // namespace
+
 // How a library error reads in a row's message: with the option that sets
 // the parameter it is about.
 std::string describe_error(const Error& e) {
@@ -347,6 +349,8 @@ io::RunOptions run_options(const Globals& g) {
   opt.threads = g.threads > 0 ? g.threads : io::available_cores();
   return opt;
 }
+
+namespace {
 
 
 // CLI11's wording, in ours: the words it did not expect in the order given
@@ -492,6 +496,7 @@ int run(int argc, const char* const* argv) {
   add_rates(root, g, commands);
   add_resolve(root, g, commands);
   add_fin(root, g, commands);
+  add_draw(root, g, commands);
   for (auto& c : commands) {
     c->app->fallthrough();
     finish_help(*c->app);

@@ -104,6 +104,7 @@ Command& add_angles(CLI::App& root, Globals& g, Commands& all);
 Command& add_rates(CLI::App& root, Globals& g, Commands& all);
 Command& add_resolve(CLI::App& root, Globals& g, Commands& all);
 Command& add_fin(CLI::App& root, Globals& g, Commands& all);
+Command& add_draw(CLI::App& root, Globals& g, Commands& all);
 
 /// An angle input named as the reference does; theta, gamma and beta must
 /// lie in [-90, 90] degrees.
@@ -159,6 +160,14 @@ std::string completion_script(const CLI::App& root, const std::string& shell);
 
 /// The whole program: parses argv, runs the command, returns the exit status.
 int run(int argc, const char* const* argv);
+
+/// How a library error reads in a row's message: with the option that sets
+/// the parameter it is about (--tol, --via).
+std::string describe_error(const Error& e);
+/// Writes text to standard output; false (with the message said) when it fails.
+bool write_stdout(const std::string& text);
+/// The engine's options from the global ones.
+io::RunOptions run_options(const Globals& g);
 
 /// Splits "a,b c" into its non-empty parts (commas or blanks).
 std::vector<std::string> split_list(const std::string& text);

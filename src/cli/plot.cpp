@@ -17,6 +17,7 @@
 #include "aeroframe/io/buffer.hpp"
 #include "aeroframe/io/names.hpp"
 #include "aeroframe/io/sweep.hpp"
+#include "programs.hpp"
 
 extern char** environ;
 
@@ -33,23 +34,6 @@ std::string gp_string(const std::string& s) {
     out += c;
   }
   return out + "'";
-}
-
-std::string find_in_path(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  std::string dirs = path ? path : "/usr/bin:/bin";
-  std::size_t start = 0;
-  while (start <= dirs.size()) {
-    std::size_t end = dirs.find(':', start);
-    if (end == std::string::npos) end = dirs.size();
-    std::string dir = dirs.substr(start, end - start);
-    if (dir.empty()) dir = ".";
-    const std::string full = dir + "/" + name;
-    struct stat st {};
-    if (::stat(full.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(full.c_str(), X_OK) == 0) return full;
-    start = end + 1;
-  }
-  return {};
 }
 
 std::string unit_label(io::Unit u, bool radians) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "aeroframe/angles.hpp"
+#include "aeroframe/frames.hpp"
 #include "aeroframe/io/spec.hpp"
 #include "aeroframe/rotation.hpp"
 #include "app.hpp"
@@ -19,6 +20,29 @@ using Names = std::vector<std::string>;
 inline const Names attitude_names = {"psi", "theta", "phi"};
 inline const Names path_names = {"chi", "gamma", "mu"};
 inline const Names incidence_names = {"alpha", "beta"};
+inline const Names direction_names = {"chi", "gamma"};
+inline const Names body_velocity = {"u", "v", "w"};
+inline const Names ned_velocity = {"vn", "ve", "vd"};
+inline const Names wind = {"wn", "we", "wd"};
+
+/// Checks that attitude, path and incidence close the frame loop (an
+/// over-determined row): transfer() throws with the size of the disagreement.
+inline void check_loop(const Attitude& a, const Path& p, const Incidence& i, double tol) {
+  FrameAngles k{a, p, i.alpha, i.beta};
+  (void)transfer(Frame::aero, Frame::earth, k, tol);
+}
+
+/// Any of --wn --we --wd: the wind, the components not given being zero.
+inline bool wind_given(const io::Known& known) {
+  for (const auto& n : wind)
+    if (io::has(known, n)) return true;
+  return false;
+}
+
+/// The options of a flight state, as `angles` and `draw` take it: the
+/// attitude (or a rotation form for it), the path, the incidence, the air
+/// velocity in body axes, the ground velocity and the wind (angles.cpp).
+void add_state_values(Command& c);
 
 struct AttitudeIn {
   io::In psi, theta, phi;

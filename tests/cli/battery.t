@@ -409,7 +409,7 @@ $ aeroframe matrix b/0 --psi
 [2]
 
 $ aeroframe nosuch
-2> aeroframe: unknown command "nosuch" (one of matrix, angles, rates, resolve, fin, completion; aeroframe help COMMAND)
+2> aeroframe: unknown command "nosuch" (one of matrix, angles, rates, resolve, fin, draw, completion; aeroframe help COMMAND)
 [2]
 
 $ aeroframe matrix x --input no-such-file.csv
@@ -443,7 +443,7 @@ $ aeroframe angles --to path --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2 --a
 [2]
 
 $ aeroframe
-2> aeroframe: a command is needed: one of matrix, angles, rates, resolve, fin, completion (aeroframe --help, or aeroframe help COMMAND)
+2> aeroframe: a command is needed: one of matrix, angles, rates, resolve, fin, draw, completion (aeroframe --help, or aeroframe help COMMAND)
 [2]
 
 # A bad frame name is a usage error whatever the input mode (it once exited 1 with batch input).

@@ -195,7 +195,7 @@ $ aeroframe matirx x 30
 [2]
 
 $ aeroframe frmaes
-2> aeroframe: unknown command "frmaes" (one of matrix, angles, rates, resolve, fin, completion; aeroframe help COMMAND)
+2> aeroframe: unknown command "frmaes" (one of matrix, angles, rates, resolve, fin, draw, completion; aeroframe help COMMAND)
 [2]
 
 $ aeroframe --bogus

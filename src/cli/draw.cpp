@@ -1,0 +1,356 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
+// aeroframe draw: one flight state as a picture (SVG, or PNG through
+// rsvg-convert).  The state is completed by the conversions of `angles`,
+// run on the row engine (so every input form, unit, map and message is
+// theirs); the records come back as text and each becomes a picture.
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fmt/format.h>
+
+#include "aeroframe/conversions.hpp"
+#include "aeroframe/degrees.hpp"
+#include "aeroframe/io/buffer.hpp"
+#include "aeroframe/io/drawing.hpp"
+#include "aeroframe/io/names.hpp"
+#include "aeroframe/io/number.hpp"
+#include "aeroframe/io/sweep.hpp"
+#include "app.hpp"
+#include "programs.hpp"
+#include "representations.hpp"
+#include "slots.hpp"
+
+namespace aeroframe::cli {
+
+namespace {
+
+struct Draw : Command {
+  std::string frames, view = "135,30", output;  // frames empty: 0,b,a, those the state has
+  bool aircraft = false;
+};
+
+// The state of a row, whatever it was given as.
+struct State {
+  std::optional<Attitude> attitude;
+  std::optional<Incidence> incidence;
+  std::optional<Path> path;
+};
+
+// The record's fields that carry the state: the eight angles under names of
+// their own (an attitude given as a rotation form has no psi in the
+// record), each wrapped and printed as `angles` prints it, and "drawn",
+// which tells a row that failed (its outputs empty) from one that has only
+// an attitude.
+constexpr const char* prefix = "state_";
+constexpr const char* drawn_field = "state_drawn";
+const Names state_names = {"psi", "theta", "phi", "alpha", "beta", "chi", "gamma", "mu"};
+
+// The spec: inputs as `angles` takes them, the state completed by the same
+// conversions.
+io::Spec state(const io::Known& known, double tol) {
+  const bool att = io::all_known(attitude_names, known), inc = io::all_known(incidence_names, known),
+             path = io::all_known(path_names, known);
+  io::Spec s;
+  std::function<State(io::RowRef)> compute;
+  if (att && inc) {
+    const AttitudeIn a(s);
+    const IncidenceIn i(s);
+    if (path) {  // over-determined: checked
+      const PathIn p(s);
+      compute = [=](io::RowRef r) {
+        check_loop(a(r), p(r), i(r), tol);
+        return State{a(r), i(r), p(r)};
+      };
+    } else {
+      compute = [=](io::RowRef r) { return State{a(r), i(r), path_from(a(r), i(r), tol)}; };
+    }
+  } else if (path && inc) {
+    const PathIn p(s);
+    const IncidenceIn i(s);
+    compute = [=](io::RowRef r) { return State{attitude_from(p(r), i(r), tol), i(r), p(r)}; };
+  } else if (att && io::all_known(direction_names, known)) {
+    const AttitudeIn a(s);
+    const io::In chi = s.input(angle_in("chi")), gamma = s.input(angle_in("gamma"));
+    compute = [=](io::RowRef r) {
+      const IncidenceBank b = incidence_from(a(r), r[chi], r[gamma], tol);
+      return State{a(r), b.incidence, Path{r[chi], r[gamma], b.mu}};
+    };
+  } else if (att && io::all_known(ned_velocity, known)) {
+    const AttitudeIn a(s);
+    const VectorIn ground(s, ned_velocity);
+    const bool w = wind_given(known);
+    const VectorIn air_wind(s, wind, &known);
+    compute = [=](io::RowRef r) {
+      const AirState st = all_from_ground_velocity(a(r), ground(r), w ? air_wind(r) : Vec3::Zero(), tol);
+      return State{a(r), st.incidence, st.path};
+    };
+  } else if (att && io::all_known(body_velocity, known)) {
+    const AttitudeIn a(s);
+    const VectorIn uvw(s, body_velocity);
+    compute = [=](io::RowRef r) {
+      const AirData d = air_data(uvw(r));
+      return State{a(r), d.incidence, path_from(a(r), d.incidence, tol)};
+    };
+  } else if (att) {
+    const AttitudeIn a(s);
+    compute = [=](io::RowRef r) { return State{a(r), {}, {}}; };
+  } else {
+    io::throw_missing("draw", {{"psi", "theta", "phi"}, {"chi", "gamma", "mu", "alpha", "beta"}}, known,
+                      " [--alpha --beta | --chi --gamma | --u --v --w | --vn --ve --vd]");
+  }
+  std::vector<io::Out> out;
+  for (const auto& n : state_names) {
+    io::Field f = angle_out(n);
+    f.name = prefix + n;
+    f.optional = true;  // NaN: not known (an attitude alone)
+    out.push_back(s.output(f));
+  }
+  const io::Out drawn = s.output(io::plain(drawn_field));
+  s.kernel = [=](io::RowRef r) {
+    const State st = compute(r);
+    const double nan = std::nan("");
+    const double v[8] = {st.attitude ? st.attitude->psi : nan,   st.attitude ? st.attitude->theta : nan,
+                         st.attitude ? st.attitude->phi : nan,   st.incidence ? st.incidence->alpha : nan,
+                         st.incidence ? st.incidence->beta : nan, st.path ? st.path->chi : nan,
+                         st.path ? st.path->gamma : nan,         st.path ? st.path->mu : nan};
+    for (std::size_t k = 0; k < out.size(); ++k) r[out[k]] = v[k];
+    r[drawn] = 1;
+  };
+  return s;
+}
+
+io::View parse_view(const std::string& text) {
+  const auto parts = split_list(text);
+  double az = 0, el = 0;
+  if (parts.size() != 2 || io::parse_number(parts[0], az) != io::NumStatus::ok ||
+      io::parse_number(parts[1], el) != io::NumStatus::ok || !std::isfinite(az))
+    throw io::UsageError(fmt::format("--view takes AZIMUTH,ELEVATION in degrees (135,30), not \"{}\"", text));
+  if (!(std::fabs(el) <= 90))
+    throw io::UsageError(fmt::format("--view: the elevation {} is out of range: |elevation| must be at most 90 degrees", parts[1]));
+  return {az, el};
+}
+
+void parse_frames(const std::string& text, io::Drawing& d) {
+  d.earth = d.body = d.aero = d.stability = false;
+  const auto parts = split_list(text);
+  if (parts.empty()) throw io::UsageError("--frames: name at least one of 0 b a i");
+  for (const auto& p : parts) {
+    Frame f;
+    try {
+      f = parse_frame(p);
+    } catch (const Error&) {
+      throw io::UsageError(fmt::format("--frames: unknown frame \"{}\" (0, b, a, i)", p));
+    }
+    (f == Frame::earth ? d.earth : f == Frame::body ? d.body : f == Frame::aero ? d.aero : d.stability) = true;
+  }
+}
+
+// The records of the run: a header of field names, then one line per row.
+struct Records {
+  std::vector<std::string> names;
+  std::vector<std::vector<std::string>> rows;
+};
+
+Records read_records(int fd) {
+  std::string text;
+  char buf[65536];
+  ::lseek(fd, 0, SEEK_SET);
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw Error(fmt::format("cannot read the records back: {}", std::strerror(errno)));
+    if (n == 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+  }
+  Records r;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::vector<std::string> fields;
+    std::size_t f = start;
+    for (;;) {
+      const std::size_t tab = text.find('\t', f);
+      if (tab == std::string::npos || tab > end) {
+        fields.push_back(text.substr(f, end - f));
+        break;
+      }
+      fields.push_back(text.substr(f, tab - f));
+      f = tab + 1;
+    }
+    if (r.names.empty()) r.names = std::move(fields);
+    else r.rows.push_back(std::move(fields));
+    start = end + 1;
+  }
+  return r;
+}
+
+// The picture of one record, or nothing for a row that failed (its message
+// is the engine's).
+std::optional<io::Drawing> drawing_of(const Records& recs, const std::vector<std::string>& row, io::Drawing d,
+                                     bool radians, bool frames_asked) {
+  for (std::size_t k = 0; k < recs.names.size() && k < row.size(); ++k)
+    if (recs.names[k] == drawn_field && row[k] != "1") return std::nullopt;
+  auto get = [&](const std::string& name) -> std::optional<double> {
+    for (std::size_t k = 0; k < recs.names.size() && k < row.size(); ++k)
+      if (recs.names[k] == prefix + name) {
+        double v = 0;
+        if (io::parse_number(row[k], v) != io::NumStatus::ok) return std::nullopt;
+        d.printed.emplace_back(name, row[k]);
+        return radians ? to_degrees(v) : v;
+      }
+    return std::nullopt;
+  };
+  const auto psi = get("psi"), theta = get("theta"), phi = get("phi"), alpha = get("alpha"), beta = get("beta"),
+             chi = get("chi"), gamma = get("gamma"), mu = get("mu");
+  if (psi && theta && phi) d.attitude = Attitude{*psi, *theta, *phi};
+  if (alpha && beta) d.incidence = Incidence{*alpha, *beta};
+  if (chi && gamma && mu) d.path = Path{*chi, *gamma, *mu};
+  if (!d.attitude && !d.path) return std::nullopt;
+  if (frames_asked && (d.aero || d.stability) && !d.incidence)
+    throw io::UsageError("--frames a and i need the incidence: give --alpha --beta (or the path, --chi --gamma, or a velocity)");
+  if (!d.incidence) d.aero = d.stability = false;  // an attitude alone: frames 0 and b
+  return d;
+}
+
+std::string numbered(const std::string& pattern, std::size_t n) {
+  std::string s = pattern;
+  const auto at = s.find("{n}");
+  if (at != std::string::npos) s.replace(at, 3, std::to_string(n));
+  return s;
+}
+
+bool ends_with(const std::string& s, const char* tail) {
+  const std::size_t n = std::strlen(tail);
+  if (s.size() < n) return false;
+  for (std::size_t k = 0; k < n; ++k)
+    if (std::tolower(static_cast<unsigned char>(s[s.size() - n + k])) != tail[k]) return false;
+  return true;
+}
+
+// Writes one picture: SVG to standard output or a file, PNG through
+// rsvg-convert.  Returns false (the message said) when it fails.
+bool write_picture(const std::string& svg, const std::string& path, const std::string& rsvg) {
+  if (path.empty()) return write_stdout(svg);
+  if (!rsvg.empty()) {
+    try {
+      const int st = run_with_input(rsvg, {"--format", "png", "--output", path}, svg);
+      if (st == 0) return true;
+      std::fprintf(stderr, "aeroframe: rsvg-convert failed (exit status %d) making %s\n", st, path.c_str());
+    } catch (const Error& e) {
+      std::fprintf(stderr, "aeroframe: %s\n", e.what());
+    }
+    ::unlink(path.c_str());
+    return false;
+  }
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    std::fprintf(stderr, "aeroframe: cannot write %s: %s\n", path.c_str(), std::strerror(errno));
+    return false;
+  }
+  bool ok = true;
+  try {
+    io::Writer w(fd);
+    w.put(svg);
+    w.flush();
+  } catch (const Error& e) {
+    std::fprintf(stderr, "aeroframe: %s: %s\n", path.c_str(), e.what());
+    ok = false;
+  }
+  if (::close(fd) != 0 && ok) {
+    std::fprintf(stderr, "aeroframe: %s: %s\n", path.c_str(), std::strerror(errno));
+    ok = false;
+  }
+  return ok;
+}
+
+std::optional<int> run_draw(const Draw& c, const Globals& g, const std::vector<std::pair<std::string, std::string>>& values) {
+  io::Drawing base;
+  base.view = parse_view(c.view);
+  parse_frames(c.frames.empty() ? "0,b,a" : c.frames, base);
+  base.aircraft = c.aircraft;
+  if (!c.output.empty() && !ends_with(c.output, ".svg") && !ends_with(c.output, ".png"))
+    throw io::UsageError(fmt::format("--output: a FILE.svg or FILE.png, not \"{}\"", c.output));
+  if (!g.fields.empty() || g.format != "auto" || !g.plot.empty() || !g.chunk.empty())
+    throw io::UsageError("draw makes pictures: leave out --fields, --format, --plot and --chunk");
+  const bool numbered_files = c.output.find("{n}") != std::string::npos;
+  for (const auto& [name, text] : values)
+    if (io::is_sweep(text) && !numbered_files)
+      throw io::UsageError(fmt::format(
+          "draw: --{} {} is a sweep, one picture per value: put {{n}} in --output (--output state-{{n}}.svg)", name, text));
+  std::string rsvg;
+  if (ends_with(c.output, ".png")) {
+    rsvg = find_in_path("rsvg-convert");
+    if (rsvg.empty()) {
+      std::fprintf(stderr, "aeroframe: draw --output FILE.png converts with rsvg-convert, which is not on the PATH: "
+                           "install it (Debian: sudo apt-get install librsvg2-bin), or write FILE.svg\n");
+      return 1;
+    }
+  }
+
+  io::RunOptions opt = run_options(g);
+  opt.format = io::OutputFormat::tsv;
+  opt.sink.header = true;
+  const int fd = ::memfd_create("aeroframe-draw", MFD_CLOEXEC);
+  if (fd < 0) throw Error(fmt::format("cannot make a buffer for the records: {}", std::strerror(errno)));
+  struct Close {
+    int fd;
+    ~Close() { ::close(fd); }
+  } closer{fd};
+  opt.out_fd = fd;
+  const double tol = g.tol;
+  const io::Planner plan = with_attitude_forms([tol](const io::Known& k) { return state(k, tol); }, g);
+  int status = io::run(plan, values, opt);
+  const Records recs = read_records(fd);
+  if (recs.rows.size() > 1 && !numbered_files)
+    throw io::UsageError(fmt::format(
+        "draw: the input has {} rows, one picture each: put {{n}} in --output (--output state-{{n}}.svg)", recs.rows.size()));
+  const bool radians = opt.units.output_radians;
+  base.unit = radians ? "rad" : "deg";
+  for (std::size_t k = 0; k < recs.rows.size(); ++k) {
+    const auto d = drawing_of(recs, recs.rows[k], base, radians, !c.frames.empty());
+    if (!d) continue;
+    try {
+      if (!write_picture(io::svg(*d), numbered(c.output, k + 1), rsvg)) return 1;
+    } catch (const io::BrokenPipe&) {
+      return status;
+    }
+  }
+  return status;
+}
+
+}  // namespace
+
+Command& add_draw(CLI::App& root, Globals&, Commands& all) {
+  Draw& d = new_command<Draw>(root, all, "draw", "a picture of one flight state: the frames 0 b a (i) and every angle",
+      R"(The inputs of angles (attitude and incidence, path and incidence, attitude and
+chi gamma, attitude and velocities, or the attitude alone), completed by the
+same conversions.  SVG on standard output, or --output FILE.svg|FILE.png
+(PNG through rsvg-convert, Debian librsvg2-bin).  Several states (a sweep,
+batch rows): --output with {n}, the state's number from 1.
+Examples:
+  aeroframe draw --psi 30 --theta 12 --phi 25 --alpha 6 --beta 4 --output turn.svg
+  aeroframe draw --psi 0 --theta 0 --phi 0 --alpha 0 --beta 10 --aircraft --output fin.png)");
+  add_state_values(d);
+  CLI::App* app = d.app;
+  app->add_option("--frames", d.frames, "the frames drawn, of 0 b a i (default 0,b,a)")->group("Output");
+  app->add_option("--view", d.view, "AZIMUTH,ELEVATION of the eye in degrees (default 135,30: north to the upper right)")
+      ->group("Output");
+  app->add_flag("--aircraft", d.aircraft, "a simple aircraft along the body axes")->group("Output");
+  app->add_option("--output", d.output, "FILE.svg or FILE.png (default: SVG on standard output); {n}: the state's number")
+      ->group("Output");
+  d.run_instead = [&d](const Globals& g, const std::vector<std::pair<std::string, std::string>>& values) {
+    return run_draw(d, g, values);
+  };
+  d.planner = [](const Globals& g) {
+    const double tol = g.tol;
+    return with_attitude_forms([tol](const io::Known& k) { return state(k, tol); }, g);
+  };
+  return d;
+}
+
+}  // namespace aeroframe::cli

@@ -1,0 +1,73 @@
+# SPDX-License-Identifier: MIT
+# Copyright (c) 2026 the aeroframe authors
+# aeroframe draw (issue 20): what is written and the usage errors.  The
+# pictures themselves are checked from their pixels by tests/draw_test.py.
+
+# the state in words, for screen readers: the path follows from attitude and incidence (angles --to path)
+$ aeroframe draw --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2 --precision 6 | grep -o '<title>[^<]*</title>'
+<title>aeroframe draw: attitude (0 → b): psi 30°, theta 10°, phi 20°; incidence (b → a): alpha 5°, beta 2°; path (0 → a): chi 30.1727°, gamma 4.6185°, mu 19.9347°</title>
+
+# the same path from angles itself
+$ aeroframe angles --to path --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2 --precision 6 -f csv --fields chi,gamma,mu
+chi,gamma,mu
+30.1727,4.6185,19.9347
+
+# radians out: the legend in the user's unit
+$ aeroframe draw --psi 0.5 --theta 0.1 --phi -0.25 --units rad | grep -o '<title>[^<]*</title>'
+<title>aeroframe draw: attitude (0 → b): psi 0.5 rad, theta 0.1 rad, phi -0.25 rad</title>
+
+# an attitude alone: frames 0 and b, no air velocity
+$ aeroframe draw --psi 0 --theta 0 --phi 0 | grep -c '<line'
+8
+
+# the attitude as a quaternion: psi theta phi follow (with_attitude_forms)
+$ aeroframe draw --quat 1,0,0,0 --alpha 0 --beta 0 | grep -o 'psi 0°, theta 0°, phi 0°' | head -1
+psi 0°, theta 0°, phi 0°
+
+# one state per picture: a sweep needs {n} in --output
+$ aeroframe draw --psi 0:20:10 --theta 0 --phi 0
+2> aeroframe: draw: --psi 0:20:10 is a sweep, one picture per value: put {n} in --output (--output state-{n}.svg)
+[2]
+
+# so do batch rows, found once they are read (nothing is written)
+$ printf 'psi,theta,phi\n0,0,0\n10,0,0\n' | aeroframe draw --input -
+2> aeroframe: draw: the input has 2 rows, one picture each: put {n} in --output (--output state-{n}.svg)
+[2]
+
+# a failed row is the engine's message, and no picture
+$ aeroframe draw --psi 0 --theta 91 --phi 0
+2> aeroframe: theta: 91 is out of range: |theta| must be at most 90 degrees
+[1]
+
+$ aeroframe draw --psi 0 --theta 0 --phi 0 --frames 0,a
+2> aeroframe: --frames a and i need the incidence: give --alpha --beta (or the path, --chi --gamma, or a velocity)
+[2]
+
+$ aeroframe draw --psi 0 --theta 0 --phi 0 --frames 0,q
+2> aeroframe: --frames: unknown frame "q" (0, b, a, i)
+[2]
+
+$ aeroframe draw --psi 0 --theta 0 --phi 0 --view 30
+2> aeroframe: --view takes AZIMUTH,ELEVATION in degrees (135,30), not "30"
+[2]
+
+$ aeroframe draw --psi 0 --theta 0 --phi 0 --view 30,95
+2> aeroframe: --view: the elevation 95 is out of range: |elevation| must be at most 90 degrees
+[2]
+
+$ aeroframe draw --psi 0 --theta 0 --phi 0 --output picture.pdf
+2> aeroframe: --output: a FILE.svg or FILE.png, not "picture.pdf"
+[2]
+
+$ aeroframe draw --psi 0 --theta 0 --phi 0 --fields psi
+2> aeroframe: draw makes pictures: leave out --fields, --format, --plot and --chunk
+[2]
+
+$ aeroframe draw --theta 0 --phi 0
+2> aeroframe: draw needs --psi --theta --phi (missing psi); or --chi --gamma --mu --alpha --beta (missing chi, gamma, mu, alpha, beta) [--alpha --beta | --chi --gamma | --u --v --w | --vn --ve --vd] (and standard input has no rows)
+[2]
+
+# an input that draw does not use is said, as everywhere
+$ aeroframe draw --psi 0 --theta 0 --phi 0 --alpha 3 | grep -c '<svg'
+1
+2> aeroframe: warning: alpha is not used here (this takes psi, theta, phi); it is ignored
