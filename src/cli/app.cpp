@@ -552,6 +552,8 @@ int run(int argc, const char* const* argv) {
         const auto it = c->value_names.find(o);
         if (it != c->value_names.end()) values.emplace_back(it->second, c->storage[it->second]);
       }
+      if (root.get_option("--input")->count() > 0 && g.input.empty())
+        throw io::UsageError("--input takes a file name, or - for standard input, not \"\"");
       if (c->run_instead)
         if (const auto status = c->run_instead(g, values)) return *status;
       if (g.format == "latex") throw io::UsageError("-f latex is for matrix --symbolic");
@@ -559,8 +561,6 @@ int run(int argc, const char* const* argv) {
         auto extra = c->extra_values();
         values.insert(values.begin(), extra.begin(), extra.end());
       }
-      if (root.get_option("--input")->count() > 0 && g.input.empty())
-        throw io::UsageError("--input takes a file name, or - for standard input, not \"\"");
       io::RunOptions opt = run_options(g);
       if (!g.plot.empty() || !g.plot_x.empty() || !g.plot_output.empty()) {
         if (g.plot.empty()) throw io::UsageError("--plot-x and --plot-output go with --plot FIELDS");

@@ -29,7 +29,8 @@ namespace aeroframe::cli {
 namespace {
 
 struct Draw : Command {
-  std::string frames, view = "135,30", output;  // frames empty: 0,b,a, those the state has
+  std::string frames = "0,b,a", view = "135,30", output;
+  const CLI::Option* frames_option = nullptr;  // given: the frames must be drawable
   bool aircraft = false;
 };
 
@@ -97,7 +98,10 @@ io::Spec state(const io::Known& known, double tol) {
     };
   } else if (att) {
     const AttitudeIn a(s);
-    compute = [=](io::RowRef r) { return State{a(r), {}, {}}; };
+    compute = [=](io::RowRef r) {
+      (void)T_b0(a(r));  // the checks of the attitude, and their messages
+      return State{a(r), {}, {}};
+    };
   } else {
     io::throw_missing("draw", {{"psi", "theta", "phi"}, {"chi", "gamma", "mu", "alpha", "beta"}}, known,
                       " [--alpha --beta | --chi --gamma | --u --v --w | --vn --ve --vd]");
@@ -189,21 +193,40 @@ Records read_records(int fd) {
   return r;
 }
 
+// How the legend prints an angle: as `angles` would -- an input as given,
+// a result wrapped to its range -- with --precision.
+struct Legend {
+  int precision = 0;
+  bool heading360 = false, radians = false;
+  std::string text(const std::string& name, double v, bool input) const {
+    if (!input && !radians) {
+      const io::Wrap w = angle_out(name).wrap;
+      v = io::rounded_in_range(v, w == io::Wrap::heading && !heading360 ? io::Wrap::pm180 : w, precision);
+    }
+    char buf[io::max_number_chars + 8];
+    return std::string(buf, io::format_number(buf, v, precision));
+  }
+};
+
 // The picture of one record, or nothing for a row that failed (its message
-// is the engine's).
+// is the engine's).  The record is at full precision: the geometry is the
+// state's, --precision is for the legend only.
 std::optional<io::Drawing> drawing_of(const Records& recs, const std::vector<std::string>& row, io::Drawing d,
-                                     bool radians, bool frames_asked) {
-  for (std::size_t k = 0; k < recs.names.size() && k < row.size(); ++k)
-    if (recs.names[k] == drawn_field && row[k] != "1") return std::nullopt;
-  auto get = [&](const std::string& name) -> std::optional<double> {
-    for (std::size_t k = 0; k < recs.names.size() && k < row.size(); ++k)
-      if (recs.names[k] == prefix + name) {
-        double v = 0;
-        if (io::parse_number(row[k], v) != io::NumStatus::ok) return std::nullopt;
-        d.printed.emplace_back(name, row[k]);
-        return radians ? to_degrees(v) : v;
-      }
+                                     const Legend& legend, bool frames_asked) {
+  auto field = [&](const std::string& name) -> std::optional<double> {
+    for (std::size_t k = 0; k < recs.names.size() && k < row.size(); ++k) {
+      double v = 0;
+      if (recs.names[k] == name) return io::parse_number(row[k], v) == io::NumStatus::ok ? std::optional(v) : std::nullopt;
+    }
     return std::nullopt;
+  };
+  if (field(drawn_field) != 1.0) return std::nullopt;
+  auto get = [&](const std::string& name) -> std::optional<double> {
+    const auto v = field(prefix + name);
+    if (!v) return std::nullopt;
+    const auto given = field(name);  // an input of the row: printed as it was given
+    d.printed.emplace_back(name, legend.text(name, given ? *given : *v, given.has_value()));
+    return legend.radians ? to_degrees(*v) : *v;
   };
   const auto psi = get("psi"), theta = get("theta"), phi = get("phi"), alpha = get("alpha"), beta = get("beta"),
              chi = get("chi"), gamma = get("gamma"), mu = get("mu");
@@ -219,8 +242,8 @@ std::optional<io::Drawing> drawing_of(const Records& recs, const std::vector<std
 
 std::string numbered(const std::string& pattern, std::size_t n) {
   std::string s = pattern;
-  const auto at = s.find("{n}");
-  if (at != std::string::npos) s.replace(at, 3, std::to_string(n));
+  const std::string k = std::to_string(n);
+  for (auto at = s.find("{n}"); at != std::string::npos; at = s.find("{n}", at + k.size())) s.replace(at, 3, k);
   return s;
 }
 
@@ -240,7 +263,8 @@ bool write_picture(const std::string& svg, const std::string& path, const std::s
     try {
       const int st = run_with_input(rsvg, {"--format", "png", "--output", path}, svg);
       if (st == 0) return true;
-      std::fprintf(stderr, "aeroframe: rsvg-convert failed (exit status %d) making %s\n", st, path.c_str());
+      std::fprintf(stderr, "aeroframe: rsvg-convert failed (%s) making %s\n",
+                   st < 0 ? "killed" : fmt::format("exit status {}", st).c_str(), path.c_str());
     } catch (const Error& e) {
       std::fprintf(stderr, "aeroframe: %s\n", e.what());
     }
@@ -265,19 +289,23 @@ bool write_picture(const std::string& svg, const std::string& path, const std::s
     std::fprintf(stderr, "aeroframe: %s: %s\n", path.c_str(), std::strerror(errno));
     ok = false;
   }
+  if (!ok) ::unlink(path.c_str());  // no picture, no file
   return ok;
 }
 
 std::optional<int> run_draw(const Draw& c, const Globals& g, const std::vector<std::pair<std::string, std::string>>& values) {
   io::Drawing base;
   base.view = parse_view(c.view);
-  parse_frames(c.frames.empty() ? "0,b,a" : c.frames, base);
+  parse_frames(c.frames, base);
   base.aircraft = c.aircraft;
   if (!c.output.empty() && !ends_with(c.output, ".svg") && !ends_with(c.output, ".png"))
     throw io::UsageError(fmt::format("--output: a FILE.svg or FILE.png, not \"{}\"", c.output));
-  if (!g.fields.empty() || g.format != "auto" || !g.plot.empty() || !g.chunk.empty())
-    throw io::UsageError("draw makes pictures: leave out --fields, --format, --plot and --chunk");
+  if (!g.fields.empty() || g.format != "auto" || !g.plot.empty() || !g.plot_x.empty() || !g.plot_output.empty() ||
+      !g.chunk.empty() || !g.keep.empty())
+    throw io::UsageError("draw makes pictures: leave out --fields, --format, --plot, --chunk and --keep");
   const bool numbered_files = c.output.find("{n}") != std::string::npos;
+  if (!g.input.empty() && !numbered_files)
+    throw io::UsageError("draw --input: one picture per row: put {n} in --output (--output state-{n}.svg)");
   for (const auto& [name, text] : values)
     if (io::is_sweep(text) && !numbered_files)
       throw io::UsageError(fmt::format(
@@ -295,7 +323,14 @@ std::optional<int> run_draw(const Draw& c, const Globals& g, const std::vector<s
   io::RunOptions opt = run_options(g);
   opt.format = io::OutputFormat::tsv;
   opt.sink.header = true;
-  const int fd = ::memfd_create("aeroframe-draw", MFD_CLOEXEC);
+  // the records at full precision (the geometry is the state's); every row
+  // has one, so that a state's number is its row's (skip: not drawn)
+  opt.sink.precision = opt.units.precision = 0;
+  if (opt.on_error == io::OnError::skip) opt.on_error = io::OnError::record;
+  // above 2, so that a closed standard output is not taken for it
+  const int memfd = ::memfd_create("aeroframe-draw", MFD_CLOEXEC);
+  const int fd = memfd < 0 ? -1 : ::fcntl(memfd, F_DUPFD_CLOEXEC, 3);
+  if (memfd >= 0) ::close(memfd);
   if (fd < 0) throw Error(fmt::format("cannot make a buffer for the records: {}", std::strerror(errno)));
   struct Close {
     int fd;
@@ -309,11 +344,18 @@ std::optional<int> run_draw(const Draw& c, const Globals& g, const std::vector<s
   if (recs.rows.size() > 1 && !numbered_files)
     throw io::UsageError(fmt::format(
         "draw: the input has {} rows, one picture each: put {{n}} in --output (--output state-{{n}}.svg)", recs.rows.size()));
-  const bool radians = opt.units.output_radians;
-  base.unit = radians ? "rad" : "deg";
+  Legend legend;
+  legend.precision = g.precision;
+  legend.heading360 = opt.units.heading360;
+  legend.radians = opt.units.output_radians;
+  base.unit = legend.radians ? "rad" : "deg";
+  const bool frames_asked = c.frames_option && c.frames_option->count() > 0;
   for (std::size_t k = 0; k < recs.rows.size(); ++k) {
-    const auto d = drawing_of(recs, recs.rows[k], base, radians, !c.frames.empty());
-    if (!d) continue;
+    const auto d = drawing_of(recs, recs.rows[k], base, legend, frames_asked);
+    if (!d) {  // a failed row has no picture: not an old one either
+      if (numbered_files) ::unlink(numbered(c.output, k + 1).c_str());
+      continue;
+    }
     try {
       if (!write_picture(io::svg(*d), numbered(c.output, k + 1), rsvg)) return 1;
     } catch (const io::BrokenPipe&) {
@@ -337,7 +379,7 @@ Examples:
   aeroframe draw --psi 0 --theta 0 --phi 0 --alpha 0 --beta 10 --aircraft --output fin.png)");
   add_state_values(d);
   CLI::App* app = d.app;
-  app->add_option("--frames", d.frames, "the frames drawn, of 0 b a i (default 0,b,a)")->group("Output");
+  d.frames_option = app->add_option("--frames", d.frames, "the frames drawn, of 0 b a i (default 0,b,a)")->group("Output");
   app->add_option("--view", d.view, "AZIMUTH,ELEVATION of the eye in degrees (default 135,30: north to the upper right)")
       ->group("Output");
   app->add_flag("--aircraft", d.aircraft, "a simple aircraft along the body axes")->group("Output");

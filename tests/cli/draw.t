@@ -29,10 +29,31 @@ $ aeroframe draw --psi 0:20:10 --theta 0 --phi 0
 2> aeroframe: draw: --psi 0:20:10 is a sweep, one picture per value: put {n} in --output (--output state-{n}.svg)
 [2]
 
-# so do batch rows, found once they are read (nothing is written)
+# so does batch input, before any row is read
 $ printf 'psi,theta,phi\n0,0,0\n10,0,0\n' | aeroframe draw --input -
-2> aeroframe: draw: the input has 2 rows, one picture each: put {n} in --output (--output state-{n}.svg)
+2> aeroframe: draw --input: one picture per row: put {n} in --output (--output state-{n}.svg)
 [2]
+
+# a row's number is its file's, with --on-error skip too; {n} may stand twice
+$ printf 'psi,theta,phi\n0,0,0\n0,95,0\n10,0,0\n' | aeroframe draw --input - --on-error skip --output 'row-{n}-of-{n}.svg'; echo "status $?"; ls row-*; rm -f row-*
+status 1
+row-1-of-1.svg
+row-3-of-3.svg
+2> aeroframe: line 3: theta: 95 is out of range: |theta| must be at most 90 degrees
+
+# --precision is for the legend: the picture is the state's (the same lines as without it)
+$ diff <(aeroframe draw --psi -30.123 --theta 12.3 --phi -25.1 | grep '<line') <(aeroframe --precision 2 draw --psi -30.123 --theta 12.3 --phi -25.1 | grep '<line') && echo same
+same
+
+# inputs print as given (angles echoes 370), results wrapped
+$ aeroframe draw --psi 370 --theta 0 --phi 0 --alpha 0 --beta 0 | grep -o 'psi 370°\|chi 10°' | head -2
+psi 370°
+chi 10°
+
+# a closed standard output is an error, as everywhere
+$ aeroframe draw --psi 0 --theta 0 --phi 0 >&-
+2> aeroframe: write error: Bad file descriptor
+[1]
 
 # a failed row is the engine's message, and no picture
 $ aeroframe draw --psi 0 --theta 91 --phi 0
@@ -60,8 +81,21 @@ $ aeroframe draw --psi 0 --theta 0 --phi 0 --output picture.pdf
 [2]
 
 $ aeroframe draw --psi 0 --theta 0 --phi 0 --fields psi
-2> aeroframe: draw makes pictures: leave out --fields, --format, --plot and --chunk
+2> aeroframe: draw makes pictures: leave out --fields, --format, --plot, --chunk and --keep
 [2]
+
+$ aeroframe --plot-output x.svg draw --psi 0 --theta 0 --phi 0
+2> aeroframe: draw makes pictures: leave out --fields, --format, --plot, --chunk and --keep
+[2]
+
+$ aeroframe draw --psi 0 --theta 0 --phi 0 --frames ''
+2> aeroframe: --frames: name at least one of 0 b a i
+[2]
+
+# an attitude alone is checked as T_b0 checks it (no internal names)
+$ aeroframe --input-units rad draw --psi 1e308 --theta 0 --phi 0
+2> aeroframe: psi is not a finite number
+[1]
 
 $ aeroframe draw --theta 0 --phi 0
 2> aeroframe: draw needs --psi --theta --phi (missing psi); or --chi --gamma --mu --alpha --beta (missing chi, gamma, mu, alpha, beta) [--alpha --beta | --chi --gamma | --u --v --w | --vn --ve --vd] (and standard input has no rows)

@@ -37,12 +37,10 @@ ComputeStage::ComputeStage(Spec spec, std::vector<SlotSource> sources, const Uni
   }
 }
 
-// v as it will be printed with precision_ digits, wrapped again when the
-// rounding carried it out of its range (179.96 at 3 digits is 180; 359.96
-// with --heading 360 is 360, so 0)
-double ComputeStage::rounded_in_range(double v, Wrap wrap) const {
+double rounded_in_range(double v, Wrap wrap, int precision) {
+  if (precision <= 0 || wrap == Wrap::none) return v;
   char buf[max_number_chars + 8];
-  char* end = format_number(buf, v, precision_);
+  char* end = format_number(buf, v, precision);
   double r = v;
   if (parse_number(std::string_view(buf, static_cast<std::size_t>(end - buf)), r) != NumStatus::ok) return v;
   if (wrap == Wrap::pm180 && !(r > -180 && r <= 180)) return wrap180(r);
@@ -86,7 +84,7 @@ void ComputeStage::apply(RowData& row, double* rec, char* present) {
           throw Error(spec_.outputs()[k].name + ": the result is not finite");
         if (out_wrap_[k] == Wrap::pm180) v = wrap180(v);
         else if (out_wrap_[k] == Wrap::heading) v = wrap360(v);
-        if (precision_ > 0 && out_wrap_[k] != Wrap::none && out_scale_[k] == 1) v = rounded_in_range(v, out_wrap_[k]);
+        if (out_scale_[k] == 1) v = rounded_in_range(v, out_wrap_[k], precision_);
         rec[nin_ + k] = v * out_scale_[k];
       }
     } catch (const Error& e) {

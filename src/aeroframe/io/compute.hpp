@@ -36,6 +36,11 @@ struct SlotSource {
 /// way of setting the parameter the error is about (the CLI adds "--tol").
 using DescribeError = std::function<std::string(const Error&)>;
 
+/// v as it prints with `precision` significant digits (0: shortest), wrapped
+/// again when the rounding carried it out of its range (179.96 at 3 digits
+/// is 180; 359.96 with --heading 360 is 360, so 0).  Degrees.
+double rounded_in_range(double v, Wrap wrap, int precision);
+
 class ComputeStage {
  public:
   ComputeStage(Spec spec, std::vector<SlotSource> sources, const Units& units, DescribeError describe = {});
@@ -57,8 +62,6 @@ class ComputeStage {
   const std::vector<std::string>& notes() const { return notes_; }
 
  private:
-  double rounded_in_range(double v, Wrap wrap) const;
-
   Spec spec_;
   std::vector<SlotSource> sources_;
   std::vector<std::size_t> row_slots_;  // the slots the rows fill (columns, sweeps)

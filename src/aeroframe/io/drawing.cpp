@@ -3,7 +3,10 @@
 #include "aeroframe/io/drawing.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <vector>
 
@@ -144,17 +147,18 @@ class Canvas {
     const double len = std::hypot(dx, dy);
     if (len > 1e-9) dx /= len, dy /= len;
     const double push = len * (out - 1) + 10;
-    double x = p.x + dx * push, y = p.y + dy * push + 4.5;
+    // inside the drawing's part of the picture (left of the legend)
+    const double x = std::clamp(p.x + dx * push, 30.0, 380.0), y0 = std::clamp(p.y + dy * push + 4.5, 16.0, 442.0);
     // a label on another (axes that coincide: x_b on x_0 at psi = theta =
-    // 0) goes below it
-    for (bool moved = true; moved;) {
-      moved = false;
+    // 0) goes just below or above it, the nearest free place
+    double y = y0;
+    auto free = [&](double yy) {
+      if (yy < 16 || yy > 442) return false;
       for (const Pixel& q : labels_)
-        if (std::fabs(q.x - x) < 34 && std::fabs(q.y - y) < 13) {
-          y = q.y + 14;
-          moved = true;
-        }
-    }
+        if (std::fabs(q.x - x) < 34 && std::fabs(q.y - yy) < 13) return false;
+      return true;
+    };
+    for (int k = 1; !free(y) && k < 40; ++k) y = y0 + (k % 2 ? 1 : -1) * 14 * ((k + 1) / 2);
     labels_.push_back({x, y});
     text(x, y, t, colour, " text-anchor=\"middle\"");
   }
@@ -272,7 +276,11 @@ std::string svg(const Drawing& d) {
     y += 19;
     std::string w;
     for (const auto& [sym, name] : v) {
-      c.text(423, y, fmt::format("{} = {}", sym, value(name)), colour, " font-size=\"12\"");
+      const std::string line = fmt::format("{} = {}", sym, value(name));
+      // 12 px fits 24 characters (UTF-8: ψ and ° are two bytes) in the 177 px
+      // to the edge; a longer value is smaller
+      const auto chars = std::count_if(line.begin(), line.end(), [](char ch) { return (ch & 0xC0) != 0x80; });
+      c.text(423, y, line, colour, chars <= 24 ? " font-size=\"12\"" : " font-size=\"10\"");
       w += fmt::format("{}{} {}", w.empty() ? "" : ", ", name, value(name));
       y += 18;
     }
@@ -282,14 +290,16 @@ std::string svg(const Drawing& d) {
   if (d.attitude) group("attitude (0 → b)", attitude_colour, {{"ψ", "psi"}, {"θ", "theta"}, {"φ", "phi"}});
   if (d.incidence) group("incidence (b → a)", incidence_colour, {{"α", "alpha"}, {"β", "beta"}});
   if (d.path || (d.attitude && d.incidence)) group("path (0 → a)", path_colour, {{"χ", "chi"}, {"γ", "gamma"}, {"μ", "mu"}});
-  c.text(415, picture_height - 34, fmt::format("view: azimuth {}°,", d.view.azimuth), text_colour, " font-size=\"11\"");
-  c.text(415, picture_height - 20, fmt::format("elevation {}°", d.view.elevation), text_colour, " font-size=\"11\"");
+  c.text(415, picture_height - 34, fmt::format("view: azimuth {:.6g}°,", d.view.azimuth), text_colour, " font-size=\"11\"");
+  c.text(415, picture_height - 20, fmt::format("elevation {:.6g}°", d.view.elevation), text_colour, " font-size=\"11\"");
 
-  std::string frames = "Earth frame 0 (x north, y east, z down) in grey";
-  if (d.body && d.attitude) frames += ", body frame b in blue";
-  if (d.stability && I0) frames += ", stability frame i in green";
-  if (d.aero && A0) frames += ", aerodynamic frame a (x_a along the air velocity) in red";
-  if (!d.earth) frames = frames.substr(frames.find(", ") == std::string::npos ? 0 : frames.find(", ") + 2);
+  std::vector<std::string> shown;
+  if (d.earth) shown.emplace_back("earth frame 0 (x north, y east, z down) in grey");
+  if (d.body && d.attitude) shown.emplace_back("body frame b in blue");
+  if (d.stability && I0) shown.emplace_back("stability frame i in green");
+  if (d.aero && A0) shown.emplace_back("aerodynamic frame a (x_a along the air velocity) in red");
+  std::string frames = fmt::format("{}", fmt::join(shown, "; "));
+  if (!frames.empty()) frames[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(frames[0])));
   const std::string desc = fmt::format(
       "{}. {}. Each angle is an arc from its reference to the turned axis, the arrowhead in its sense. Seen from "
       "azimuth {} degrees and elevation {} degrees.",
