@@ -141,7 +141,11 @@ def check_state(name, state, view, d):
             expect(end is not None and abs(end - L) <= 2,
                    f"{name}: {key} ends {'nowhere near' if end is None else f'{end - L:+.1f} px from'} its tip "
                    f"({tip[0]:.1f}, {tip[1]:.1f})")
-    # the text: valid XML, a title and a description, each angle as printed
+    # the text: valid XML (xmllint, when libxml2-utils is there), a title and
+    # a description, each angle as printed
+    if shutil.which("xmllint"):
+        r = subprocess.run(["xmllint", "--noout", svg], capture_output=True, text=True)
+        expect(r.returncode == 0, f"{name}: xmllint: {r.stderr}")
     root = ET.parse(svg).getroot()
     ns = "{http://www.w3.org/2000/svg}"
     expect(root.find(ns + "title") is not None and root.find(ns + "desc") is not None, f"{name}: no title or desc")
