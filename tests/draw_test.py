@@ -43,8 +43,12 @@ if sys.argv[2:] == ["readme"]:
             if f"(doc/{name}.svg)" not in readme:
                 bad.append(f"README does not show doc/{name}.svg")
             with open(os.path.join(root, "doc", name + ".png"), "rb") as f:
-                if f.read(8) != b"\x89PNG\r\n\x1a\n":
-                    bad.append(f"doc/{name}.png is not a PNG")
+                kept_png = f.read()
+            if kept_png[:8] != b"\x89PNG\r\n\x1a\n":
+                bad.append(f"doc/{name}.png is not a PNG")
+            made_png = os.path.join(d, name + ".png")  # made when rsvg-convert is installed
+            if os.path.exists(made_png) and open(made_png, "rb").read() != kept_png:
+                bad.append(f"doc/{name}.png is not what doc/make-pictures makes now: run it")
     for b in bad:
         print("FAIL:", b)
     sys.exit(1 if bad else 0)
@@ -150,6 +154,37 @@ def check_state(name, state, view, d):
     ns = "{http://www.w3.org/2000/svg}"
     expect(root.find(ns + "title") is not None and root.find(ns + "desc") is not None, f"{name}: no title or desc")
     text = " ".join("".join(t.itertext()) for t in root.iter(ns + "text"))
+    # each arc from its reference to the turned axis, as the matrices say:
+    # the directions of its first and last points, seen from the centre
+    I = matrix("i/0", state[:8])  # psi theta phi alpha
+    def horizontal(v):
+        n = math.hypot(v[0], v[1])
+        return [v[0] / n, v[1] / n, 0] if n > 1e-9 else None
+    h, ha = horizontal(B[0]), horizontal(A[0])
+    arcs = {"psi": ([1, 0, 0], h), "theta": (h, B[0]), "phi": (h and [-h[1], h[0], 0], B[1]),
+            "alpha": (B[0], I[0]), "beta": (I[0], A[0]), "chi": ([1, 0, 0], ha), "gamma": (ha, A[0]),
+            "mu": (ha and [-ha[1], ha[0], 0], A[1])}
+    paths = {p.get("id"): p.get("d") for p in root.iter(ns + "path") if (p.get("id") or "").startswith("arc-")}
+    def direction(v):
+        x, y = project(T_s0, v)
+        return (x - origin[0], y - origin[1])
+    def angle_between(a, b):
+        d = math.degrees(math.atan2(a[1], a[0]) - math.atan2(b[1], b[0]))
+        return abs((d + 180) % 360 - 180)
+    for arc, (ref, turned) in arcs.items():
+        d_attr = paths.get("arc-" + arc)
+        if d_attr is None or ref is None:
+            continue  # under half a degree (no arc), or no horizontal reference
+        pts = [tuple(float(c) for c in p.strip("ML ").split(",")) for p in d_attr.split(" L")]
+        for (px_, py_), v, which in ((pts[0], ref, "starts"), (pts[-1], turned, "ends")):
+            want = direction(v)
+            if math.hypot(*want) < 0.15 * SCALE:
+                continue  # nearly along the line of sight: no direction to read
+            got = (px_ - origin[0], py_ - origin[1])
+            expect(angle_between(got, want) < 2, f"{name}: the {arc} arc {which} {angle_between(got, want):.1f} degrees off")
+    values = json.loads(tool("angles", "--to", "path", *state, "-f", "json"))[0]
+    drawn = {k for k in arcs if abs(values[k]) >= 0.5}
+    expect({k[4:] for k in paths} == drawn, f"{name}: arcs {sorted(k[4:] for k in paths)}, expected {sorted(drawn)}")
     for sym, field in (("ψ", "psi"), ("θ", "theta"), ("φ", "phi"), ("α", "alpha"), ("β", "beta"),
                        ("χ", "chi"), ("γ", "gamma"), ("μ", "mu")):
         printed = tool("angles", "--to", "path", *state, "-f", "csv", "--fields", field, "--no-header").strip()
@@ -169,7 +204,7 @@ with tempfile.TemporaryDirectory() as d:
     expect(tips["x_a"][0] > tips["x_b"][0] + 20, "beta > 0: x_a is not to the right of x_b seen from behind")
     tips, o = check_state("bank", state(0, 0, 30, 0, 0), (180, 0), d)
     expect(tips["y_b"][1] > o[1] + 40 and tips["y_b"][0] > o[0], "phi > 0: y_b (the right wing) is not down and right")
-    tips, o = check_state("climb", state(0, 25, 0, 5, 0), (90, 0), d)  # the eye east: north to the left
+    tips, o = check_state("climb", state(0, 25, 0, 5, 0), (90, 0), d)  # the eye east, facing west: north to the right
     expect(tips["x_b"][1] < o[1] - 40, "theta > 0: x_b does not point up")
 
     # errors as elsewhere

@@ -275,8 +275,6 @@ io::ColumnMap load_map_file(const std::string& spec) {
   throw io::UsageError(fmt::format("--map-file {}: {}", spec, std::strerror(errno)));
 }
 
-}  // namespace
-
 // How a library error reads in a row's message: with the option that sets
 // the parameter it is about.
 std::string describe_error(const Error& e) {
@@ -286,6 +284,8 @@ std::string describe_error(const Error& e) {
     default: return e.what();
   }
 }
+
+}  // namespace
 
 // Text for standard output (help, version, completion scripts), with the
 // data path's message when it cannot be written (a full disk, a closed

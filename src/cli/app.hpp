@@ -161,9 +161,6 @@ std::string completion_script(const CLI::App& root, const std::string& shell);
 /// The whole program: parses argv, runs the command, returns the exit status.
 int run(int argc, const char* const* argv);
 
-/// How a library error reads in a row's message: with the option that sets
-/// the parameter it is about (--tol, --via).
-std::string describe_error(const Error& e);
 /// Writes text to standard output; false (with the message said) when it fails.
 bool write_stdout(const std::string& text);
 /// The engine's options from the global ones.

@@ -76,8 +76,11 @@ io::Spec state(const io::Known& known, double tol) {
   } else if (att && io::all_known(direction_names, known)) {
     const AttitudeIn a(s);
     const io::In chi = s.input(angle_in("chi")), gamma = s.input(angle_in("gamma"));
+    // with mu given the row is over-determined: checked (as angles --to incidence)
+    const std::optional<io::In> mu = io::has(known, "mu") ? std::optional(s.input(angle_in("mu"))) : std::nullopt;
     compute = [=](io::RowRef r) {
       const IncidenceBank b = incidence_from(a(r), r[chi], r[gamma], tol);
+      if (mu) check_loop(a(r), {r[chi], r[gamma], r[*mu]}, b.incidence, tol);
       return State{a(r), b.incidence, Path{r[chi], r[gamma], b.mu}};
     };
   } else if (att && io::all_known(ned_velocity, known)) {
@@ -198,6 +201,7 @@ Records read_records(int fd) {
 struct Legend {
   int precision = 0;
   bool heading360 = false, radians = false;
+  bool same_units = true;  ///< --input-units = --output-units: an input is printed as given
   std::string text(const std::string& name, double v, bool input) const {
     if (!input && !radians) {
       const io::Wrap w = angle_out(name).wrap;
@@ -224,7 +228,9 @@ std::optional<io::Drawing> drawing_of(const Records& recs, const std::vector<std
   auto get = [&](const std::string& name) -> std::optional<double> {
     const auto v = field(prefix + name);
     if (!v) return std::nullopt;
-    const auto given = field(name);  // an input of the row: printed as it was given
+    // an input of the row is printed as it was given, when it is in the
+    // legend's unit; otherwise the result, in the output unit
+    const auto given = legend.same_units ? field(name) : std::nullopt;
     d.printed.emplace_back(name, legend.text(name, given ? *given : *v, given.has_value()));
     return legend.radians ? to_degrees(*v) : *v;
   };
@@ -310,6 +316,7 @@ std::optional<int> run_draw(const Draw& c, const Globals& g, const std::vector<s
     if (io::is_sweep(text) && !numbered_files)
       throw io::UsageError(fmt::format(
           "draw: --{} {} is a sweep, one picture per value: put {{n}} in --output (--output state-{{n}}.svg)", name, text));
+  if (!c.output.empty()) check_output_directory("--output", numbered(c.output, 1));
   std::string rsvg;
   if (ends_with(c.output, ".png")) {
     rsvg = find_in_path("rsvg-convert");
@@ -348,19 +355,16 @@ std::optional<int> run_draw(const Draw& c, const Globals& g, const std::vector<s
   legend.precision = g.precision;
   legend.heading360 = opt.units.heading360;
   legend.radians = opt.units.output_radians;
+  legend.same_units = opt.units.input_radians == opt.units.output_radians;
   base.unit = legend.radians ? "rad" : "deg";
   const bool frames_asked = c.frames_option && c.frames_option->count() > 0;
   for (std::size_t k = 0; k < recs.rows.size(); ++k) {
     const auto d = drawing_of(recs, recs.rows[k], base, legend, frames_asked);
     if (!d) {  // a failed row has no picture: not an old one either
-      if (numbered_files) ::unlink(numbered(c.output, k + 1).c_str());
+      if (!c.output.empty()) ::unlink(numbered(c.output, k + 1).c_str());
       continue;
     }
-    try {
-      if (!write_picture(io::svg(*d), numbered(c.output, k + 1), rsvg)) return 1;
-    } catch (const io::BrokenPipe&) {
-      return status;
-    }
+    if (!write_picture(io::svg(*d), numbered(c.output, k + 1), rsvg)) return 1;
   }
   return status;
 }

@@ -2,11 +2,8 @@
 // Copyright (c) 2026 the aeroframe authors
 #include "plot.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/ioctl.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -18,8 +15,6 @@
 #include "aeroframe/io/names.hpp"
 #include "aeroframe/io/sweep.hpp"
 #include "programs.hpp"
-
-extern char** environ;
 
 namespace aeroframe::cli {
 
@@ -73,25 +68,10 @@ class Gnuplot {
   /// With `capture`, gnuplot's standard output comes back through
   /// copy_output() (to drop the form feed that starts a text plot).
   Gnuplot(const std::string& path, bool capture) {
-    int in[2], out[2] = {-1, -1};
-    if (::pipe2(in, O_CLOEXEC) != 0 || (capture && ::pipe2(out, O_CLOEXEC) != 0))
-      throw Error(fmt::format("cannot make a pipe: {}", std::strerror(errno)));
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_adddup2(&fa, in[0], 0);
-    if (capture) posix_spawn_file_actions_adddup2(&fa, out[1], 1);
-    char* argv[] = {const_cast<char*>("gnuplot"), nullptr};
-    const int rc = ::posix_spawn(&pid_, path.c_str(), &fa, nullptr, argv, environ);
-    posix_spawn_file_actions_destroy(&fa);
-    ::close(in[0]);
-    if (capture) ::close(out[1]);
-    if (rc != 0) {
-      ::close(in[1]);
-      if (capture) ::close(out[0]);
-      throw Error(fmt::format("cannot run {}: {}", path, std::strerror(rc)));
-    }
-    fd_ = in[1];
-    out_ = out[0];
+    const Child c = spawn(path, {}, capture);
+    pid_ = c.pid;
+    fd_ = c.to;
+    out_ = c.from;
   }
   /// Ends the script, then copies gnuplot's output to `to`, less a leading
   /// form feed.  Throws as io::Writer does.
@@ -128,16 +108,13 @@ class Gnuplot {
     if (out_ >= 0) ::close(out_);
     out_ = -1;
     if (pid_ <= 0) return status_;
-    int st = 0;
-    while (::waitpid(pid_, &st, 0) < 0 && errno == EINTR) {
-    }
+    status_ = wait_for(pid_);
     pid_ = 0;
-    status_ = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
     return status_;
   }
 
  private:
-  pid_t pid_ = 0;
+  int pid_ = 0;
   int fd_ = -1, out_ = -1;
   int status_ = 0;
 };
@@ -164,15 +141,7 @@ int run_plot(const io::Planner& plan, const std::vector<std::pair<std::string, s
     x = swept[0];
   }
   const std::string term = terminal(g.plot_output, opt.out_fd);
-  if (!g.plot_output.empty()) {  // a file that cannot be written is a usage error, before any row
-    const auto slash = g.plot_output.rfind('/');
-    const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : g.plot_output.substr(0, slash);
-    struct stat st {};
-    if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-      throw io::UsageError(fmt::format("--plot-output {}: no such directory {}", g.plot_output, dir));
-    if (::access(dir.c_str(), W_OK) != 0)
-      throw io::UsageError(fmt::format("--plot-output {}: cannot write in {}: {}", g.plot_output, dir, std::strerror(errno)));
-  }
+  if (!g.plot_output.empty()) check_output_directory("--plot-output", g.plot_output);
   const std::string gnuplot = find_in_path("gnuplot");
   if (gnuplot.empty()) {
     std::fprintf(stderr, "aeroframe: --plot draws with gnuplot, which is not on the PATH: install it (Debian: "

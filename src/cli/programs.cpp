@@ -9,12 +9,12 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <fmt/format.h>
 
 #include "aeroframe/error.hpp"
+#include "aeroframe/io/engine.hpp"
 
 extern char** environ;
 
@@ -37,34 +37,61 @@ std::string find_in_path(const std::string& name) {
   return {};
 }
 
-int run_with_input(const std::string& path, const std::vector<std::string>& args, const std::string& input) {
-  int in[2];
+void check_output_directory(const std::string& option, const std::string& file) {
+  const auto slash = file.rfind('/');
+  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : file.substr(0, slash);
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    throw io::UsageError(fmt::format("{} {}: no such directory {}", option, file, dir));
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw io::UsageError(fmt::format("{} {}: cannot write in {}: {}", option, file, dir, std::strerror(errno)));
+}
+
+Child spawn(const std::string& path, const std::vector<std::string>& args, bool capture) {
+  int in[2], out[2] = {-1, -1};
   if (::pipe2(in, O_CLOEXEC) != 0) throw Error(fmt::format("cannot make a pipe: {}", std::strerror(errno)));
-  std::vector<char*> argv;
+  if (capture && ::pipe2(out, O_CLOEXEC) != 0) {
+    ::close(in[0]);
+    ::close(in[1]);
+    throw Error(fmt::format("cannot make a pipe: {}", std::strerror(errno)));
+  }
   std::string name = path.substr(path.rfind('/') + 1);
-  argv.push_back(name.data());
   std::vector<std::string> copy = args;
+  std::vector<char*> argv = {name.data()};
   for (std::string& a : copy) argv.push_back(a.data());
   argv.push_back(nullptr);
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_adddup2(&fa, in[0], 0);
+  if (capture) posix_spawn_file_actions_adddup2(&fa, out[1], 1);
   pid_t pid = 0;
   const int rc = ::posix_spawn(&pid, path.c_str(), &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
   ::close(in[0]);
+  if (capture) ::close(out[1]);
   if (rc != 0) {
     ::close(in[1]);
+    if (capture) ::close(out[0]);
     throw Error(fmt::format("cannot run {}: {}", path, std::strerror(rc)));
   }
-  // a program that stops reading early must not kill us with SIGPIPE
-  struct sigaction ignore {}, old {};
-  ignore.sa_handler = SIG_IGN;
-  ::sigaction(SIGPIPE, &ignore, &old);
+  return {pid, in[1], out[0]};
+}
+
+int wait_for(int pid) {
+  int st = 0;
+  while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+int run_with_input(const std::string& path, const std::vector<std::string>& args, const std::string& input) {
+  const Child child = spawn(path, args, false);
+  // SIGPIPE is ignored by the whole program (app.cpp): a child that stops
+  // reading early is EPIPE here
   std::size_t done = 0;
   int write_error = 0;
   while (done < input.size()) {
-    const ssize_t n = ::write(in[1], input.data() + done, input.size() - done);
+    const ssize_t n = ::write(child.to, input.data() + done, input.size() - done);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       write_error = errno;
@@ -72,13 +99,10 @@ int run_with_input(const std::string& path, const std::vector<std::string>& args
     }
     done += static_cast<std::size_t>(n);
   }
-  ::close(in[1]);
-  ::sigaction(SIGPIPE, &old, nullptr);
-  int st = 0;
-  while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
-  }
-  const int status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  if (write_error && status == 0) throw Error(fmt::format("writing to {}: {}", name, std::strerror(write_error)));
+  ::close(child.to);
+  const int status = wait_for(child.pid);
+  if (write_error && status == 0)
+    throw Error(fmt::format("writing to {}: {}", path.substr(path.rfind('/') + 1), std::strerror(write_error)));
   return status;
 }
 

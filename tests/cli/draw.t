@@ -105,3 +105,22 @@ $ aeroframe draw --theta 0 --phi 0
 $ aeroframe draw --psi 0 --theta 0 --phi 0 --alpha 3 | grep -c '<svg'
 1
 2> aeroframe: warning: alpha is not used here (this takes psi, theta, phi); it is ignored
+
+# mixed units: a given input is in another unit than the legend's, so the legend shows the result (rad)
+$ aeroframe --input-units deg --output-units rad draw --psi 30 --theta 0 --phi 0 --precision 6 | grep -o '<title>[^<]*</title>'
+<title>aeroframe draw: attitude (0 → b): psi 0.523599 rad, theta 0 rad, phi 0 rad</title>
+
+# mu given with the attitude and chi gamma is checked, as angles --to incidence checks it
+$ aeroframe draw --psi 0 --theta 0 --phi 0 --chi 10 --gamma 0 --mu 50
+2> aeroframe: attitude, path and incidence disagree: T_0a T_ai T_ib T_b0 differs from I by 0.754, more than the tolerance 1e-09 (--tol)
+[1]
+
+# a failed row leaves no file, not an old one either
+$ aeroframe draw --psi 0 --theta 0 --phi 0 --output old.svg && aeroframe draw --psi 0 --theta 95 --phi 0 --output old.svg; ls old.svg
+2> aeroframe: theta: 95 is out of range: |theta| must be at most 90 degrees
+2> ls: cannot access 'old.svg': No such file or directory
+[2]
+
+$ aeroframe draw --psi 0 --theta 0 --phi 0 --output no/such/dir/x.svg
+2> aeroframe: --output no/such/dir/x.svg: no such directory no/such/dir
+[2]

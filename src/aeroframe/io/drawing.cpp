@@ -95,7 +95,8 @@ class Canvas {
   }
   /// The arc r (cos t a + sin t b), t from 0 to `angle` degrees, an
   /// arrowhead at its end (the sense of the angle), and its label.
-  void arc(const Vec3& a, const Vec3& b, double angle, double r, const char* colour, const std::string& label) {
+  void arc(const Vec3& a, const Vec3& b, double angle, double r, const char* colour, const std::string& label,
+           const char* id) {
     if (std::fabs(angle) < 0.5) {  // too small to draw: the label at the reference
       label_at(a * r, 1.12, label, colour);
       return;
@@ -110,8 +111,8 @@ class Canvas {
       d += fmt::format("{}{:.2f},{:.2f}", k ? " L" : "M", p.x, p.y);
     }
     body_ += fmt::format(
-        "<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.6\" marker-end=\"url(#arrow-{})\"/>\n", d,
-        colour, colour_id(colour));
+        "<path id=\"arc-{}\" d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.6\" marker-end=\"url(#arrow-{})\"/>\n",
+        id, d, colour, colour_id(colour));
     double s, c;
     sincosd(angle / 2, s, c);
     label_at(r * (c * a + s * b), 1.16, label, colour);
@@ -230,9 +231,9 @@ std::string svg(const Drawing& d) {
     const Vec3 h(cp, sp, 0), y2(-sp, cp, 0), z2(st * cp, st * sp, ct);
     c.dashed(h, grey);
     c.dashed(y2 * 0.8, grey);
-    c.arc(Vec3::UnitX(), Vec3::UnitY(), a.psi, 0.3, attitude_colour, "ψ");
-    c.arc(h, up, a.theta, 0.52, attitude_colour, "θ");
-    c.arc(y2, z2, a.phi, 0.42, attitude_colour, "φ");
+    c.arc(Vec3::UnitX(), Vec3::UnitY(), a.psi, 0.3, attitude_colour, "ψ", "psi");
+    c.arc(h, up, a.theta, 0.52, attitude_colour, "θ", "theta");
+    c.arc(y2, z2, a.phi, 0.42, attitude_colour, "φ", "phi");
   }
   if (d.earth && d.aero && A0) {  // chi, gamma, mu, from the path angles of T_a0
     const Path p = d.path ? *d.path : path_from(*d.attitude, *d.incidence, 1e-9);
@@ -241,15 +242,19 @@ std::string svg(const Drawing& d) {
     sincosd(p.gamma, sg, cg);
     const Vec3 h(cc, sc, 0), y2(-sc, cc, 0), z2(sg * cc, sg * sc, cg);
     c.dashed(h, "#c8a0a0");
-    c.arc(Vec3::UnitX(), Vec3::UnitY(), p.chi, 0.4, path_colour, "χ");
-    c.arc(h, up, p.gamma, 0.64, path_colour, "γ");
-    c.arc(y2, z2, p.mu, 0.5, path_colour, "μ");
+    c.dashed(y2 * 0.8, "#c8a0a0");
+    c.arc(Vec3::UnitX(), Vec3::UnitY(), p.chi, 0.4, path_colour, "χ", "chi");
+    c.arc(h, up, p.gamma, 0.64, path_colour, "γ", "gamma");
+    c.arc(y2, z2, p.mu, 0.5, path_colour, "μ", "mu");
   }
-  if (d.body && d.aero && B0 && I0) {  // alpha from x_b to x_i, beta from x_i to x_a
+  // alpha from x_b to x_i (b drawn, and a or i), beta from x_i to x_a (a
+  // drawn, and b or i); x_i dashed when i is not drawn
+  const bool alpha_arc = d.body && (d.aero || d.stability), beta_arc = d.aero && (d.body || d.stability);
+  if (B0 && I0 && (alpha_arc || beta_arc)) {
     const Vec3 xb = row(*B0, 0), yb = row(*B0, 1), zb = row(*B0, 2), xi = row(*I0, 0);
     if (!d.stability) c.dashed(xi * 0.95, incidence_colour);
-    c.arc(xb, zb, d.incidence->alpha, 0.78, incidence_colour, "α");
-    c.arc(xi, yb, d.incidence->beta, 0.9, incidence_colour, "β");
+    if (alpha_arc) c.arc(xb, zb, d.incidence->alpha, 0.78, incidence_colour, "α", "alpha");
+    if (beta_arc) c.arc(xi, yb, d.incidence->beta, 0.9, incidence_colour, "β", "beta");
   }
   // y_i is y_b (T_bi turns about it) and z_i is z_a (T_ia turns about it):
   // drawn once, named twice
