@@ -171,6 +171,6 @@ complete -c aeroframe -n '__fish_seen_subcommand_from draw' -l wd -x -d 'wind ve
 complete -c aeroframe -n '__fish_seen_subcommand_from draw' -l frames -x -d 'the frames drawn, of 0 b a i (default 0,b,a)'
 complete -c aeroframe -n '__fish_seen_subcommand_from draw' -l view -x -d 'AZIMUTH,ELEVATION of the eye in degrees (default 135,30: north to the upper right)'
 complete -c aeroframe -n '__fish_seen_subcommand_from draw' -l aircraft -d 'a simple aircraft along the body axes'
-complete -c aeroframe -n '__fish_seen_subcommand_from draw' -l output -x -d 'FILE.svg or FILE.png (default: SVG on standard output); {n}: the state\'s number'
+complete -c aeroframe -n '__fish_seen_subcommand_from draw' -l output -x -d 'FILE.svg or FILE.png (default: SVG on standard output); {n}: the row\'s number'
 complete -c aeroframe -n '__fish_seen_subcommand_from completion' -s h -l help -d 'Print this help message and exit'
 complete -c aeroframe -n '__fish_seen_subcommand_from completion' -a 'bash zsh fish'

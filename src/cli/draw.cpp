@@ -344,9 +344,7 @@ std::optional<int> run_draw(const Draw& c, const Globals& g, const std::vector<s
     ~Close() { ::close(fd); }
   } closer{fd};
   opt.out_fd = fd;
-  const double tol = g.tol;
-  const io::Planner plan = with_attitude_forms([tol](const io::Known& k) { return state(k, tol); }, g);
-  int status = io::run(plan, values, opt);
+  int status = io::run(c.planner(g), values, opt);
   const Records recs = read_records(fd);
   if (recs.rows.size() > 1 && !numbered_files)
     throw io::UsageError(fmt::format(
@@ -377,7 +375,7 @@ Command& add_draw(CLI::App& root, Globals&, Commands& all) {
 chi gamma, attitude and velocities, or the attitude alone), completed by the
 same conversions.  SVG on standard output, or --output FILE.svg|FILE.png
 (PNG through rsvg-convert, Debian librsvg2-bin).  Several states (a sweep,
-batch rows): --output with {n}, the state's number from 1.
+batch input): --output with {n}, the row's number from 1.
 Examples:
   aeroframe draw --psi 30 --theta 12 --phi 25 --alpha 6 --beta 4 --output turn.svg
   aeroframe draw --psi 0 --theta 0 --phi 0 --alpha 0 --beta 10 --aircraft --output fin.png)");
@@ -387,7 +385,7 @@ Examples:
   app->add_option("--view", d.view, "AZIMUTH,ELEVATION of the eye in degrees (default 135,30: north to the upper right)")
       ->group("Output");
   app->add_flag("--aircraft", d.aircraft, "a simple aircraft along the body axes")->group("Output");
-  app->add_option("--output", d.output, "FILE.svg or FILE.png (default: SVG on standard output); {n}: the state's number")
+  app->add_option("--output", d.output, "FILE.svg or FILE.png (default: SVG on standard output); {n}: the row's number")
       ->group("Output");
   d.run_instead = [&d](const Globals& g, const std::vector<std::pair<std::string, std::string>>& values) {
     return run_draw(d, g, values);
