@@ -145,8 +145,8 @@ def check_state(name, state, view, d):
             expect(end is not None and abs(end - L) <= 2,
                    f"{name}: {key} ends {'nowhere near' if end is None else f'{end - L:+.1f} px from'} its tip "
                    f"({tip[0]:.1f}, {tip[1]:.1f})")
-    # the text: valid XML (xmllint, when libxml2-utils is there), a title and
-    # a description, each angle as printed
+    # the text: valid XML (xmllint: libxml2-utils, which the README installs),
+    # a title and a description, each angle as printed
     if shutil.which("xmllint"):
         r = subprocess.run(["xmllint", "--noout", svg], capture_output=True, text=True)
         expect(r.returncode == 0, f"{name}: xmllint: {r.stderr}")
