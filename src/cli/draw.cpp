@@ -253,14 +253,6 @@ std::string numbered(const std::string& pattern, std::size_t n) {
   return s;
 }
 
-bool ends_with(const std::string& s, const char* tail) {
-  const std::size_t n = std::strlen(tail);
-  if (s.size() < n) return false;
-  for (std::size_t k = 0; k < n; ++k)
-    if (std::tolower(static_cast<unsigned char>(s[s.size() - n + k])) != tail[k]) return false;
-  return true;
-}
-
 // Writes one picture: SVG to standard output or a file, PNG through
 // rsvg-convert.  Returns false (the message said) when it fails.
 bool write_picture(const std::string& svg, const std::string& path, const std::string& rsvg) {
@@ -284,11 +276,12 @@ bool write_picture(const std::string& svg, const std::string& path, const std::s
   }
   bool ok = true;
   try {
-    io::Writer w(fd);
-    w.put(svg);
-    w.flush();
-  } catch (const Error& e) {
+    io::write_all(fd, svg);
+  } catch (const io::WriteError& e) {
     std::fprintf(stderr, "aeroframe: %s: %s\n", path.c_str(), e.what());
+    ok = false;
+  } catch (const io::BrokenPipe&) {  // a FIFO whose reader has gone
+    std::fprintf(stderr, "aeroframe: %s: %s\n", path.c_str(), std::strerror(EPIPE));
     ok = false;
   }
   if (::close(fd) != 0 && ok) {
@@ -304,7 +297,8 @@ std::optional<int> run_draw(const Draw& c, const Globals& g, const std::vector<s
   base.view = parse_view(c.view);
   parse_frames(c.frames, base);
   base.aircraft = c.aircraft;
-  if (!c.output.empty() && !ends_with(c.output, ".svg") && !ends_with(c.output, ".png"))
+  const std::string ext = file_extension(c.output);
+  if (!c.output.empty() && ext != "svg" && ext != "png")
     throw io::UsageError(fmt::format("--output: a FILE.svg or FILE.png, not \"{}\"", c.output));
   if (!g.fields.empty() || g.format != "auto" || !g.plot.empty() || !g.plot_x.empty() || !g.plot_output.empty() ||
       !g.chunk.empty() || !g.keep.empty())
@@ -318,7 +312,7 @@ std::optional<int> run_draw(const Draw& c, const Globals& g, const std::vector<s
           "draw: --{} {} is a sweep, one picture per value: put {{n}} in --output (--output state-{{n}}.svg)", name, text));
   if (!c.output.empty()) check_output_directory("--output", numbered(c.output, 1));
   std::string rsvg;
-  if (ends_with(c.output, ".png")) {
+  if (ext == "png") {
     rsvg = find_in_path("rsvg-convert");
     if (rsvg.empty()) {
       std::fprintf(stderr, "aeroframe: draw --output FILE.png converts with rsvg-convert, which is not on the PATH: "

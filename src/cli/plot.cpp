@@ -42,9 +42,7 @@ std::string unit_label(io::Unit u, bool radians) {
 // The terminal: a file by its extension, or text sized to the terminal.
 std::string terminal(const std::string& output, int out_fd) {
   if (!output.empty()) {
-    const auto dot = output.rfind('.');
-    std::string ext = dot == std::string::npos ? "" : output.substr(dot + 1);
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const std::string ext = file_extension(output);
     if (ext == "svg") return "svg size 800,500 noenhanced font 'sans,12' background rgb 'white'";
     if (ext == "png") return "pngcairo size 800,500 noenhanced font 'sans,10'";
     throw io::UsageError(fmt::format("--plot-output: a FILE.svg or FILE.png, not \"{}\"", output));

@@ -8,12 +8,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <fmt/format.h>
 
 #include "aeroframe/error.hpp"
+#include "aeroframe/io/buffer.hpp"
 #include "aeroframe/io/engine.hpp"
 
 extern char** environ;
@@ -35,6 +37,14 @@ std::string find_in_path(const std::string& name) {
     start = end + 1;
   }
   return {};
+}
+
+std::string file_extension(const std::string& path) {
+  const auto slash = path.rfind('/'), dot = path.rfind('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return {};
+  std::string ext = path.substr(dot + 1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
 }
 
 void check_output_directory(const std::string& option, const std::string& file) {
@@ -87,22 +97,20 @@ int wait_for(int pid) {
 int run_with_input(const std::string& path, const std::vector<std::string>& args, const std::string& input) {
   const Child child = spawn(path, args, false);
   // SIGPIPE is ignored by the whole program (app.cpp): a child that stops
-  // reading early is EPIPE here
-  std::size_t done = 0;
-  int write_error = 0;
-  while (done < input.size()) {
-    const ssize_t n = ::write(child.to, input.data() + done, input.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      write_error = errno;
-      break;
-    }
-    done += static_cast<std::size_t>(n);
+  // reading early is BrokenPipe here; either failure counts only when the
+  // child says it succeeded
+  std::string write_error;
+  try {
+    io::write_all(child.to, input);
+  } catch (const io::BrokenPipe&) {
+    write_error = std::strerror(EPIPE);
+  } catch (const io::WriteError& e) {
+    write_error = e.what();
   }
   ::close(child.to);
   const int status = wait_for(child.pid);
-  if (write_error && status == 0)
-    throw Error(fmt::format("writing to {}: {}", path.substr(path.rfind('/') + 1), std::strerror(write_error)));
+  if (!write_error.empty() && status == 0)
+    throw Error(fmt::format("writing to {}: {}", path.substr(path.rfind('/') + 1), write_error));
   return status;
 }
 

@@ -12,6 +12,10 @@ namespace aeroframe::cli {
 /// The full path of an executable `name` on $PATH ("" when there is none).
 std::string find_in_path(const std::string& name);
 
+/// The extension of the file name in `path`, lower case, without the dot
+/// ("" when there is none): "svg" for "out/Turn.SVG".
+std::string file_extension(const std::string& path);
+
 /// A file that cannot be written is a usage error, before any row: its
 /// directory must exist and be writable.
 /// @throws io::UsageError naming `option`.

@@ -79,20 +79,10 @@ class Canvas {
   /// A line from the origin to v, with an arrowhead whose point is at v.
   void axis(const Vec3& v, const char* colour, const std::string& label, double width) {
     marker(colour);
-    const Pixel o = at(Vec3::Zero()), p = at(v);
-    body_ += fmt::format(
-        "<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-width=\"{}\" "
-        "marker-end=\"url(#arrow-{})\"/>\n",
-        o.x, o.y, p.x, p.y, colour, width, colour_id(colour));
+    line(v, colour, width, fmt::format(" marker-end=\"url(#arrow-{})\"", colour_id(colour)));
     label_at(v, 1.14, label, text_colour);
   }
-  void dashed(const Vec3& v, const char* colour) {
-    const Pixel o = at(Vec3::Zero()), p = at(v);
-    body_ += fmt::format(
-        "<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-width=\"1\" "
-        "stroke-dasharray=\"4 3\"/>\n",
-        o.x, o.y, p.x, p.y, colour);
-  }
+  void dashed(const Vec3& v, const char* colour) { line(v, colour, 1, " stroke-dasharray=\"4 3\""); }
   /// The arc r (cos t a + sin t b), t from 0 to `angle` degrees, an
   /// arrowhead at its end (the sense of the angle), and its label.
   void arc(const Vec3& a, const Vec3& b, double angle, double r, const char* colour, const std::string& label,
@@ -141,6 +131,12 @@ class Canvas {
   const std::string& body() const { return body_; }
 
  private:
+  // a line from the origin to v
+  void line(const Vec3& v, const char* colour, double width, const std::string& extra) {
+    const Pixel o = at(Vec3::Zero()), p = at(v);
+    body_ += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-width=\"{}\"{}/>\n",
+                         o.x, o.y, p.x, p.y, colour, width, extra);
+  }
   // a label beyond the point v (pushed out from the origin by `out`)
   void label_at(const Vec3& v, double out, const std::string& t, const char* colour) {
     const Pixel o = at(Vec3::Zero()), p = at(v);
