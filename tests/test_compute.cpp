@@ -99,7 +99,7 @@ double wrapped(Wrap wrap, double value, Units u = {}) {
 
 }  // namespace
 
-TEST_CASE("compute: degrees in and out by default; the record holds inputs then results", "[compute]") {
+TEST_CASE("compute: degrees in and out by default, the record holds inputs then results", "[compute]") {
   auto seen = std::make_shared<Seen>();
   Run r(pass_through(seen), rows(3));
   CHECK(r.stage.inputs() == 3);
@@ -136,7 +136,7 @@ TEST_CASE("compute: radians in: the kernel sees degrees, the record keeps the in
   CHECK(r.out(3) == 1);
 }
 
-TEST_CASE("compute: radians out; flags and plain values unconverted", "[compute]") {
+TEST_CASE("compute: radians out, flags and plain values unconverted", "[compute]") {
   auto seen = std::make_shared<Seen>();
   Units u;
   u.output_radians = true;

@@ -266,7 +266,7 @@ TEST_CASE("air_data: V and beta of tiny, huge and subnormal components") {
   CHECK(air_data({tiny, 1e300, 0}).incidence.beta == 90);
 }
 
-TEST_CASE("path_from_velocity: V and gamma of tiny, huge and subnormal components; wind overflow") {
+TEST_CASE("path_from_velocity: V and gamma of tiny, huge and subnormal components, wind overflow") {
   using Catch::Matchers::WithinRel;
   constexpr double eps = std::numeric_limits<double>::epsilon();
   // ground (3, 4, -12) s: V = 13 s, chi = atan2(4, 3), gamma = atan(12/5) (climbing)

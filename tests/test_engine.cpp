@@ -64,7 +64,7 @@ TEST_CASE("one row from the command line, as a table") {
   CHECK(r.err.empty());
 }
 
-TEST_CASE("sweeps give a streaming table; --fields selects and orders") {
+TEST_CASE("sweeps give a streaming table, --fields selects and orders") {
   RunOptions opt;
   opt.fields = {"s", "x"};
   opt.format = OutputFormat::csv;
@@ -75,7 +75,7 @@ TEST_CASE("sweeps give a streaming table; --fields selects and orders") {
                     Equals("--fields: unknown field \"nope\" (available: x,y,s,big)"));
 }
 
-TEST_CASE("units: radians in and out; kernels see degrees") {
+TEST_CASE("units: radians in and out, kernels see degrees") {
   RunOptions opt;
   opt.units.input_radians = opt.units.output_radians = true;
   opt.format = OutputFormat::csv;
@@ -93,7 +93,7 @@ TEST_CASE("usage errors: a value twice, a bad number, a column also given as opt
   CHECK_THROWS_AS(run_toy("", opt, {{"x", "1"}}), MissingInputs);
 }
 
-TEST_CASE("command-line constants join every batch row; default output follows the input") {
+TEST_CASE("command-line constants join every batch row, default output follows the input") {
   RunOptions opt;
   const Result r = run_toy("x\n1\n2\n", opt, {{"y", "10"}});
   CHECK(r.status == 0);

@@ -49,7 +49,7 @@ TEST_CASE("fin: the root solves the quadratic and gives Cy_beta beta along y_b")
   }
 }
 
-TEST_CASE("fin: exact at beta = 0 and at k = 0; the physical root tends to Cy_beta beta") {
+TEST_CASE("fin: exact at beta = 0 and at k = 0, the physical root tends to Cy_beta beta") {
   const FinResult z = fin(-1.5, 0.3, 0.2, 0);
   CHECK(z.cy_a == 0);
   CHECK(z.cx == 0.3);
@@ -76,7 +76,7 @@ TEST_CASE("fin: Cy_beta per degree, and no real root is an error naming the disc
   CHECK_THROWS_WITH(fin(30, 0.3, 50, 20), Contains("is negative"));
 }
 
-TEST_CASE("wind and body coefficients: beta = 0 gives the textbook CL and CD; round trip") {
+TEST_CASE("wind and body coefficients: beta = 0 gives the textbook CL and CD, round trip") {
   const double alpha = GENERATE(take(20, random(-30.0, 30.0)));
   const WindCoefficients w{0.03, 0, 0.5};
   const BodyCoefficients b = body_from_wind(w, {alpha, 0});
@@ -193,7 +193,7 @@ TEST_CASE("fin: a far root beyond the largest double is absent, and says so") {
   CHECK(!lin.other_root_overflows);
 }
 
-TEST_CASE("fin: no spurious overflow in 4 k and 2 k; outputs that overflow are errors naming them") {
+TEST_CASE("fin: no spurious overflow in 4 k and 2 k, outputs that overflow are errors naming them") {
   // k = 1e308 at beta = 0: 4 k sin beta was inf * 0 = NaN; the equation is linear, cy_a = 0
   const FinResult z = fin(-1.5, 0.3, 1e308, 0);
   CHECK(z.cy_a == 0);

@@ -150,7 +150,7 @@ TEST_CASE("bad CSV rows keep their place and say what is wrong") {
   CHECK(rows[6].error == "unterminated quoted field");
 }
 
-TEST_CASE("TSV and whitespace input; headerless input with --columns") {
+TEST_CASE("TSV and whitespace input, headerless input with --columns") {
   CHECK(parse("a\tb\n1\t2\n").rows[0].values == std::vector<double>{1, 2});
   CHECK(parse("a b\n  1   2  \n").rows[0].values == std::vector<double>{1, 2});
   const auto p = parse("1,2\n3,4\n", InputFormat::csv, {"x", "y"});
@@ -160,7 +160,7 @@ TEST_CASE("TSV and whitespace input; headerless input with --columns") {
   CHECK(p.rows[1].values == std::vector<double>{3, 4});
 }
 
-TEST_CASE("headers: any names as written; data is not a header") {
+TEST_CASE("headers: any names as written, data is not a header") {
   CHECK(parse("Phi (deg),\"a,b\",,time\n1,2,3,4\n").names ==
         std::vector<std::string>{"Phi (deg)", "a,b", "", "time"});
   CHECK(parse("a,a\n1,2\n").rows[0].values == std::vector<double>{1, 2});  // a repeat: fine until used
@@ -173,7 +173,7 @@ TEST_CASE("headers: any names as written; data is not a header") {
   CHECK_THROWS_WITH(parse("{\"a\":1}\n", InputFormat::automatic, {"a"}), Contains("--columns is for delimited"));
 }
 
-TEST_CASE("NDJSON: the keys of the first records are the columns; wrong types are row errors") {
+TEST_CASE("NDJSON: the keys of the first records are the columns, wrong types are row errors") {
   const auto p = parse(
       "{\"psi\":30,\"theta\":10}\n"
       "{\"theta\":2,\"psi\":1}\n"
@@ -208,7 +208,7 @@ TEST_CASE("NDJSON: the keys of the first records are the columns; wrong types ar
   CHECK(rows[10].error == "not a JSON object but an array");
   CHECK_THAT(rows[11].error, Contains("not valid JSON"));  // trailing junk
   CHECK(rows[12].error == "psi: expected a number, got a boolean");
-  CHECK_THAT(rows[13].error, Contains("psi: not a finite number"));
+  CHECK(rows[13].error == "psi: out of the range of a double: \"1e400\"");
   CHECK(rows[13].line == 14);
 }
 
@@ -252,7 +252,7 @@ TEST_CASE("a 3 MB line is read whole") {
   CHECK(p.rows[1].line == 3);
 }
 
-TEST_CASE("csv_ends_open: a quote opens a field only at its start; \"\" inside is a quote") {
+TEST_CASE("csv_ends_open: a quote opens a field only at its start, \"\" inside is a quote") {
   CHECK(csv_ends_open("a,\"b", false));
   CHECK(csv_ends_open("a,  \"b", false));     // blanks before the quote
   CHECK(csv_ends_open("a,\"b\"\"c", false));  // "" is a quote, the field goes on

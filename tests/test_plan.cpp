@@ -118,7 +118,7 @@ TEST_CASE("parse_values: a name twice, a bad number, a bad sweep, too many rows"
 
 // ------------------------------------------------------------ read_columns
 
-TEST_CASE("read_columns: CSV, TSV and blanks; the header consumed, the names as written", "[plan]") {
+TEST_CASE("read_columns: CSV, TSV and blanks, the header consumed, the names as written", "[plan]") {
   {
     TempFile f("# a comment\n\nPsi, theta ,\"phi (deg)\"\r\n30,10,20\n");
     InputReader r(f.fd(), 5);  // reads smaller than the header
@@ -217,7 +217,7 @@ TEST_CASE("read_columns: an NDJSON record without a final newline", "[plan]") {
   CHECK(c.names == Names{"psi", "theta"});
 }
 
-TEST_CASE("read_columns: a JSON array's keys, nothing consumed; an empty array", "[plan]") {
+TEST_CASE("read_columns: a JSON array's keys, nothing consumed, an empty array", "[plan]") {
   TempFile f("[\n {\"a\": 1},\n {\"b\": 2, \"a\": 3}\n]\n");
   InputReader r(f.fd());
   const InputColumns c = read_columns(r, InputFormat::automatic, {});
@@ -366,7 +366,7 @@ TEST_CASE("bind_columns: a missing column gives the hint of names.hpp", "[plan]"
   CHECK_THROWS_WITH(bind(bad, {"psi"}), Equals("unknown frame q"));
 }
 
-TEST_CASE("bind_columns: --keep by name, #N, any case, all; unknown", "[plan]") {
+TEST_CASE("bind_columns: --keep by name, #N, any case, all, unknown", "[plan]") {
   const Names cols{"time", "psi", "theta", "Label"};
   CHECK(bind(euler_planner(), cols, {}, {"time"}).kept == std::vector<std::size_t>{0});
   CHECK(bind(euler_planner(), cols, {}, {"#4", "time"}).kept == std::vector<std::size_t>{3, 0});  // in the order asked
@@ -456,7 +456,7 @@ TEST_CASE("plan_record: --fields chooses and orders", "[plan]") {
   CHECK(rec[1].kind == OutColumn::Kind::text);
 }
 
-TEST_CASE("plan_record: exact names before normalised ones; inputs and results before kept columns", "[plan]") {
+TEST_CASE("plan_record: exact names before normalised ones, inputs and results before kept columns", "[plan]") {
   // v (an input) and V (a result, airspeed)
   const Planner p = [](const Known&) {
     Spec s;

@@ -80,7 +80,7 @@ TEST_CASE("small-angle aerodynamic rates: pa and ra second order, qa drops -p si
   CHECK(aero_rates_approx(2, 0, 3, 1, {10, 5, 8}).q == 2);
 }
 
-TEST_CASE("rates: the singular case carries the tolerance tag; inputs are checked and named per set") {
+TEST_CASE("rates: the singular case carries the tolerance tag, inputs are checked and named per set") {
   try {
     (void)euler_rates(10, 90, {1, 2, 3}, 1e-9, attitude_euler_names);
     FAIL("no Error");

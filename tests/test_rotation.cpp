@@ -185,7 +185,7 @@ TEST_CASE("check_rotation accepts rotations and says by how much others fail") {
 }
 
 
-TEST_CASE("elementary and Euler matrices refuse non-finite angles; check_rotation is tagged") {
+TEST_CASE("elementary and Euler matrices refuse non-finite angles, check_rotation is tagged") {
   CHECK_THROWS_WITH(Tx(NAN), Equals("angle is not a finite number"));
   CHECK_THROWS_WITH(T_axis(Axis::z, INFINITY), Equals("angle is not a finite number"));
   CHECK_THROWS_WITH(euler_matrix(Sequence::parse("zyx"), 0, NAN, 0), Equals("angle2 is not a finite number"));

@@ -74,7 +74,7 @@ TEST_CASE("every sequence and every frame pair, evaluated, is the numeric matrix
   }
 }
 
-TEST_CASE("a/0 through b is T_ab T_b0 with five angles; via an end frame is an error") {
+TEST_CASE("a/0 through b is T_ab T_b0 with five angles, via an end frame is an error") {
   const sym::Matrix M = sym::transfer(Frame::aero, Frame::earth, Frame::body);
   CHECK(M.angles == std::vector<std::string>{"beta", "alpha", "phi", "theta", "psi"});
   CHECK(to_string(M.product, sym::Notation::short_form) == "Tz(β) Ty(−α) Tx(φ) Ty(θ) Tz(ψ)");
@@ -102,7 +102,7 @@ TEST_CASE("like terms are collected, zero entries are 0, signs are clean") {
   CHECK(to_string(N(1, 2), N.angles, sym::Notation::short_form) == "0");           // s c - c s cancels
 }
 
-TEST_CASE("notations: short, full, ASCII and LaTeX of one entry; subscripts for numbered names") {
+TEST_CASE("notations: short, full, ASCII and LaTeX of one entry, subscripts for numbered names") {
   const sym::Matrix M = sym::transfer(Frame::body, Frame::earth);
   CHECK(to_string(M(1, 0), M.angles, sym::Notation::full) == "sin φ sin θ cos ψ − cos φ sin ψ");
   CHECK(to_string(M(1, 0), M.angles, sym::Notation::ascii) == "sin(phi)*sin(theta)*cos(psi) - cos(phi)*sin(psi)");
