@@ -31,14 +31,16 @@ add_executable(unit_tests
 target_link_libraries(unit_tests PRIVATE aeroframe_io Catch2::Catch2)
 aeroframe_warnings(unit_tests)
 catch_discover_tests(unit_tests)
-# catch_discover_tests splits the test list at ';' (a CMake list): a test
-# case whose name holds one becomes a ctest test that matches no case, runs
-# nothing and passes.  Refuse such names here rather than lose the test.
+# catch_discover_tests makes the test list a CMake list: a ';' in a test
+# case's name splits it, and a '[' or ']' starts or ends a bracketed
+# element that swallows the names after it; either way ctest gets tests
+# that match no case, run nothing and pass.  Refuse such names here rather
+# than lose the tests.
 file(GLOB unit_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${unit_test_sources})
-  file(STRINGS ${source} cases REGEX "TEST_CASE\\(\"[^\"]*\\;")
+  file(STRINGS ${source} cases REGEX "TEST_CASE\\(\"[^\"]*[][;]")
   if(cases)
-    message(FATAL_ERROR "${source}: a TEST_CASE name holds ';', which ctest would split (and run nothing): ${cases}")
+    message(FATAL_ERROR "${source}: a TEST_CASE name holds ';', '[' or ']', which ctest would split (and run nothing): ${cases}")
   endif()
 endforeach()
 

@@ -209,7 +209,7 @@ TEST_CASE("compute: the range message names the field's own limit in radians", "
   CHECK_THAT(e, !Contains("pi/2"));
 }
 
-TEST_CASE("compute: wrapping to (-180, 180] and headings", "[compute]") {
+TEST_CASE("compute: wrapping to -180 < x <= 180 and headings", "[compute]") {
   CHECK(wrapped(Wrap::pm180, 190) == -170);
   CHECK(wrapped(Wrap::pm180, 180) == 180);
   CHECK(wrapped(Wrap::pm180, -180) == 180);

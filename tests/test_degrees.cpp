@@ -61,7 +61,7 @@ TEST_CASE("asind reaches ±90 exactly") {
   CHECK_THAT(asind(0.5), WithinAbs(30, 1e-13));
 }
 
-TEST_CASE("wrap180 gives (-180, 180] and wrap360 [0, 360), exactly") {
+TEST_CASE("wrap180 gives -180 < x <= 180 and wrap360 0 <= x < 360, exactly") {
   CHECK(wrap180(180) == 180);
   CHECK(wrap180(-180) == 180);
   CHECK(wrap180(540) == 180);
