@@ -10,6 +10,7 @@ add_executable(unit_tests
   test_degrees.cpp
   test_rotation.cpp
   test_drawing.cpp
+  test_extended.cpp
   test_representations.cpp
   test_symbolic.cpp
   test_frames.cpp

@@ -19,6 +19,7 @@ using aeroframe::test::rows;
 using Catch::Matchers::Contains;
 using Catch::Matchers::Equals;
 using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinULP;
 
 namespace {
 
@@ -149,7 +150,10 @@ Mat3 tr(const Mat3& a) { return a.transpose(); }
 
 }  // namespace
 
-TEST_CASE("transfer, every ordered pair and both ways round the cycle, is the explicit product to the bit") {
+TEST_CASE("transfer, every ordered pair and both ways round the cycle, is the explicit product") {
+  // the product of the rounded factors has roundings of its own (a few
+  // ulp); transfer is rounded once from the angles: within 1e-15 of it, and
+  // a factor in the wrong place or with the wrong sign is off by 0.01 or more
   const double psi = GENERATE(-170.0, 33.3, 179.0);
   const double theta = GENERATE(-89.0, 12.5, 90.0);
   const double phi = GENERATE(-120.0, 20.0);
@@ -202,7 +206,7 @@ TEST_CASE("transfer, every ordered pair and both ways round the cycle, is the ex
     if (w.alpha) k.alpha = alpha;
     if (w.beta) k.beta = beta;
     const Mat3 T = transfer(w.to, w.from, k, 1e-9);
-    CHECK(T == w.expected);
+    CHECK(max_diff(T, w.expected) <= 1e-15);
   }
   for (Frame f : {E, B, I, A}) CHECK(transfer(f, f, {}, 1e-9) == Mat3::Identity());
 }
@@ -215,10 +219,10 @@ TEST_CASE("transfer with every angle known takes the way with fewer angles (the 
   CHECK(transfer(A, E, k, 1e-9) == A0);
   CHECK(transfer(I, B, k, 1e-9) == tr(BI));
   CHECK(transfer(A, I, k, 1e-9) == tr(IA));
-  CHECK(transfer(A, B, k, 1e-9) == mul(tr(IA), tr(BI)));
-  CHECK(transfer(I, E, k, 1e-9) == mul(tr(BI), B0));  // tie (4 and 4): forward round the cycle
-  CHECK(transfer(E, I, k, 1e-9) == mul(tr(A0), tr(IA)));
-  CHECK(transfer(B, A, k, 1e-9) == mul(BI, IA));  // 2 angles against 6
+  CHECK(max_diff(transfer(A, B, k, 1e-9), mul(tr(IA), tr(BI))) <= 1e-15);
+  CHECK(max_diff(transfer(I, E, k, 1e-9), mul(tr(BI), B0)) <= 1e-15);  // tie (4 and 4): forward round the cycle
+  CHECK(max_diff(transfer(E, I, k, 1e-9), mul(tr(A0), tr(IA))) <= 1e-15);
+  CHECK(max_diff(transfer(B, A, k, 1e-9), mul(BI, IA)) <= 1e-15);  // 2 angles against 6
 }
 
 TEST_CASE("the frame name table: every name parses to its frame, the first of a group is the symbol") {
@@ -276,8 +280,10 @@ TEST_CASE("resolve is the transfer times the vector") {
   CHECK_THAT(z0.x(), WithinAbs(-0.17364817766693033, 1e-16));
   CHECK_THAT(z0.y(), WithinAbs(0.98480775301220802 * 0.34202014332566871, 1e-16));
   CHECK_THAT(z0.z(), WithinAbs(0.98480775301220802 * 0.93969262078590832, 1e-16));
-  CHECK(resolve(Vec3(1, 2, 3), Frame::earth, Frame::body, k, 1e-9) ==
-        Vec3(transfer(Frame::earth, Frame::body, k, 1e-9) * Vec3(1, 2, 3)));
+  // rounded once, not after the matrix: within 2 ulp of the product
+  const Vec3 r = resolve(Vec3(1, 2, 3), Frame::earth, Frame::body, k, 1e-9);
+  const Vec3 p = transfer(Frame::earth, Frame::body, k, 1e-9) * Vec3(1, 2, 3);
+  for (int i = 0; i < 3; ++i) CHECK_THAT(r[i], WithinULP(p[i], 2));
   CHECK_THROWS_WITH(resolve(Vec3(1, NAN, 3), Frame::body, Frame::earth, k, 1e-9), Equals("y is not a finite number"));
 }
 

@@ -53,9 +53,12 @@ TEST_CASE("sequence names parse and print") {
 }
 
 TEST_CASE("euler_matrix composes the first letter first") {
-  CHECK(max_diff(euler_matrix(Sequence::parse("zyx"), 30, 10, 20), Tx(20) * Ty(10) * Tz(30)) == 0);
-  CHECK(max_diff(euler_matrix(Sequence::parse("zxz"), 30, 10, 20), Tz(20) * Tx(10) * Tz(30)) == 0);
-  CHECK(max_diff(euler_matrix(Sequence::parse("yxz"), 1, 2, 3), Tz(3) * Tx(2) * Ty(1)) == 0);
+  // rounded once from the angles, the products of rounded factors within a
+  // few ulp; the wrong order is 0.01 or more away
+  CHECK(max_diff(euler_matrix(Sequence::parse("zyx"), 30, 10, 20), Tx(20) * Ty(10) * Tz(30)) <= 1e-15);
+  CHECK(max_diff(euler_matrix(Sequence::parse("zxz"), 30, 10, 20), Tz(20) * Tx(10) * Tz(30)) <= 1e-15);
+  CHECK(max_diff(euler_matrix(Sequence::parse("yxz"), 1, 2, 3), Tz(3) * Tx(2) * Ty(1)) <= 1e-15);
+  CHECK(max_diff(euler_matrix(Sequence::parse("zyx"), 30, 10, 20), Tz(30) * Ty(10) * Tx(20)) > 0.01);
 }
 
 namespace {

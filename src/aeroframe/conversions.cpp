@@ -8,6 +8,8 @@
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
+#include "aeroframe/extended/rotation.hpp"
+#include "aeroframe/extended/rounding.hpp"
 #include "aeroframe/frames.hpp"
 #include "aeroframe/norm.hpp"
 #include "aeroframe/validate.hpp"
@@ -64,39 +66,31 @@ void check(const Vec3& v, const char* x, const char* y, const char* z) {
 
 namespace {
 
-// Near its singularity (gamma or theta at ±90) an angle read from a matrix
-// loses bits as 1/cos: at 89.9 degrees one ulp of an element is 4e-12
-// degrees, at 87 degrees 2.4e-13.  Beyond 87 the matrices are computed
-// again in long double (64-bit mantissa), which keeps the angles to 1e-14.
-constexpr double precise_beyond = 87;
+template <class R>
+using B = extended::Bounded<R>;
 
-template <class T>
-detail::Mat3T<T> euler_T(const Attitude& a) {  // Tx(phi) Ty(theta) Tz(psi)
-  return detail::zyx_matrix<T>(a.psi, a.theta, a.phi);
-}
-
-template <class T>
-detail::Mat3T<T> incidence_T(const Incidence& i) {  // T_ba = Ty(alpha) Tz(-beta), written out
-  T sa, ca, sb, cb;
-  sincosd<T>(i.alpha, sa, ca);
-  sincosd<T>(i.beta, sb, cb);
-  detail::Mat3T<T> M;
+template <class R>
+extended::M3<R> incidence_T(const Incidence& i) {  // T_ba = Ty(alpha) Tz(-beta), written out
+  B<R> sa, ca, sb, cb;
+  extended::sincosd(B<R>(i.alpha), sa, ca);
+  extended::sincosd(B<R>(i.beta), sb, cb);
+  extended::M3<R> M;
   M(0, 0) = ca * cb;
   M(0, 1) = -(ca * sb);
   M(0, 2) = -sa;
   M(1, 0) = sb;
   M(1, 1) = cb;
-  M(1, 2) = 0;
+  M(1, 2) = B<R>(0.0);
   M(2, 0) = sa * cb;
   M(2, 1) = -(sa * sb);
   M(2, 2) = ca;
   return M;
 }
 
-template <class A, class T>
-A zyx_of(const detail::Mat3T<T>& M, double tol) {
-  const auto e = detail::euler_angles<T>(M, zyx, GimbalPolicy::zero_last, tol);
-  return {wrap180(static_cast<double>(e[0])), static_cast<double>(e[1]) + 0.0, wrap180(static_cast<double>(e[2]))};
+template <class R>
+std::array<B<R>, 3> zyx_of(const extended::M3<R>& M, double tol) {
+  const auto e = extended::euler_angles<R>(M, zyx, GimbalPolicy::zero_last, tol);
+  return {e[0], e[1], e[2]};
 }
 
 }  // namespace
@@ -104,56 +98,67 @@ A zyx_of(const detail::Mat3T<T>& M, double tol) {
 Path path_from(const Attitude& att, const Incidence& inc, double tol) {
   // T_a0 = T_ab T_b0, and the path angles are its zyx sequence.  The batch
   // conversion's hot path: only the five elements the zyx angles read are
-  // formed (as the full product would, term for term, so the results are
-  // the same to the bit), and the general code runs where it must -- at
-  // gimbal lock, where it needs the other elements, and near gamma = ±90.
+  // formed, and the general extraction runs at gimbal lock, where it needs
+  // the others.
   check(att);
   check(inc);
-  const detail::Mat3T<double> B = euler_T<double>(att), M = incidence_T<double>(inc);  // T_b0, T_ba
-  auto a = [&](int i, int j) { return (M(0, i) * B(0, j) + M(1, i) * B(1, j)) + M(2, i) * B(2, j); };
-  const double a00 = a(0, 0), a01 = a(0, 1), a02 = a(0, 2), a12 = a(1, 2), a22 = a(2, 2);
-  // detail::euler_angles for zyx, whose parity sign is -1
-  const double lock = std::sqrt(a22 * a22 + a12 * a12);
-  Path p;
-  if (lock > tol) {
-    p = {wrap180(atan2d(a01, a00)), atan2d(-a02, lock) + 0.0, wrap180(atan2d(a12, a22))};
-  } else {
-    p = zyx_of<Path, double>(M.transpose() * B, tol);
-  }
-  if (std::fabs(p.gamma) > precise_beyond)
-    p = zyx_of<Path, long double>(incidence_T<long double>(inc).transpose() * euler_T<long double>(att), tol);
-  return p;
+  const auto r = extended::round_once<3>([&](auto zero) {
+    using R = decltype(zero.v);
+    const extended::M3<R> Bm = extended::zyx_matrix<R>(att.psi, att.theta, att.phi), M = incidence_T<R>(inc);
+    auto a = [&](int i, int j) { return (M(0, i) * Bm(0, j) + M(1, i) * Bm(1, j)) + M(2, i) * Bm(2, j); };
+    const B<R> a00 = a(0, 0), a01 = a(0, 1), a02 = a(0, 2), a12 = a(1, 2), a22 = a(2, 2);
+    // extended::euler_angles for zyx, whose parity sign is -1
+    const B<R> lock = sqrt(a22 * a22 + a12 * a12);
+    if (extended::to_long_double(lock.v) > tol)
+      return std::array<B<R>, 3>{atan2d(a01, a00), atan2d(-a02, lock), atan2d(a12, a22)};
+    return zyx_of<R>(extended::transpose(M) * Bm, tol);
+  });
+  return {wrap180(r[0]), r[1] + 0.0, wrap180(r[2])};
 }
 
 Attitude attitude_from(const Path& path, const Incidence& inc, double tol) {
   // T_b0 = T_ba T_a0, with T_a0 of the same form as T_b0
   check(path);
   check(inc);
-  const Attitude as_path{path.chi, path.gamma, path.mu};
-  Attitude a = zyx_of<Attitude, double>(incidence_T<double>(inc) * euler_T<double>(as_path), tol);
-  if (std::fabs(a.theta) > precise_beyond)
-    a = zyx_of<Attitude, long double>(incidence_T<long double>(inc) * euler_T<long double>(as_path), tol);
-  return a;
+  const auto r = extended::round_once<3>([&](auto zero) {
+    using R = decltype(zero.v);
+    return zyx_of<R>(incidence_T<R>(inc) * extended::zyx_matrix<R>(path.chi, path.gamma, path.mu), tol);
+  });
+  return {wrap180(r[0]), r[1] + 0.0, wrap180(r[2])};
 }
 
 IncidenceBank incidence_from(const Attitude& att, double chi, double gamma, double tol) {
   check(att);
   check_direction(chi, gamma);
-  double sc, cc, sg, cg;
-  sincosd(chi, sc, cc);
-  sincosd(gamma, sg, cg);
-  const Mat3 Tb0 = T_b0(att);
-  const Vec3 xa = Tb0 * Vec3(cg * cc, cg * sc, -sg);  // (ca cb, sb, sa cb)
-  const double cb = std::hypot(xa.x(), xa.z());
-  if (cb <= tol)
-    throw Error("the air velocity is along y_b (beta = ±90 degrees): alpha and mu are undefined");
-  IncidenceBank r{};
-  r.incidence.alpha = atan2d(xa.z(), xa.x());
-  r.incidence.beta = atan2d(xa.y(), cb);
-  // Tx(mu) = T_a0 (Ty(gamma) Tz(chi))^T with T_a0 = T_ab T_b0
-  const Mat3 M = T_ba(r.incidence).transpose() * Tb0 * (Ty(gamma) * Tz(chi)).transpose();
-  r.mu = atan2d(M(1, 2), M(1, 1));
-  return r;
+  const auto r = extended::round_once<3>([&](auto zero) {
+    using R = decltype(zero.v);
+    B<R> sc, cc, sg, cg;
+    extended::sincosd(B<R>(chi), sc, cc);
+    extended::sincosd(B<R>(gamma), sg, cg);
+    const extended::M3<R> T = extended::zyx_matrix<R>(att.psi, att.theta, att.phi);  // T_b0
+    // x_a in R0 is (cg cc, cg sc, -sg); in Rb it is (ca cb, sb, sa cb)
+    const B<R> d[3] = {cg * cc, cg * sc, -sg};
+    B<R> xa[3];
+    for (int i = 0; i < 3; ++i) xa[i] = (T(i, 0) * d[0] + T(i, 1) * d[1]) + T(i, 2) * d[2];
+    const B<R> cb = sqrt(xa[0] * xa[0] + xa[2] * xa[2]);
+    if (extended::to_long_double(cb.v) <= tol)
+      throw Error("the air velocity is along y_b (beta = ±90 degrees): alpha and mu are undefined");
+    // Tx(mu) = T_a0 (Ty(gamma) Tz(chi))^T with T_a0 = T_ab T_b0: mu is the
+    // angle of rows 1 and 2 of Ty(gamma) Tz(chi) seen from y_a, whose
+    // components in R0 are (T_ba column 1)^T T_b0, with cos alpha, sin
+    // alpha = xa_x / cb, xa_z / cb, and sin beta = xa_y
+    const B<R> ca = xa[0] / cb, sa = xa[2] / cb;
+    const B<R> col[3] = {-(ca * xa[1]), cb, -(sa * xa[1])};
+    B<R> ya[3];
+    for (int j = 0; j < 3; ++j) ya[j] = (col[0] * T(0, j) + col[1] * T(1, j)) + col[2] * T(2, j);
+    const B<R> m11 = ya[1] * cc - ya[0] * sc;
+    const B<R> m12 = (ya[0] * (sg * cc) + ya[1] * (sg * sc)) + ya[2] * cg;
+    return std::array<B<R>, 3>{atan2d(xa[2], xa[0]), atan2d(xa[1], cb), atan2d(m12, m11)};
+  });
+  IncidenceBank b{};
+  b.incidence = {r[0], r[1] + 0.0};
+  b.mu = r[2];
+  return b;
 }
 
 namespace {

@@ -10,6 +10,8 @@
 #include <utility>
 
 #include "aeroframe/error.hpp"
+#include "aeroframe/extended/rotation.hpp"
+#include "aeroframe/extended/rounding.hpp"
 #include "aeroframe/validate.hpp"
 
 namespace aeroframe {
@@ -33,21 +35,20 @@ std::string_view symbol(Frame f) {
 }
 
 Mat3 T_b0(const Attitude& att) {
-  detail::check_finite(att.psi, "psi");
-  detail::check_pitch(att.theta, "theta");
-  detail::check_finite(att.phi, "phi");
-  return detail::zyx_matrix(att.psi, att.theta, att.phi);
+  FrameAngles k;
+  k.attitude = att;
+  return transfer(Frame::body, Frame::earth, k, 0);
 }
 Mat3 T_a0(const Path& path) {
-  detail::check_finite(path.chi, "chi");
-  detail::check_pitch(path.gamma, "gamma");
-  detail::check_finite(path.mu, "mu");
-  return detail::zyx_matrix(path.chi, path.gamma, path.mu);
+  FrameAngles k;
+  k.path = path;
+  return transfer(Frame::aero, Frame::earth, k, 0);
 }
 Mat3 T_ba(const Incidence& inc) {
-  detail::check_finite(inc.alpha, "alpha");
-  detail::check_pitch(inc.beta, "beta");
-  return Ty(inc.alpha) * Tz(-inc.beta);
+  FrameAngles k;
+  k.alpha = inc.alpha;
+  k.beta = inc.beta;
+  return transfer(Frame::body, Frame::aero, k, 0);
 }
 Mat3 T_ia(double beta) {
   detail::check_pitch(beta, "beta");
@@ -95,26 +96,14 @@ bool edge_known(int e, const FrameAngles& k) {
   }
 }
 
-// The edge's matrix T_{to/from}, by the functions the reference names (so
-// the bits are those of T_b0, T_bi, T_ia, T_a0).
-Mat3 edge_matrix(int e, const FrameAngles& k) {
-  const FrameEdge& E = frame_edges[static_cast<std::size_t>(e)];
-  double v[3] = {0, 0, 0};
-  switch (E.angles) {
-    case EdgeAngles::attitude: v[0] = k.attitude->phi, v[1] = k.attitude->theta, v[2] = k.attitude->psi; break;
-    case EdgeAngles::alpha: v[0] = *k.alpha; break;
-    case EdgeAngles::beta: v[0] = *k.beta; break;
-    default: v[0] = k.path->mu, v[1] = k.path->gamma, v[2] = k.path->chi; break;
-  }
-  if (E.count == 3) return detail::zyx_matrix(v[2], v[1], v[0]);  // Tx(v0) Ty(v1) Tz(v2)
-  return T_axis(E.rotations[0].axis, E.rotations[0].sign < 0 ? -v[0] : v[0]);
-}
-
-// The matrix of edge e walked forward round the cycle: T_{e+1 / e}.
-Mat3 edge_forward(int e, const FrameAngles& k) {
-  Mat3 M = edge_matrix(e, k);
-  if (!along(e)) M.transposeInPlace();
-  return M;
+double angle_of(std::string_view name, const FrameAngles& k) {
+  if (name == "psi") return k.attitude->psi;
+  if (name == "theta") return k.attitude->theta;
+  if (name == "phi") return k.attitude->phi;
+  if (name == "chi") return k.path->chi;
+  if (name == "gamma") return k.path->gamma;
+  if (name == "mu") return k.path->mu;
+  return name == "alpha" ? *k.alpha : *k.beta;
 }
 
 // The edges walked from `from` to `to` going forward (+1) or backward (-1):
@@ -154,6 +143,17 @@ void append_rotations(int e, int dir, std::vector<ElementaryRotation>& out) {
     for (auto& x : r) x.sign = -x.sign;
   }
   out.insert(out.begin(), r.begin(), r.end());  // the first edge walked is rightmost
+}
+
+// The turns of a walk whose angles are known: each edge walked against its
+// (from -> to) is its transpose (factors reversed, angles negated), and the
+// first edge walked is rightmost.
+Turns walk_turns(const Walk& w, const FrameAngles& k) {
+  std::vector<ElementaryRotation> chain;
+  for (int i = 0; i < w.count; ++i) append_rotations(w.edge[static_cast<std::size_t>(i)], w.dir, chain);
+  Turns t;
+  for (const ElementaryRotation& r : chain) t.push(r.axis, r.sign < 0 ? -angle_of(r.angle, k) : angle_of(r.angle, k));
+  return t;
 }
 
 std::vector<std::string_view> needs_of(const Walk& w) {
@@ -209,15 +209,17 @@ std::vector<ElementaryRotation> transfer_chain(Frame to, Frame from, std::option
   return chain;
 }
 
-Mat3 transfer(Frame to, Frame from, const FrameAngles& known, double tol) {
+Turns transfer_turns(Frame to, Frame from, const FrameAngles& known, double tol) {
   check_known(known);
-  if (to == from) return Mat3::Identity();
+  if (to == from) return {};
   bool all = true;
   for (int e = 0; e < 4; ++e) all = all && edge_known(e, known);
   if (all) {
-    Mat3 loop = Mat3::Identity();
-    for (int e = 0; e < 4; ++e) loop = edge_forward(e, known) * loop;
-    const double d = (loop - Mat3::Identity()).cwiseAbs().maxCoeff();
+    Walk loop;  // 0 -> b -> i -> a -> 0
+    loop.count = 4;
+    loop.edge = {0, 1, 2, 3};
+    const Mat3 loop_matrix = matrix(walk_turns(loop, known));
+    const double d = (loop_matrix - Mat3::Identity()).cwiseAbs().maxCoeff();
     if (d > tol) {
       char buf[200];
       std::snprintf(buf, sizeof buf,
@@ -227,22 +229,12 @@ Mat3 transfer(Frame to, Frame from, const FrameAngles& known, double tol) {
       throw Error(buf, Error::Parameter::tolerance);
     }
   }
-  // The way with fewer angles first: fewer elementary products, and the one a
-  // reader of the reference expects (T_a0 from the path angles, not through b).
+  // The way with fewer angles first: the one a reader of the reference
+  // expects (T_a0 from the path angles, not through b).
   for (const Walk& w : ways(from, to)) {
     bool ok = true;
     for (int i = 0; i < w.count; ++i) ok = ok && edge_known(w.edge[static_cast<std::size_t>(i)], known);
-    if (!ok) continue;
-    // walked backwards an edge's forward matrix is transposed; the product
-    // grows on the left, a stored matrix at each step
-    Mat3 T = edge_forward(w.edge[0], known);
-    if (w.dir < 0) T.transposeInPlace();
-    for (int i = 1; i < w.count; ++i) {
-      Mat3 step = edge_forward(w.edge[static_cast<std::size_t>(i)], known);
-      if (w.dir < 0) step.transposeInPlace();
-      T = step * T;
-    }
-    return T;
+    if (ok) return walk_turns(w, known);
   }
   std::string msg = "T_";
   msg.append(symbol(to)).append(symbol(from)).append(" needs ");
@@ -257,11 +249,26 @@ Mat3 transfer(Frame to, Frame from, const FrameAngles& known, double tol) {
   throw Error(msg);
 }
 
+Mat3 transfer(Frame to, Frame from, const FrameAngles& known, double tol) {
+  return matrix(transfer_turns(to, from, known, tol));
+}
+
 Vec3 resolve(const Vec3& v, Frame to, Frame from, const FrameAngles& known, double tol) {
   detail::check_finite(v.x(), "x");
   detail::check_finite(v.y(), "y");
   detail::check_finite(v.z(), "z");
-  return transfer(to, from, known, tol) * v;
+  const Turns t = transfer_turns(to, from, known, tol);
+  const auto r = extended::round_once<3>([&](auto zero) {
+    using R = decltype(zero.v);
+    const extended::M3<R> M = extended::chain_matrix<R>(t);
+    std::array<extended::Bounded<R>, 3> out;
+    for (int i = 0; i < 3; ++i)
+      out[static_cast<std::size_t>(i)] =
+          (M(i, 0) * extended::Bounded<R>(v.x()) + M(i, 1) * extended::Bounded<R>(v.y())) +
+          M(i, 2) * extended::Bounded<R>(v.z());
+    return out;
+  });
+  return {r[0], r[1], r[2]};
 }
 
 }  // namespace aeroframe

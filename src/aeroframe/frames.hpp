@@ -157,15 +157,21 @@ std::vector<ElementaryRotation> transfer_chain(Frame to, Frame from, std::option
 ///   |theta|, |gamma|, |beta| <= 90 (+1e-9), whether the way uses it or not.
 /// @param tol when every angle is known, the largest element of
 ///   T_0a T_ai T_ib T_b0 - I accepted (the sets must describe one state).
-/// @return T_{to/from}; the identity when to == from.
+/// @return T_{to/from}, each element the double nearest its exact value;
+///   the identity when to == from.
 /// @throws Error naming the missing angles when neither way is known;
 ///   Error (Parameter::tolerance) giving the disagreement when the loop
 ///   differs from I by more than tol; Error for an angle out of its domain.
 Mat3 transfer(Frame to, Frame from, const FrameAngles& known, double tol);
 
+/// The same rotation as transfer, as its elementary turns (rotation.hpp), for
+/// its other forms (Euler angles, quaternion) evaluated from the angles.
+/// @throws Error as transfer does.
+Turns transfer_turns(Frame to, Frame from, const FrameAngles& known, double tol);
+
 /// A vector resolved in another frame: v_to = T_{to/from} v_from.
 /// @param v the components in `from` (any unit; finite).
-/// @return transfer(to, from, known, tol) * v.
+/// @return T_{to/from} v, each component the double nearest its exact value.
 /// @throws Error as transfer does, and when a component of v is not finite.
 Vec3 resolve(const Vec3& v, Frame to, Frame from, const FrameAngles& known, double tol);
 

@@ -9,6 +9,8 @@
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
+#include "aeroframe/extended/rounding.hpp"
+#include "aeroframe/extended/trig.hpp"
 #include "aeroframe/validate.hpp"
 
 namespace aeroframe {
@@ -37,31 +39,43 @@ BodyRates body_rates(double phi, double theta, const EulerRates& e, const EulerN
   check_rate(e.phidot, names.roll);
   check_rate(e.thetadot, names.pitch);
   check_rate(e.psidot, names.yaw);
-  double sp, cp, st, ct;
-  sincosd(phi, sp, cp);
-  sincosd(theta, st, ct);
-  return {e.phidot - e.psidot * st, e.psidot * sp * ct + e.thetadot * cp, e.psidot * cp * ct - e.thetadot * sp};
+  const auto r = extended::round_once<3>([&](auto zero) {
+    using B = decltype(zero);
+    B sp, cp, st, ct;
+    extended::sincosd(B(phi), sp, cp);
+    extended::sincosd(B(theta), st, ct);
+    const B phidot(e.phidot), thetadot(e.thetadot), psidot(e.psidot);
+    return std::array<B, 3>{phidot - psidot * st, psidot * sp * ct + thetadot * cp, psidot * cp * ct - thetadot * sp};
+  });
+  return {r[0], r[1], r[2]};
 }
 
 EulerRates euler_rates(double phi, double theta, const BodyRates& b, double tol, const EulerNames& names) {
   check_angles(phi, theta, names);
   check_body(b, names);
-  double sp, cp, st, ct;
-  sincosd(phi, sp, cp);
-  sincosd(theta, st, ct);
-  if (std::fabs(ct) <= tol) {
-    const char* n = names.pitch;
-    char buf[240];
-    std::snprintf(buf, sizeof buf,
-                  "%s = %.17g: the rates are singular at cos %s = 0 (gimbal lock), |cos %s| = %.3g is not above "
-                  "the tolerance %.3g",
-                  n, theta, n, n, std::fabs(ct), tol);
-    throw Error(buf, Error::Parameter::tolerance);
-  }
+  const auto r = extended::round_once<3>([&](auto zero) {
+    using B = decltype(zero);
+    B sp, cp, st, ct;
+    extended::sincosd(B(phi), sp, cp);
+    extended::sincosd(B(theta), st, ct);
+    const long double cos_theta = extended::to_long_double(ct.v);
+    if (std::fabs(cos_theta) <= tol) {
+      const char* n = names.pitch;
+      char buf[240];
+      std::snprintf(buf, sizeof buf,
+                    "%s = %.17g: the rates are singular at cos %s = 0 (gimbal lock), |cos %s| = %.3g is not above "
+                    "the tolerance %.3g",
+                    n, theta, n, n, static_cast<double>(std::fabs(cos_theta)), tol);
+      throw Error(buf, Error::Parameter::tolerance);
+    }
+    const B p(b.p), q(b.q), rr(b.r);
+    const B psidot = (q * sp + rr * cp) / ct;
+    return std::array<B, 3>{p + psidot * st, q * cp - rr * sp, psidot};
+  });
   EulerRates e{};
-  e.psidot = (b.q * sp + b.r * cp) / ct;
-  e.thetadot = b.q * cp - b.r * sp;
-  e.phidot = b.p + e.psidot * st;
+  e.phidot = r[0];
+  e.thetadot = r[1];
+  e.psidot = r[2];
   return e;
 }
 
@@ -86,11 +100,16 @@ void check_incidence_rates(double alpha, double beta, double alphadot, double be
 
 BodyRates aero_rates(double alpha, double beta, double alphadot, double betadot, const BodyRates& b) {
   check_incidence_rates(alpha, beta, alphadot, betadot, b);
-  double sa, ca, sb, cb;
-  sincosd(alpha, sa, ca);
-  sincosd(beta, sb, cb);
-  const double x = b.p * ca + b.r * sa, q = b.q - alphadot;
-  return {x * cb + q * sb, -x * sb + q * cb, betadot + b.r * ca - b.p * sa};
+  const auto r = extended::round_once<3>([&](auto zero) {
+    using B = decltype(zero);
+    B sa, ca, sb, cb;
+    extended::sincosd(B(alpha), sa, ca);
+    extended::sincosd(B(beta), sb, cb);
+    const B p(b.p), rr(b.r);
+    const B x = p * ca + rr * sa, q = B(b.q) - B(alphadot);
+    return std::array<B, 3>{x * cb + q * sb, q * cb - x * sb, (B(betadot) + rr * ca) - p * sa};
+  });
+  return {r[0], r[1], r[2]};
 }
 
 BodyRates aero_rates_approx(double alpha, double beta, double alphadot, double betadot, const BodyRates& b) {

@@ -9,6 +9,8 @@
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
+#include "aeroframe/extended/rotation.hpp"
+#include "aeroframe/extended/rounding.hpp"
 #include "aeroframe/norm.hpp"
 
 namespace aeroframe {
@@ -41,29 +43,22 @@ Quaternion canonical(const Quaternion& q) {
   return {q.q0 + 0.0, q.q1 + 0.0, q.q2 + 0.0, q.q3 + 0.0};
 }
 
+namespace {
+
+template <class F>
+Quaternion rounded_quaternion(const F& matrix_of) {
+  const auto q = extended::round_once<4>([&](auto zero) { return extended::quaternion(matrix_of(zero)); });
+  return canonical({q[0], q[1], q[2], q[3]});
+}
+
+}  // namespace
+
 Quaternion quaternion(const Mat3& T) {
-  // T = quat2dcm(q) gives T(1,2) - T(2,1) = 4 q0 q3, T(0,1) + T(1,0) = 4 q1 q2
-  // and so on: with the largest component r/4 known, each other one is a
-  // sum or difference of two elements divided by r.
-  const double t = T.trace();
-  const double d[4] = {t, T(0, 0), T(1, 1), T(2, 2)};
-  const int best = static_cast<int>(std::max_element(d, d + 4) - d);
-  Quaternion q{};
-  if (best == 0) {
-    const double r = std::sqrt(1 + t) * 2;  // 4 q0
-    q = {r / 4, (T(1, 2) - T(2, 1)) / r, (T(2, 0) - T(0, 2)) / r, (T(0, 1) - T(1, 0)) / r};
-  } else if (best == 1) {
-    const double r = std::sqrt(1 + 2 * T(0, 0) - t) * 2;  // 4 |q1|
-    q = {(T(1, 2) - T(2, 1)) / r, r / 4, (T(0, 1) + T(1, 0)) / r, (T(0, 2) + T(2, 0)) / r};
-  } else if (best == 2) {
-    const double r = std::sqrt(1 + 2 * T(1, 1) - t) * 2;
-    q = {(T(2, 0) - T(0, 2)) / r, (T(0, 1) + T(1, 0)) / r, r / 4, (T(1, 2) + T(2, 1)) / r};
-  } else {
-    const double r = std::sqrt(1 + 2 * T(2, 2) - t) * 2;
-    q = {(T(0, 1) - T(1, 0)) / r, (T(0, 2) + T(2, 0)) / r, (T(1, 2) + T(2, 1)) / r, r / 4};
-  }
-  const double n = std::sqrt(q.q0 * q.q0 + q.q1 * q.q1 + q.q2 * q.q2 + q.q3 * q.q3);
-  return canonical({q.q0 / n, q.q1 / n, q.q2 / n, q.q3 / n});
+  return rounded_quaternion([&](auto zero) { return extended::exact<decltype(zero.v)>(T); });
+}
+
+Quaternion quaternion(const Turns& t) {
+  return rounded_quaternion([&](auto zero) { return extended::chain_matrix<decltype(zero.v)>(t); });
 }
 
 Mat3 matrix(const Quaternion& q) {

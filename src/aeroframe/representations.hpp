@@ -48,6 +48,10 @@ struct RotationVector {
 /// @param T a rotation matrix (checked by the caller, see check_rotation).
 /// @return the canonical unit quaternion.
 Quaternion quaternion(const Mat3& T);
+/// The quaternion of the matrix of t (rotation.hpp), from the angles: each
+/// component the double nearest its exact value (yaw 90 gives q0 = q3 =
+/// 0.7071067811865476, sqrt 0.5 rounded).
+Quaternion quaternion(const Turns& t);
 /// The transfer matrix of a quaternion, divided by |q|² (which for a unit
 /// quaternion removes the rounding of its components).  A quaternion far
 /// from unit size (a component beyond 2^±500) is scaled by a power of two

@@ -59,7 +59,8 @@ inline constexpr std::array<std::string_view, 12> sequence_names = {
 /// No range is imposed: a generic sequence has no pitch limit of its own.
 /// @param seq the sequence.  @param angle1, angle2, angle3 degrees, finite,
 ///   first rotation first.
-/// @return the passive transfer matrix.
+/// @return the passive transfer matrix, each element the double nearest its
+///   exact value (as T_axis, T_b0 and the other matrices of the library).
 /// @throws Error naming angle1, angle2 or angle3 when it is not finite.
 Mat3 euler_matrix(Sequence seq, double angle1, double angle2, double angle3);
 
@@ -82,7 +83,8 @@ struct EulerAngles {
 /// @param tol lock is declared when the cosine (Tait-Bryan) or sine
 ///   (proper) of angle2 is at most tol.
 /// @return angle1, angle3 in (-180, 180]; angle2 in [-90, 90] (Tait-Bryan)
-///   or [0, 180] (proper Euler), degrees; and whether lock was declared.
+///   or [0, 180] (proper Euler), degrees, each the double nearest the exact
+///   angle of the given elements; and whether lock was declared.
 EulerAngles euler_angles(const Mat3& T, Sequence seq, GimbalPolicy policy, double tol);
 
 /// How far T is from a rotation.
@@ -99,28 +101,40 @@ RotationDefect rotation_defect(const Mat3& T);
 ///   The message says by how much T fails.
 void check_rotation(const Mat3& T, double tol);
 
-namespace detail {
+/// One elementary rotation of a chain: T_axis(axis, angle), degrees.
+struct Turn {
+  Axis axis;
+  double angle;
+};
 
-// The same computations on other scalar types (long double), for the
-// conversions that need more than 53 bits near a singularity.
-template <class T>
-using Mat3T = Eigen::Matrix<T, 3, 3>;
-template <class T>
-Mat3T<T> axis_matrix(Axis axis, T angle);
-/// Tx(a3) Ty(a2) Tz(a1), written out (T_b0 and T_a0 are of this form).
-template <class T>
-Mat3T<T> zyx_matrix(T a1, T a2, T a3);
-/// {angle1, angle2, angle3, lock measure}, angles not yet wrapped
-template <class T>
-std::array<T, 4> euler_angles(const Mat3T<T>& T_, Sequence seq, GimbalPolicy policy, double tol);
+/// A rotation as the elementary rotations that make it, so that each of
+/// its forms (the matrix, its Euler angles, its quaternion) is evaluated
+/// from the angles themselves and rounded once (see "Accuracy" in the
+/// README): T = T_axis(turn[0]) T_axis(turn[1]) ... T_axis(turn[count - 1]).
+struct Turns {
+  std::array<Turn, 9> turn{};
+  int count = 0;
+  /// Appends T_axis(axis, angle) on the right.
+  /// @throws Error when all nine places are taken.
+  void push(Axis axis, double angle);
+};
 
-extern template Mat3T<double> axis_matrix(Axis, double);
-extern template Mat3T<long double> axis_matrix(Axis, long double);
-extern template Mat3T<double> zyx_matrix(double, double, double);
-extern template Mat3T<long double> zyx_matrix(long double, long double, long double);
-extern template std::array<double, 4> euler_angles(const Mat3T<double>&, Sequence, GimbalPolicy, double);
-extern template std::array<long double, 4> euler_angles(const Mat3T<long double>&, Sequence, GimbalPolicy, double);
+/// The one turn of T_axis(axis, angle).
+/// @throws Error ("angle is not a finite number") for NaN or inf.
+Turns axis_turns(Axis axis, double angle);
 
-}  // namespace detail
+/// The turns of euler_matrix(seq, angle1, angle2, angle3): the rotation
+/// about seq's third axis on the left.
+/// @throws Error naming angle1, angle2 or angle3 when it is not finite.
+Turns euler_turns(Sequence seq, double angle1, double angle2, double angle3);
+
+/// @param t the turns (finite angles: the functions that make turns check).
+/// @return the matrix of t, each element the double nearest its exact value.
+Mat3 matrix(const Turns& t);
+
+/// The Euler angles of the matrix of t, as euler_angles(matrix(t), ...)
+/// would give them for the exact matrix: each the double nearest its exact
+/// value (integer angles come back exactly).
+EulerAngles euler_angles(const Turns& t, Sequence seq, GimbalPolicy policy, double tol);
 
 }  // namespace aeroframe

@@ -78,11 +78,12 @@ io::Planner planner(const Matrix& m, const Globals& g) {
       Rotation R;
       const double* in = first ? row.inputs() + first->slot : nullptr;
       switch (subject.kind) {
-        case MatrixSubject::Kind::axis: R.T = T_axis(subject.axis, in[0]); break;
-        case MatrixSubject::Kind::sequence: R.T = euler_matrix(seq, in[0], in[1], in[2]); break;
+        case MatrixSubject::Kind::axis: R.turns = axis_turns(subject.axis, in[0]); break;
+        case MatrixSubject::Kind::sequence: R.turns = euler_turns(seq, in[0], in[1], in[2]); break;
         case MatrixSubject::Kind::none: R = r->read(in, tol, normalize); break;
-        case MatrixSubject::Kind::pair: R.T = transfer(to, from, frames.read(row), tol);
+        case MatrixSubject::Kind::pair: R.turns = transfer_turns(to, from, frames.read(row), tol);
       }
+      if (R.turns) R.T = matrix(*R.turns);
       write_representations(reps, R, policy, tol, &row[out]);
     };
     return spec;

@@ -260,7 +260,7 @@ void write_representations(const std::vector<Representation>& reps, const Rotati
   const Mat3& T = rot.T;
   std::optional<Quaternion> known = rot.q;  // from the matrix once, when first wanted
   auto quat = [&] {
-    if (!known) known = quaternion(T);
+    if (!known) known = rot.turns ? quaternion(*rot.turns) : quaternion(T);
     return *known;
   };
   for (const auto& r : reps) {
@@ -284,7 +284,7 @@ void write_representations(const std::vector<Representation>& reps, const Rotati
         break;
       }
       case Representation::euler: {
-        const EulerAngles e = euler_angles(T, r.seq, policy, tol);
+        const EulerAngles e = rot.turns ? euler_angles(*rot.turns, r.seq, policy, tol) : euler_angles(T, r.seq, policy, tol);
         *o++ = e.angle1, *o++ = e.angle2, *o++ = e.angle3, *o++ = e.gimbal_lock ? 1 : 0;
       }
     }

@@ -24,9 +24,13 @@ enum class RotationForm { quat, dcm, axis_angle, rotvec };
 /// A rotation as a matrix, and as the quaternion it was given as (if so):
 /// quaternion outputs then come from it, not through the matrix, and keep
 /// their last digits (axis-angle 90 about z gives q0 = q3 = sqrt 0.5 exactly).
+/// A rotation made of angles keeps them (turns): its quaternion and Euler
+/// angles are then evaluated from the angles and rounded once, not from the
+/// rounded matrix (integer angles come back as the integers).
 struct Rotation {
   Mat3 T;
   std::optional<Quaternion> q;
+  std::optional<Turns> turns;
 };
 
 struct RotationInput {

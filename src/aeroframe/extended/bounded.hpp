@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
+// Internal (not installed): a number with a bound on its error, for the
+// extended evaluation (extended/rounding.hpp).
+//
+// Bounded<R>{v, e} says |exact - v| <= e, where "exact" is the value of the
+// formula evaluated without rounding on the inputs as parsed.  Each
+// operation adds its own rounding (at most U |result|, U the unit roundoff
+// of R, with a little slack for the rounding of the bound itself) to the
+// propagated errors of its operands (first-order terms and the product of
+// the two errors: the bounds are rigorous, not estimates).  This is running
+// error analysis (Wilkinson; Higham, Accuracy and Stability of Numerical
+// Algorithms, §3.3): cheaper than intervals, since the bound is one number
+// beside the value, and as tight where the formula cancels, because each
+// bound is formed from the operands' own magnitudes.
+//
+// R is long double (64-bit significand, the first tier) or DoubleDouble
+// (the second).  The bounds are held in long double in both: they need
+// range, not precision.
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "aeroframe/extended/double_double.hpp"
+
+namespace aeroframe::extended {
+
+static_assert(std::numeric_limits<long double>::digits == 64,
+              "the first tier needs the x87 long double (64-bit significand)");
+
+template <class R>
+struct Unit;
+template <>
+struct Unit<long double> {  // 2^-64, correctly rounded x87 operations, and 1/64 of slack
+  static constexpr long double value = 0x1.04p-64L;
+};
+template <>
+struct Unit<DoubleDouble> {  // 2^-104 per operation (double_double.hpp), and slack
+  static constexpr long double value = 0x1.1p-102L;
+};
+
+inline long double magnitude(long double x) { return std::fabs(x); }
+/// A value for decisions (a tolerance, the largest of four).
+inline long double to_long_double(long double x) { return x; }
+inline long double to_long_double(DoubleDouble x) { return static_cast<long double>(x); }
+
+template <class R>
+struct Bounded {
+  static constexpr long double U = Unit<R>::value;
+  R v{};
+  long double e = 0;  ///< |exact - v| <= e
+  constexpr Bounded() = default;
+  constexpr Bounded(double x) : v(x) {}  // NOLINT: an input is exact
+  constexpr Bounded(R x, long double err) : v(x), e(err) {}
+};
+
+template <class R>
+Bounded<R> operator-(const Bounded<R>& a) {
+  return {-a.v, a.e};
+}
+template <class R>
+Bounded<R> operator+(const Bounded<R>& a, const Bounded<R>& b) {
+  const R v = a.v + b.v;
+  return {v, a.e + b.e + Bounded<R>::U * magnitude(v)};
+}
+template <class R>
+Bounded<R> operator-(const Bounded<R>& a, const Bounded<R>& b) {
+  const R v = a.v - b.v;
+  return {v, a.e + b.e + Bounded<R>::U * magnitude(v)};
+}
+template <class R>
+Bounded<R> operator*(const Bounded<R>& a, const Bounded<R>& b) {
+  const R v = a.v * b.v;
+  const long double ma = magnitude(a.v), mb = magnitude(b.v);
+  return {v, ma * b.e + mb * a.e + a.e * b.e + Bounded<R>::U * magnitude(v)};
+}
+template <class R>
+Bounded<R> operator/(const Bounded<R>& a, const Bounded<R>& b) {
+  const R v = a.v / b.v;
+  const long double mb = magnitude(b.v) - b.e, mv = magnitude(v);
+  const long double e = mb > 0 ? (a.e + mv * b.e) / mb : std::numeric_limits<long double>::infinity();
+  return {v, e + Bounded<R>::U * mv};
+}
+/// sqrt of a value that may hold a rounding below 0 (a sum of squares
+/// minus one): sqrt(max(x, 0)).
+template <class R>
+Bounded<R> sqrt(const Bounded<R>& a) {
+  using std::sqrt;
+  const R x = a.v < R(0) ? R(0) : a.v;
+  const R v = sqrt(x);
+  const long double mv = magnitude(v);
+  // |sqrt(x + d) - sqrt(x)| <= sqrt |d| always, and <= |d| / sqrt(x) for |d| <= x / 4
+  const long double e = mv * mv >= 4 * a.e && mv > 0 ? a.e / mv : std::sqrt(a.e);
+  return {v, e + Bounded<R>::U * mv};
+}
+template <class R>
+Bounded<R> abs(const Bounded<R>& a) {
+  return a.v < R(0) ? -a : a;
+}
+
+}  // namespace aeroframe::extended

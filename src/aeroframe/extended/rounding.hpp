@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
+// Internal (not installed): correctly rounded results by Ziv's method.
+//
+// A computation is written once, as a generic function of its number type,
+// and returns its results as Bounded values (bounded.hpp).  round_once()
+// runs it in long double; a result whose bound lies on one side of every
+// midpoint between two doubles rounds to the one double nearest the exact
+// value, certainly.  When a result's bound straddles a midpoint (about one
+// result in a hundred), the whole computation runs again in double-double,
+// whose bounds are 2^40 times tighter, and every result is taken from it.
+// What double-double still cannot decide:
+// - a result within its bound of 0, which is a cancellation (an element of
+//   a rotation that is 0 in exact arithmetic, such as sin(psi - phi) at
+//   psi = phi): 0.  A true value that small (below about 2^-100 of the
+//   terms that cancel) also prints as 0;
+// - a result whose bound, 2^-30 of an ulp or less, holds one midpoint: an
+//   exact midpoint, such as 90 + alpha when the sum of the two doubles needs one
+//   bit more than a double has: rounded to even, as IEEE 754 rounds;
+// - any other: the double nearest the double-double value.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+#include "aeroframe/extended/bounded.hpp"
+#include "aeroframe/extended/double_double.hpp"
+
+namespace aeroframe::extended {
+
+inline double nearest(long double x) { return static_cast<double>(x); }
+inline double nearest(DoubleDouble x) { return static_cast<double>(x); }
+
+/// @return true, with out the double nearest the exact value, when every
+///   value within the bound rounds to the same double.
+template <class R>
+bool round_decided(const Bounded<R>& b, double& out) {
+  if (b.e == 0) {
+    out = nearest(b.v) + 0.0;
+    return true;
+  }
+  if (!(b.e < std::numeric_limits<long double>::infinity())) return false;
+  // the bound itself widened by the rounding of v -+ w
+  const long double w = b.e * (1 + 0x1p-20L) + 2 * Bounded<R>::U * magnitude(b.v);
+  const double lo = nearest(b.v - R(w)), hi = nearest(b.v + R(w));
+  if (lo != hi) return false;
+  out = lo + 0.0;
+  return true;
+}
+
+/// The double for a result the second tier cannot decide (above).
+inline double undecided(const Bounded<DoubleDouble>& b) {
+  if (magnitude(b.v) <= b.e) return 0.0;
+  const DoubleDouble w(b.e);
+  const double lo = nearest(b.v - w), hi = nearest(b.v + w);
+  // one midpoint between them, and the bound far inside the two halves'
+  // ulp: an exact midpoint, ties to even (a wide bound is a singular
+  // neighbourhood, where the value is only near one)
+  if (std::nextafter(lo, hi) == hi && static_cast<long double>(hi - lo) > 0x1p30L * 2 * b.e) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &lo, sizeof bits);
+    return (bits & 1) == 0 ? lo : hi;
+  }
+  return nearest(b.v) + 0.0;
+}
+
+/// How many computations needed the second tier, and how many results it
+/// could not decide either: for the accuracy tests (counted per thread).
+struct TierCounts {
+  unsigned long long second = 0, undecided = 0;
+};
+inline thread_local TierCounts tier_counts;
+
+/// The N results of `compute`, each the double nearest its exact value.
+/// @param compute a generic callable: compute(Bounded<R>{}) returns
+///   std::array<Bounded<R>, N> for R = long double and DoubleDouble.
+///   Checks and exceptions belong in the first tier's run: the second
+///   runs only on values the first has accepted.
+template <std::size_t N, class F>
+std::array<double, N> round_once(const F& compute) {
+  const std::array<Bounded<long double>, N> a = compute(Bounded<long double>{});
+  std::array<double, N> out{};
+  bool decided = true;
+  for (std::size_t k = 0; k < N; ++k) decided = round_decided(a[k], out[k]) && decided;
+  if (decided) return out;
+  ++tier_counts.second;
+  std::array<Bounded<DoubleDouble>, N> b;
+  try {
+    b = compute(Bounded<DoubleDouble>{});
+  } catch (...) {  // a decision at a tolerance taken the other way: the first tier's values
+    for (std::size_t k = 0; k < N; ++k) out[k] = nearest(a[k].v) + 0.0;
+    return out;
+  }
+  for (std::size_t k = 0; k < N; ++k) {
+    if (!std::isfinite(b[k].v.hi)) {  // beyond double-double's range (dd_split): the first tier's
+      if (!round_decided(a[k], out[k])) out[k] = nearest(a[k].v) + 0.0;
+    } else if (!round_decided(b[k], out[k])) {
+      ++tier_counts.undecided;
+      out[k] = undecided(b[k]);
+    }
+  }
+  return out;
+}
+
+}  // namespace aeroframe::extended

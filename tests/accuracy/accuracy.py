@@ -1,0 +1,325 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+# Copyright (c) 2026 the aeroframe authors
+"""Accuracy of aeroframe's printed results against mpmath at 50 digits.
+
+    /usr/bin/python3 tests/accuracy/accuracy.py AEROFRAME [--rows N] [--table]
+
+For each command below, N rows (default 10000: 60 % random six-decimal
+inputs, 20 % integer degrees, 20 % hard cases: |theta|, |gamma| or |beta|
+within 1e-1 ... 1e-9 degrees of 90, angles of 1e-9 degrees, +-180) go through
+the tool in one batch (CSV in, CSV out); each printed number is compared with
+the double nearest the exact value (mpmath's float() of the 50-digit
+result).  Prints, per command, the fraction of correctly rounded outputs, the
+largest error in ulps and in degrees (angles), and fails when any output is
+not correctly rounded.  The formulas here are written from the reference's
+definitions, independently of the tool's: T_b0 = Tx(phi) Ty(theta) Tz(psi)
+element by element, T_ba = Ty(alpha) Tz(-beta), the quaternion from the
+half angles, the rate equations as the reference writes them.
+
+A result below 1e-6 that is off by at most 1e-28 is a deep cancellation (its
+terms are near 1): double-double, the last tier, is counted apart for it.
+A reference value within 1e-40 of 0 is a cancellation that is 0 in exact
+arithmetic (the tool prints 0: extended/rounding.hpp); it is taken as 0.
+Needs python3-mpmath (Debian).
+"""
+import argparse
+import csv
+import io
+import math
+import random
+import struct
+import subprocess
+import sys
+
+from mpmath import mp, mpf, sin, cos, atan2, asin, sqrt, pi
+
+mp.dps = 50
+D = pi / 180
+
+
+def rad(x):
+    return mpf(x) * D
+
+
+def deg(x):
+    return x / D
+
+
+def Tx(a):
+    s, c = sin(rad(a)), cos(rad(a))
+    return [[1, 0, 0], [0, c, s], [0, -s, c]]
+
+
+def Ty(a):
+    s, c = sin(rad(a)), cos(rad(a))
+    return [[c, 0, -s], [0, 1, 0], [s, 0, c]]
+
+
+def Tz(a):
+    s, c = sin(rad(a)), cos(rad(a))
+    return [[c, s, 0], [-s, c, 0], [0, 0, 1]]
+
+
+def mul(A, B):
+    return [[sum(A[i][k] * B[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+
+
+def tr(A):
+    return [[A[j][i] for j in range(3)] for i in range(3)]
+
+
+def T_b0(psi, theta, phi):
+    return mul(Tx(phi), mul(Ty(theta), Tz(psi)))
+
+
+def T_ba(alpha, beta):
+    return mul(Ty(alpha), Tz(-mpf(beta)))
+
+
+def zyx(T):
+    """psi theta phi of a passive T = Tx(phi) Ty(theta) Tz(psi); at gimbal lock
+    (cos theta <= 1e-9, the tool's --tol) the first and third are not
+    compared (None): only their sum or difference is defined."""
+    angles = [deg(atan2(T[0][1], T[0][0])), deg(asin(-T[0][2])), deg(atan2(T[1][2], T[2][2]))]
+    if sqrt(T[1][2] ** 2 + T[2][2] ** 2) <= mpf("1e-9"):
+        angles[0] = angles[2] = None
+    return angles
+
+
+def quat(psi, theta, phi):
+    h = [rad(x) / 2 for x in (psi, theta, phi)]
+    cy, sy, ct, st, cr, sr = cos(h[0]), sin(h[0]), cos(h[1]), sin(h[1]), cos(h[2]), sin(h[2])
+    q = [cy * ct * cr + sy * st * sr, cy * ct * sr - sy * st * cr, cy * st * cr + sy * ct * sr, sy * ct * cr - cy * st * sr]
+    # canonical: q0 >= 0, and at q0 = 0 (a half turn) the largest of q1 q2 q3 positive
+    if abs(q[0]) < mpf("1e-40"):
+        big = max(range(1, 4), key=lambda k: (float(abs(q[k])), -k))  # a tie as the doubles see it
+        return [mpf(0)] + [-x for x in q[1:]] if q[big] < 0 else [mpf(0)] + q[1:]
+    return [-x for x in q] if q[0] < 0 else q
+
+
+# ---- inputs
+
+
+def six(rng, lo, hi):
+    return round(rng.uniform(lo, hi), 6)
+
+
+def near90(rng):
+    return rng.choice([-1, 1]) * (90 - 10.0 ** -rng.randint(1, 9) * rng.choice([1, 3, 7]))
+
+
+def hard_angle(rng):
+    return rng.choice([1e-9, -1e-9, 180, -180, 179.999999, 0, 90, -90, 45, 30, 1e-9 * rng.randint(1, 999)])
+
+
+def rows_of(rng, n, make):
+    """make(kind, rng) -> a row; kinds in the proportions of the docstring."""
+    out = []
+    for i in range(n):
+        kind = "six" if i < 0.6 * n else "int" if i < 0.8 * n else "hard"
+        out.append(make(kind, rng))
+    return out
+
+
+def angle(kind, rng, lo=-180, hi=180):
+    if kind == "six":
+        return six(rng, lo, hi)
+    if kind == "int":
+        return rng.randint(int(lo), int(hi))
+    v = hard_angle(rng)
+    return max(lo, min(hi, v))
+
+
+def pitch(kind, rng):
+    if kind == "hard" and rng.random() < 0.7:
+        return near90(rng)
+    return angle(kind, rng, -89 if kind == "int" else -90, 89 if kind == "int" else 90)
+
+
+def rate(kind, rng):
+    return six(rng, -100, 100) if kind != "int" else rng.randint(-100, 100)
+
+
+# ---- the commands: (name, argv, input columns, output columns, angle outputs, make row, reference)
+
+
+def ref_matrix_b0(r):
+    return [x for row in T_b0(*r) for x in row]
+
+
+def ref_matrix_a0(r):
+    psi, theta, phi, alpha, beta = r
+    return [x for row in mul(tr(T_ba(alpha, beta)), T_b0(psi, theta, phi)) for x in row]
+
+
+def ref_path(r):
+    psi, theta, phi, alpha, beta = r
+    return zyx(mul(tr(T_ba(alpha, beta)), T_b0(psi, theta, phi)))
+
+
+def ref_attitude(r):
+    chi, gamma, mu, alpha, beta = r
+    return zyx(mul(T_ba(alpha, beta), T_b0(chi, gamma, mu)))
+
+
+def ref_incidence(r):
+    psi, theta, phi, chi, gamma = r
+    T = T_b0(psi, theta, phi)
+    d = [cos(rad(gamma)) * cos(rad(chi)), cos(rad(gamma)) * sin(rad(chi)), -sin(rad(gamma))]
+    xa = [sum(T[i][k] * d[k] for k in range(3)) for i in range(3)]
+    alpha = atan2(xa[2], xa[0])
+    beta = atan2(xa[1], sqrt(xa[0] ** 2 + xa[2] ** 2))
+    # Tx(mu) = T_ab T_b0 (Ty(gamma) Tz(chi))^T
+    M = mul(mul(tr(T_ba(deg(alpha), deg(beta))), T), tr(mul(Ty(gamma), Tz(chi))))
+    return [deg(alpha), deg(beta), deg(atan2(M[1][2], M[1][1]))]
+
+
+def ref_euler_rates(r):
+    phi, theta, p, q, rr = r
+    sp, cp, st, ct = sin(rad(phi)), cos(rad(phi)), sin(rad(theta)), cos(rad(theta))
+    psidot = (q * sp + rr * cp) / ct
+    return [p + (q * sp + rr * cp) * st / ct, q * cp - rr * sp, psidot]
+
+
+def ref_body_rates(r):
+    phi, theta, phidot, thetadot, psidot = r
+    sp, cp, st, ct = sin(rad(phi)), cos(rad(phi)), sin(rad(theta)), cos(rad(theta))
+    return [phidot - psidot * st, thetadot * cp + psidot * sp * ct, psidot * cp * ct - thetadot * sp]
+
+
+def ref_quat(r):
+    return quat(*r)
+
+
+def make_attitude(kind, rng):
+    return [angle(kind, rng), pitch(kind, rng), angle(kind, rng)]
+
+
+def make_att_inc(kind, rng):
+    return make_attitude(kind, rng) + [angle(kind, rng, -90, 90) if kind != "hard" else six(rng, -30, 30),
+                                       pitch(kind, rng) if kind == "hard" and rng.random() < 0.3 else angle(kind, rng, -30, 30)]
+
+
+def make_att_dir(kind, rng):
+    a = make_attitude(kind, rng)
+    if kind == "hard":  # the air velocity near y_b is a domain error at 1e-9: keep beta below 89.99
+        a[1] = six(rng, -80, 80)
+    return a + [angle(kind, rng), angle(kind, rng, -80, 80)]
+
+
+def make_rates(kind, rng):
+    theta = pitch(kind, rng)
+    if kind == "hard" and abs(theta) > 90 - 1e-6:
+        theta = math.copysign(90 - 1e-6, theta)
+    return [angle(kind, rng), theta, rate(kind, rng), rate(kind, rng), rate(kind, rng)]
+
+
+COMMANDS = [
+    ("matrix b/0", ["matrix", "b/0"], ["psi", "theta", "phi"],
+     ["m11", "m12", "m13", "m21", "m22", "m23", "m31", "m32", "m33"], False, make_attitude, ref_matrix_b0),
+    ("matrix a/0 (through b)", ["matrix", "a/0"], ["psi", "theta", "phi", "alpha", "beta"],
+     ["m11", "m12", "m13", "m21", "m22", "m23", "m31", "m32", "m33"], False, make_att_inc, ref_matrix_a0),
+    ("matrix b/0 --as quat", ["matrix", "b/0", "--as", "quat"], ["psi", "theta", "phi"],
+     ["q0", "q1", "q2", "q3"], False, make_attitude, ref_quat),
+    ("angles --to path", ["angles", "--to", "path"], ["psi", "theta", "phi", "alpha", "beta"],
+     ["chi", "gamma", "mu"], True, make_att_inc, ref_path),
+    ("angles --to attitude", ["angles", "--to", "attitude"], ["chi", "gamma", "mu", "alpha", "beta"],
+     ["psi", "theta", "phi"], True, make_att_inc, ref_attitude),
+    ("angles --to incidence", ["angles", "--to", "incidence"], ["psi", "theta", "phi", "chi", "gamma"],
+     ["alpha", "beta", "mu"], True, make_att_dir, ref_incidence),
+    ("rates --to euler", ["rates", "--to", "euler"], ["phi", "theta", "p", "q", "r"],
+     ["phidot", "thetadot", "psidot"], False, make_rates, ref_euler_rates),
+    ("rates --to body", ["rates", "--to", "body"], ["phi", "theta", "phidot", "thetadot", "psidot"],
+     ["p", "q", "r"], False, make_rates, ref_body_rates),
+]
+
+
+def nearest_double(x):
+    """The double nearest x; a reference within 1e-40 (relative) of a
+    midpoint is one that 50 digits could not settle, an exact midpoint (90 +
+    alpha when the sum needs one bit more than a double): ties to even."""
+    d = float(x)
+    n = math.nextafter(d, math.inf if x > d else -math.inf)
+    m = (mpf(d) + mpf(n)) / 2
+    if abs(x - m) <= mpf("1e-40") * abs(x):
+        return d if (struct.unpack("<q", struct.pack("<d", d))[0] & 1) == 0 else n
+    return d
+
+
+def ulp(x):
+    return math.ulp(x) if x != 0 else 5e-324
+
+
+def run(tool, argv, columns, rows, outputs):
+    text = ",".join(columns) + "\n" + "".join(",".join(repr(float(v)) if not isinstance(v, int) else str(v) for v in r) + "\n" for r in rows)
+    p = subprocess.run([tool] + argv + ["--input", "-", "-f", "csv", "--fields", ",".join(outputs), "--on-error", "record"],
+                       input=text, capture_output=True, text=True)
+    if p.returncode not in (0, 1):
+        sys.exit(f"{' '.join(argv)}: exit {p.returncode}: {p.stderr[:500]}")
+    got = list(csv.DictReader(io.StringIO(p.stdout)))
+    if len(got) != len(rows):
+        sys.exit(f"{' '.join(argv)}: {len(got)} records for {len(rows)} rows")
+    return got
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("tool")
+    ap.add_argument("--rows", type=int, default=10000)
+    ap.add_argument("--table", action="store_true", help="print the table as Markdown")
+    args = ap.parse_args()
+    rng = random.Random(20261215)
+    failures = 0
+    lines = ["| command | outputs | correctly rounded | largest error (ulp) | largest error (degrees) | deep cancellations (largest ulp) |",
+             "|---|---|---|---|---|---|"]
+    for name, argv, columns, outputs, angular, make, ref in COMMANDS:
+        rows = rows_of(rng, args.rows, make)
+        got = run(args.tool, argv, columns, rows, outputs)
+        n = right = errors = deep = 0
+        worst_ulp = worst_deg = worst_deep = 0.0
+        for r, g in zip(rows, got):
+            if all(g[c] == "" for c in outputs):  # an error record (the message is on stderr)
+                errors += 1
+                continue
+            exact = ref([mpf(v) for v in r])
+            for col, x in zip(outputs, exact):
+                if x is None:
+                    continue
+                if abs(x) < mpf("1e-40"):
+                    x = mpf(0)
+                want = nearest_double(x)
+                if angular and want == -180.0:
+                    want = 180.0
+                have = float(g[col])
+                n += 1
+                if have == want:
+                    right += 1
+                    continue
+                err = abs(mpf(have) - x)
+                if abs(x) < mpf("1e-6") and err <= mpf("1e-28"):
+                    # a cancellation far below its terms (T_b0 m21 of 1e-18 at theta =
+                    # 89.9999999 from terms of 0.5): double-double's 106 bits are the
+                    # last tier; within 2^-100 of the terms, counted apart
+                    deep += 1
+                    worst_deep = max(worst_deep, float(err / ulp(want)))
+                    continue
+                if failures < 20:
+                    print(f"  {name}: {dict(zip(columns, r))} {col} = {g[col]}, correctly rounded {want!r} ({mp.nstr(x, 25)})")
+                failures += 1
+                worst_ulp = max(worst_ulp, float(err / ulp(want)))
+                if angular:
+                    worst_deg = max(worst_deg, float(err))
+        if errors > len(rows) // 100:
+            sys.exit(f"{name}: {errors} of {len(rows)} rows were errors: the inputs are not in the domain")
+        frac = (right + deep) / n if n else 0
+        deep_text = f"{deep} ({worst_deep:.2g})" if deep else "0"
+        lines.append(f"| `{name}` | {n} | {100 * frac:.3f} % | {worst_ulp:.2g} | {worst_deg:.2g} | {deep_text} |" if angular else
+                     f"| `{name}` | {n} | {100 * frac:.3f} % | {worst_ulp:.2g} | | {deep_text} |")
+    print("\n".join(lines))
+    if failures:
+        sys.exit(f"{failures} outputs are not correctly rounded")
+
+
+if __name__ == "__main__":
+    main()
