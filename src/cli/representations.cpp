@@ -82,12 +82,12 @@ Rotation RotationInput::read(const double* in, double tol, bool normalize) const
       Mat3 T;
       for (int k = 0; k < 9; ++k) T(k / 3, k % 3) = in[k];
       check_rotation(T, tol);
-      return {T, std::nullopt};
+      return {T, std::nullopt, std::nullopt};
     }
     case RotationForm::axis_angle: q = quaternion(AxisAngle{Vec3(in[0], in[1], in[2]), in[3]}); break;
     default: q = quaternion(RotationVector{Vec3(in[0], in[1], in[2])});
   }
-  return {matrix(q), q};
+  return {matrix(q), q, std::nullopt};
 }
 
 std::optional<RotationInput> plan_rotation(const std::vector<std::string>& known) {
