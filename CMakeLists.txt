@@ -36,6 +36,13 @@ function(aeroframe_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     # g++ 12 reports false -Wrestrict positives inside std::string (GCC bug 105329)
     -Wno-restrict
+    # the error-free transformations of the extended evaluation
+    # (src/aeroframe/extended/) need each product rounded as written, also
+    # where a -march with FMA lets the compiler fuse them
+    -ffp-contract=off
+    # nothing reads errno after a math function; without it sqrt is one
+    # instruction instead of a call
+    -fno-math-errno
     $<$<BOOL:${AEROFRAME_WERROR}>:-Werror>)
 endfunction()
 if(AEROFRAME_SANITIZE)

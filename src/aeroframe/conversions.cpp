@@ -2,6 +2,8 @@
 // Copyright (c) 2026 the aeroframe authors
 #include "aeroframe/conversions.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -95,23 +97,85 @@ std::array<B<R>, 3> zyx_of(const extended::M3<R>& M, double tol) {
 
 }  // namespace
 
+namespace {
+
+/// The elements of T_a0 the zyx angles read, and the lock measure, from
+/// the sines and cosines of psi, theta, phi, alpha, beta (in that order):
+/// row 0 of T_a0 is x_a in R0, T_0b (ca cb, sb, sa cb) turned by Tx(phi)^T,
+/// Ty(theta)^T, Tz(psi)^T in turn; a12 and a22 are columns 1 and 2 of T_ba
+/// dotted with column 2 of T_b0, (-s theta, s phi c theta, c phi c theta).
+/// T is a number with or without its bound (extended::Bounded).
+/// @return {a00, a01, a02, a12, a22, sqrt(a22^2 + a12^2)}
+template <class T>
+std::array<T, 6> path_elements(const std::array<T, 5>& s, const std::array<T, 5>& c) {
+  const T &s1 = s[0], &c1 = c[0], &s2 = s[1], &c2 = c[1], &s3 = s[2], &c3 = c[2];
+  const T &sa = s[3], &ca = c[3], &sb = s[4], &cb = c[4];
+  const T x = ca * cb, y = sb, z = sa * cb;                    // x_a in Rb
+  const T uy = c3 * y - s3 * z, uz = s3 * y + c3 * z;          // Tx(phi)^T
+  const T wx = c2 * x + s2 * uz, a02 = c2 * uz - s2 * x;       // Ty(theta)^T
+  const T a00 = c1 * wx - s1 * uy, a01 = s1 * wx + c1 * uy;    // Tz(psi)^T
+  const T b12 = s3 * c2, b22 = c3 * c2;                        // T_b0 column 2, and -s2
+  const T a12 = ((ca * sb) * s2 + cb * b12) - (sa * sb) * b22;  // T_ba column 1: (-ca sb, cb, -sa sb)
+  const T a22 = sa * s2 + ca * b22;                            // T_ba column 2: (-sa, 0, ca)
+  // extended::euler_angles for zyx, whose parity sign is -1
+  return {a00, a01, a02, a12, a22, sqrt(a22 * a22 + a12 * a12)};
+}
+
+/// Bounds on the errors of path_elements when each sine and cosine is
+/// within eps and the operations are the first tier's (extended::Quick,
+/// each within 2^-100 of its operands' magnitudes, which are at most 2).
+/// First order in eps, with |c| a + |s| b <= sqrt(a^2 + b^2) for a sine and
+/// cosine and |u| + |v| <= sqrt 2 for two components of a unit vector:
+///   x, z: 2 eps; y: eps;
+///   uy, uz: sqrt(1 + 2^2) + sqrt 2 = 3.65 eps (each);
+///   wx, a02: sqrt(2^2 + 3.65^2) + sqrt 2 = 5.58 eps;
+///   a00, a01: sqrt(5.58^2 + 3.65^2) + sqrt 2 = 8.09 eps;
+///   a12: three products of three, 3 eps each, 9 eps; a22: 2 + 3 = 5 eps;
+///   the lock measure: sqrt(9^2 + 5^2) = 10.3 eps.
+/// Each is rounded up, times 1.01 for the second-order terms, plus 2^-94
+/// for the roundings (at most sixteen in a chain).
+std::array<double, 6> path_elements_bound(double eps) {
+  const double u = eps * 1.01;
+  constexpr double r = 0x1p-94;
+  return {8.1 * u + r, 8.1 * u + r, 5.6 * u + r, 9 * u + r, 5 * u + r, 10.3 * u + r};
+}
+
+}  // namespace
+
 Path path_from(const Attitude& att, const Incidence& inc, double tol) {
   // T_a0 = T_ab T_b0, and the path angles are its zyx sequence.  The batch
-  // conversion's hot path: only the five elements the zyx angles read are
-  // formed, and the general extraction runs at gimbal lock, where it needs
-  // the others.
+  // conversion's hot path forms only what those angles read
+  // (path_elements); at gimbal lock the general extraction runs, which
+  // needs the others.
   check(att);
   check(inc);
   const auto r = extended::round_once<3>([&](auto zero) {
     using R = decltype(zero.v);
-    const extended::M3<R> Bm = extended::zyx_matrix<R>(att.psi, att.theta, att.phi), M = incidence_T<R>(inc);
-    auto a = [&](int i, int j) { return (M(0, i) * Bm(0, j) + M(1, i) * Bm(1, j)) + M(2, i) * Bm(2, j); };
-    const B<R> a00 = a(0, 0), a01 = a(0, 1), a02 = a(0, 2), a12 = a(1, 2), a22 = a(2, 2);
-    // extended::euler_angles for zyx, whose parity sign is -1
-    const B<R> lock = sqrt(a22 * a22 + a12 * a12);
-    if (extended::to_long_double(lock.v) > tol)
-      return std::array<B<R>, 3>{atan2d(a01, a00), atan2d(-a02, lock), atan2d(a12, a22)};
-    return zyx_of<R>(extended::transpose(M) * Bm, tol);
+    const std::array<B<R>, 5> angles{att.psi, att.theta, att.phi, inc.alpha, inc.beta};
+    std::array<B<R>, 5> s, c;
+    extended::sincosd_n(angles, s, c);
+    std::array<B<R>, 6> e;  // a00, a01, a02, a12, a22, lock
+    if constexpr (extended::is_quick<R>) {
+      // The first tier: the elements without a bound each, then the bounds
+      // worked out once (path_elements_bound), which is a quarter of the
+      // operations.
+      std::array<R, 5> sv, cv;
+      double eps = 0;  // the largest bound of a sine or cosine
+      for (std::size_t i = 0; i < 5; ++i) {
+        sv[i] = s[i].v;
+        cv[i] = c[i].v;
+        eps = std::max({eps, s[i].e, c[i].e});
+      }
+      const std::array<R, 6> v = path_elements(sv, cv);
+      const std::array<double, 6> bound = path_elements_bound(eps);
+      for (std::size_t i = 0; i < 6; ++i) e[i] = {v[i], bound[i]};
+    } else {
+      e = path_elements(s, c);
+    }
+    if (extended::to_long_double(e[5].v) > tol)
+      return extended::atan2d_n(std::array<B<R>, 3>{e[1], -e[2], e[3]}, std::array<B<R>, 3>{e[0], e[5], e[4]});
+    return zyx_of<R>(extended::transpose(incidence_T<R>(inc)) * extended::zyx_matrix<R>(att.psi, att.theta, att.phi),
+                     tol);
   });
   return {wrap180(r[0]), r[1] + 0.0, wrap180(r[2])};
 }

@@ -14,8 +14,8 @@
 // beside the value, and as tight where the formula cancels, because each
 // bound is formed from the operands' own magnitudes.
 //
-// R is long double (64-bit significand, the first tier) or DoubleDouble
-// (the second).  The bounds are held in long double in both: they need
+// R is double (64-bit significand, the first tier) or DoubleDouble
+// (the second).  The bounds are held in double in both: they need
 // range, not precision.
 #pragma once
 
@@ -26,76 +26,68 @@
 
 namespace aeroframe::extended {
 
-static_assert(std::numeric_limits<long double>::digits == 64,
-              "the first tier needs the x87 long double (64-bit significand)");
 
 template <class R>
 struct Unit;
 template <>
-struct Unit<long double> {  // 2^-64, correctly rounded x87 operations, and 1/64 of slack
-  static constexpr long double value = 0x1.04p-64L;
-};
-template <>
 struct Unit<DoubleDouble> {  // 2^-104 per operation (double_double.hpp), and slack
-  static constexpr long double value = 0x1.1p-102L;
+  static constexpr double value = 0x1.1p-102;
 };
 
-inline long double magnitude(long double x) { return std::fabs(x); }
 /// A value for decisions (a tolerance, the largest of four).
-inline long double to_long_double(long double x) { return x; }
-inline long double to_long_double(DoubleDouble x) { return static_cast<long double>(x); }
+inline double to_long_double(DoubleDouble x) { return static_cast<double>(x); }
 
 template <class R>
 struct Bounded {
-  static constexpr long double U = Unit<R>::value;
+  static constexpr double U = Unit<R>::value;
   R v{};
-  long double e = 0;  ///< |exact - v| <= e
+  double e = 0;  ///< |exact - v| <= e
   constexpr Bounded() = default;
   constexpr Bounded(double x) : v(x) {}  // NOLINT: an input is exact
-  constexpr Bounded(R x, long double err) : v(x), e(err) {}
+  constexpr Bounded(R x, double err) : v(x), e(err) {}
 };
 
 template <class R>
-Bounded<R> operator-(const Bounded<R>& a) {
+AEROFRAME_EXT_INLINE Bounded<R> operator-(const Bounded<R>& a) {
   return {-a.v, a.e};
 }
 template <class R>
-Bounded<R> operator+(const Bounded<R>& a, const Bounded<R>& b) {
+AEROFRAME_EXT_INLINE Bounded<R> operator+(const Bounded<R>& a, const Bounded<R>& b) {
   const R v = a.v + b.v;
   return {v, a.e + b.e + Bounded<R>::U * magnitude(v)};
 }
 template <class R>
-Bounded<R> operator-(const Bounded<R>& a, const Bounded<R>& b) {
+AEROFRAME_EXT_INLINE Bounded<R> operator-(const Bounded<R>& a, const Bounded<R>& b) {
   const R v = a.v - b.v;
   return {v, a.e + b.e + Bounded<R>::U * magnitude(v)};
 }
 template <class R>
-Bounded<R> operator*(const Bounded<R>& a, const Bounded<R>& b) {
+AEROFRAME_EXT_INLINE Bounded<R> operator*(const Bounded<R>& a, const Bounded<R>& b) {
   const R v = a.v * b.v;
-  const long double ma = magnitude(a.v), mb = magnitude(b.v);
+  const double ma = magnitude(a.v), mb = magnitude(b.v);
   return {v, ma * b.e + mb * a.e + a.e * b.e + Bounded<R>::U * magnitude(v)};
 }
 template <class R>
-Bounded<R> operator/(const Bounded<R>& a, const Bounded<R>& b) {
+AEROFRAME_EXT_INLINE Bounded<R> operator/(const Bounded<R>& a, const Bounded<R>& b) {
   const R v = a.v / b.v;
-  const long double mb = magnitude(b.v) - b.e, mv = magnitude(v);
-  const long double e = mb > 0 ? (a.e + mv * b.e) / mb : std::numeric_limits<long double>::infinity();
+  const double mb = magnitude(b.v) - b.e, mv = magnitude(v);
+  const double e = mb > 0 ? (a.e + mv * b.e) / mb : std::numeric_limits<double>::infinity();
   return {v, e + Bounded<R>::U * mv};
 }
 /// sqrt of a value that may hold a rounding below 0 (a sum of squares
 /// minus one): sqrt(max(x, 0)).
 template <class R>
-Bounded<R> sqrt(const Bounded<R>& a) {
+AEROFRAME_EXT_INLINE Bounded<R> sqrt(const Bounded<R>& a) {
   using std::sqrt;
   const R x = a.v < R(0) ? R(0) : a.v;
   const R v = sqrt(x);
-  const long double mv = magnitude(v);
+  const double mv = magnitude(v);
   // |sqrt(x + d) - sqrt(x)| <= sqrt |d| always, and <= |d| / sqrt(x) for |d| <= x / 4
-  const long double e = mv * mv >= 4 * a.e && mv > 0 ? a.e / mv : std::sqrt(a.e);
+  const double e = mv * mv >= 4 * a.e && mv > 0 ? a.e / mv : std::sqrt(a.e);
   return {v, e + Bounded<R>::U * mv};
 }
 template <class R>
-Bounded<R> abs(const Bounded<R>& a) {
+AEROFRAME_EXT_INLINE Bounded<R> abs(const Bounded<R>& a) {
   return a.v < R(0) ? -a : a;
 }
 

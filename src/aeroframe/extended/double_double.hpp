@@ -16,6 +16,10 @@
 
 #include <cmath>
 
+/// Forced inlining for the small operations of the extended evaluation:
+/// the compiler otherwise leaves some as calls, which cost more than them.
+#define AEROFRAME_EXT_INLINE inline __attribute__((always_inline))
+
 namespace aeroframe::extended {
 
 struct DoubleDouble {
@@ -32,20 +36,20 @@ struct DoubleDouble {
 
 namespace dd {
 
-inline DoubleDouble two_sum(double a, double b) {
+AEROFRAME_EXT_INLINE DoubleDouble two_sum(double a, double b) {
   const double s = a + b, bb = s - a;
   return {s, (a - (s - bb)) + (b - bb)};
 }
-inline DoubleDouble quick_two_sum(double a, double b) {  // |a| >= |b|
+AEROFRAME_EXT_INLINE DoubleDouble quick_two_sum(double a, double b) {  // |a| >= |b|
   const double s = a + b;
   return {s, b - (s - a)};
 }
-inline void split(double a, double& hi, double& lo) {
+AEROFRAME_EXT_INLINE void split(double a, double& hi, double& lo) {
   const double t = 134217729.0 * a;  // 2^27 + 1
   hi = t - (t - a);
   lo = a - hi;
 }
-inline DoubleDouble two_prod(double a, double b) {
+AEROFRAME_EXT_INLINE DoubleDouble two_prod(double a, double b) {
   const double p = a * b;
   double ah, al, bh, bl;
   split(a, ah, al);

@@ -11,6 +11,7 @@
 #include <array>
 
 #include "aeroframe/extended/bounded.hpp"
+#include "aeroframe/extended/quick.hpp"
 #include "aeroframe/extended/trig.hpp"
 #include "aeroframe/rotation.hpp"
 

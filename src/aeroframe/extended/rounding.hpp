@@ -4,7 +4,7 @@
 //
 // A computation is written once, as a generic function of its number type,
 // and returns its results as Bounded values (bounded.hpp).  round_once()
-// runs it in long double; a result whose bound lies on one side of every
+// runs it in double; a result whose bound lies on one side of every
 // midpoint between two doubles rounds to the one double nearest the exact
 // value, certainly.  When a result's bound straddles a midpoint (about one
 // result in a hundred), the whole computation runs again in double-double,
@@ -28,10 +28,11 @@
 
 #include "aeroframe/extended/bounded.hpp"
 #include "aeroframe/extended/double_double.hpp"
+#include "aeroframe/extended/quick.hpp"
+#include "aeroframe/extended/trig.hpp"
 
 namespace aeroframe::extended {
 
-inline double nearest(long double x) { return static_cast<double>(x); }
 inline double nearest(DoubleDouble x) { return static_cast<double>(x); }
 
 /// @return true, with out the double nearest the exact value, when every
@@ -42,9 +43,9 @@ bool round_decided(const Bounded<R>& b, double& out) {
     out = nearest(b.v) + 0.0;
     return true;
   }
-  if (!(b.e < std::numeric_limits<long double>::infinity())) return false;
+  if (!(b.e < std::numeric_limits<double>::infinity())) return false;
   // the bound itself widened by the rounding of v -+ w
-  const long double w = b.e * (1 + 0x1p-20L) + 2 * Bounded<R>::U * magnitude(b.v);
+  const double w = b.e * (1 + 0x1p-20) + 2 * Bounded<R>::U * magnitude(b.v);
   const double lo = nearest(b.v - R(w)), hi = nearest(b.v + R(w));
   if (lo != hi) return false;
   out = lo + 0.0;
@@ -59,7 +60,7 @@ inline double undecided(const Bounded<DoubleDouble>& b) {
   // one midpoint between them, and the bound far inside the two halves'
   // ulp: an exact midpoint, ties to even (a wide bound is a singular
   // neighbourhood, where the value is only near one)
-  if (std::nextafter(lo, hi) == hi && static_cast<long double>(hi - lo) > 0x1p30L * 2 * b.e) {
+  if (std::nextafter(lo, hi) == hi && static_cast<double>(hi - lo) > 0x1p30 * 2 * b.e) {
     std::uint64_t bits;
     std::memcpy(&bits, &lo, sizeof bits);
     return (bits & 1) == 0 ? lo : hi;
@@ -74,25 +75,43 @@ struct TierCounts {
 };
 inline thread_local TierCounts tier_counts;
 
-/// The N results of `compute`, each the double nearest its exact value.
-/// @param compute a generic callable: compute(Bounded<R>{}) returns
-///   std::array<Bounded<R>, N> for R = long double and DoubleDouble.
-///   Checks and exceptions belong in the first tier's run: the second
-///   runs only on values the first has accepted.
-template <std::size_t N, class F>
-std::array<double, N> round_once(const F& compute) {
-  const std::array<Bounded<long double>, N> a = compute(Bounded<long double>{});
-  std::array<double, N> out{};
+namespace tier {
+
+/// The first tier's run: true when every result is decided, into out.
+template <bool Fma, std::size_t N, class F>
+AEROFRAME_EXT_INLINE bool first(const F& compute, std::array<Bounded<Quick<Fma>>, N>& a, std::array<double, N>& out) {
+  a = compute(Bounded<Quick<Fma>>{});
   bool decided = true;
   for (std::size_t k = 0; k < N; ++k) decided = round_decided(a[k], out[k]) && decided;
-  if (decided) return out;
+  return decided;
+}
+
+/// The first tier compiled for FMA (flatten: every call in it, the
+/// computation's own code and the kernels, is compiled into it, so that
+/// __builtin_fma is the instruction), and at the baseline.
+template <std::size_t N, class F>
+[[gnu::flatten]] __attribute__((target("avx2,fma"))) bool first_fma(const F& compute, std::array<Bounded<Quick<true>>, N>& a,
+                                                               std::array<double, N>& out) {
+  return first<true>(compute, a, out);
+}
+template <std::size_t N, class F>
+[[gnu::flatten]] bool first_baseline(const F& compute, std::array<Bounded<Quick<false>>, N>& a,
+                                     std::array<double, N>& out) {
+  return first<false>(compute, a, out);
+}
+
+/// The second tier, for the one computation in a few hundred the first
+/// cannot decide: out of line, at the baseline (its double-double
+/// products use Dekker's split).
+template <std::size_t N, class F, class Q>
+[[gnu::noinline]] void second(const F& compute, const std::array<Bounded<Q>, N>& a, std::array<double, N>& out) {
   ++tier_counts.second;
   std::array<Bounded<DoubleDouble>, N> b;
   try {
     b = compute(Bounded<DoubleDouble>{});
   } catch (...) {  // a decision at a tolerance taken the other way: the first tier's values
     for (std::size_t k = 0; k < N; ++k) out[k] = nearest(a[k].v) + 0.0;
-    return out;
+    return;
   }
   for (std::size_t k = 0; k < N; ++k) {
     if (!std::isfinite(b[k].v.hi)) {  // beyond double-double's range (dd_split): the first tier's
@@ -102,7 +121,37 @@ std::array<double, N> round_once(const F& compute) {
       out[k] = undecided(b[k]);
     }
   }
+}
+
+/// Whether this processor has the fused multiply-add and AVX2 (x86-64-v3:
+/// every x86-64 processor since 2013-2015), once, at start-up.
+inline const bool has_fma = __builtin_cpu_supports("fma") && __builtin_cpu_supports("avx2");
+
+/// The N results of `compute` with the first tier of the given kind.
+template <bool Fma, std::size_t N, class F>
+std::array<double, N> round_with(const F& compute) {
+  std::array<Bounded<Quick<Fma>>, N> a;
+  std::array<double, N> out{};
+  bool decided;
+  if constexpr (Fma) {
+    decided = first_fma<N>(compute, a, out);
+  } else {
+    decided = first_baseline<N>(compute, a, out);
+  }
+  if (!decided) second<N>(compute, a, out);
   return out;
+}
+
+}  // namespace tier
+
+/// The N results of `compute`, each the double nearest its exact value.
+/// @param compute a generic callable: compute(Bounded<R>{}) returns
+///   std::array<Bounded<R>, N> for R = Quick<true>, Quick<false> and
+///   DoubleDouble.  Checks and exceptions belong in the first tier's run:
+///   the second runs only on values the first has accepted.
+template <std::size_t N, class F>
+std::array<double, N> round_once(const F& compute) {
+  return tier::has_fma ? tier::round_with<true, N>(compute) : tier::round_with<false, N>(compute);
 }
 
 }  // namespace aeroframe::extended

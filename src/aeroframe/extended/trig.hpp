@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the aeroframe authors
 // Internal (not installed): sin, cos and atan2 in degrees on Bounded numbers
-// (extended/bounded.hpp), for long double and double-double.
+// (extended/bounded.hpp), for double and double-double.
 //
 // Why our own kernels: glibc's sincosl and atan2l cost 5 and 4 times their
 // double versions on this hardware (x87 microcode), which the batch engine
@@ -11,7 +11,7 @@
 // - sincosd: x = d + 90 q exactly (as degrees.hpp), |d| = k/4 + b with
 //   |b| <= 1/8 degree exactly (Sterbenz), then sin and cos of k/4 from the
 //   table and of b from its Taylor series (b below 0.0022 rad: four terms
-//   for long double, six for double-double), combined by the sum formulas.
+//   for double, six for double-double), combined by the sum formulas.
 //   Multiples of 30 and 45 degrees come out of the table unrounded, so
 //   sind(30) is 0.5 and cosd(90) is 0 exactly.
 // - atan2d: folded into the first octant, t = |y| / |x| in [0, 1] is
@@ -21,7 +21,9 @@
 // operation below, to the argument's own error times the derivative's bound.
 #pragma once
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <limits>
 #include <numbers>
@@ -36,29 +38,15 @@ namespace kernel {
 template <class R>
 R constant(tables::Pair p);
 template <>
-inline long double constant<long double>(tables::Pair p) {
-  return static_cast<long double>(p.hi) + p.lo;  // one rounding of hi + lo
-}
-template <>
 inline DoubleDouble constant<DoubleDouble>(tables::Pair p) {
   return {p.hi, p.lo};
 }
 
-inline double leading(long double x) { return static_cast<double>(x); }
 inline double leading(DoubleDouble x) { return x.hi; }
-inline bool is_zero(long double x) { return x == 0; }
 inline bool is_zero(DoubleDouble x) { return x.hi == 0; }
-inline long double no_minus_zero(long double x) { return x + 0.0L; }
 inline DoubleDouble no_minus_zero(DoubleDouble x) { return {x.hi + 0.0, x.lo + 0.0}; }
 
 // x = d + 90 q exactly, |d| <= 45 (a hair more at most); q mod 4.
-inline long double reduce90(long double x, int& q) {
-  if (!(std::fabs(x) < 1e12L)) return std::remquo(x, 90.0L, &q);
-  constexpr long double magic = 1.5L / std::numeric_limits<long double>::epsilon();
-  const long double n = (x * (1.0L / 90) + magic) - magic;  // the integer nearest x / 90
-  q = static_cast<int>(static_cast<long long>(n) & 3);
-  return x - 90 * n;  // exact: Sterbenz, and 90 n has room in 64 bits
-}
 inline DoubleDouble reduce90(DoubleDouble x, int& q) {
   double r;
   if (!(std::fabs(x.hi) < 1e12)) {
@@ -75,18 +63,6 @@ inline DoubleDouble reduce90(DoubleDouble x, int& q) {
 // halves (1/6 r^3 is 1e-6 of r: a double's 2^-54 would show).
 template <class R>
 struct Series;
-template <>
-struct Series<long double> {
-  static long double sin(long double r2) {  // sin r / r - 1
-    return r2 * (-1.0L / 6 + r2 * (1.0L / 120 + r2 * (-1.0L / 5040)));
-  }
-  static long double cos(long double r2) {  // cos r - 1
-    return r2 * (-0.5L + r2 * (1.0L / 24 + r2 * (-1.0L / 720)));
-  }
-  static long double atan(long double w2) {  // atan w / w - 1
-    return w2 * (-1.0L / 3 + w2 * (1.0L / 5 + w2 * (-1.0L / 7 + w2 * (1.0L / 9))));
-  }
-};
 template <>
 struct Series<DoubleDouble> {
   using D = DoubleDouble;
@@ -112,7 +88,7 @@ struct Series<DoubleDouble> {
 /// @param s, c set to sin x and cos x, never -0.
 template <class R>
 void sincosd(const Bounded<R>& x, Bounded<R>& s, Bounded<R>& c) {
-  constexpr long double U = Bounded<R>::U;
+  constexpr double U = Bounded<R>::U;
   int q = 0;
   const R d = kernel::reduce90(x.v, q);
   const bool negative = d < R(0);
@@ -126,11 +102,11 @@ void sincosd(const Bounded<R>& x, Bounded<R>& s, Bounded<R>& c) {
   const R S = kernel::constant<R>(tables::sin_cos[k][0]), C = kernel::constant<R>(tables::sin_cos[k][1]);
   R sa = S * cr + C * sr, ca = C * cr - S * sr;
   // the table's rounding (U), r's (2 U), the series' (3 U), the products and the sum
-  const long double mS = magnitude(S), mC = magnitude(C), msr = magnitude(sr);
-  long double es = 5 * U * mS + 7 * U * mC * msr + U * magnitude(sa);
-  long double ec = 5 * U * mC + 7 * U * mS * msr + U * magnitude(ca);
+  const double mS = magnitude(S), mC = magnitude(C), msr = magnitude(sr);
+  double es = 5 * U * mS + 7 * U * mC * msr + U * magnitude(sa);
+  double ec = 5 * U * mC + 7 * U * mS * msr + U * magnitude(ca);
   if (x.e > 0) {  // |d sin / dx| <= pi / 180 per degree
-    const long double prop = x.e * 0.017453292519943296L * (1 + 4 * U);
+    const double prop = x.e * 0.017453292519943296 * (1 + 4 * U);
     es += prop;
     ec += prop;
   }
@@ -148,13 +124,13 @@ void sincosd(const Bounded<R>& x, Bounded<R>& s, Bounded<R>& c) {
 /// The angle of (x, y) in degrees, in [-180, 180], never -0 (as atan2).
 template <class R>
 Bounded<R> atan2d(const Bounded<R>& y, const Bounded<R>& x) {
-  constexpr long double U = Bounded<R>::U;
+  constexpr double U = Bounded<R>::U;
   const bool y_negative = std::signbit(kernel::leading(y.v)), x_negative = std::signbit(kernel::leading(x.v));
   R num = y_negative ? -y.v : y.v, den = x_negative ? -x.v : x.v;
   const bool swapped = num > den;
   if (swapped) std::swap(num, den);
   R ang = R(0);
-  long double e = 0;
+  double e = 0;
   if (!kernel::is_zero(den)) {
     const double t = kernel::leading(num / den);
     const int k = static_cast<int>(std::lround(t * tables::atan_steps));
@@ -176,11 +152,11 @@ Bounded<R> atan2d(const Bounded<R>& y, const Bounded<R>& x) {
   if (y.e > 0 || x.e > 0) {
     // |d angle| <= (|x| dy + |y| dx) / (x^2 + y^2), with the smallest
     // x^2 + y^2 the errors allow
-    const long double mx = magnitude(x.v), my = magnitude(y.v);
-    const long double lx = std::fmax(mx - x.e, 0.0L), ly = std::fmax(my - y.e, 0.0L);
-    const long double D = lx * lx + ly * ly;
-    e += D > 0 ? (mx * y.e + my * x.e) / D * 57.295779513082321L * (1 + 8 * U)
-               : std::numeric_limits<long double>::infinity();
+    const double mx = magnitude(x.v), my = magnitude(y.v);
+    const double lx = std::fmax(mx - x.e, 0.0), ly = std::fmax(my - y.e, 0.0);
+    const double D = lx * lx + ly * ly;
+    e += D > 0 ? (mx * y.e + my * x.e) / D * 57.295779513082321 * (1 + 8 * U)
+               : std::numeric_limits<double>::infinity();
   }
   return {kernel::no_minus_zero(ang), e};
 }
@@ -191,6 +167,20 @@ template <class R>
 Bounded<R> asind(const Bounded<R>& x) {
   const Bounded<R> one(1.0);
   return atan2d(x, sqrt((one - x) * (one + x)));
+}
+
+/// N sines and cosines (quick.hpp takes the first tier's four at a time).
+template <class R, std::size_t N>
+AEROFRAME_EXT_INLINE void sincosd_n(const std::array<Bounded<R>, N>& x, std::array<Bounded<R>, N>& s, std::array<Bounded<R>, N>& c) {
+  for (std::size_t i = 0; i < N; ++i) sincosd(x[i], s[i], c[i]);
+}
+
+/// N angles atan2d(y[i], x[i]) (quick.hpp takes the first tier's at once).
+template <class R, std::size_t N>
+AEROFRAME_EXT_INLINE std::array<Bounded<R>, N> atan2d_n(const std::array<Bounded<R>, N>& y, const std::array<Bounded<R>, N>& x) {
+  std::array<Bounded<R>, N> out;
+  for (std::size_t i = 0; i < N; ++i) out[i] = atan2d(y[i], x[i]);
+  return out;
 }
 
 }  // namespace aeroframe::extended
