@@ -52,3 +52,122 @@ TEST_CASE("an exact midpoint rounds to even: chi = 90 + alpha needs one bit more
   const Path p = path_from({90, 0, -90}, {-20.732177, -30}, 1e-9);
   CHECK(p.chi == 69.26782299999999);
 }
+
+// ---------------------------------------------------------------------------
+// The first tier's kernels (extended/quick.hpp) against the second tier's
+// (extended/trig.hpp, double-double, bounds near 2^-100): each first-tier
+// value must lie within its own bound of the second's, on both the FMA and
+// the baseline build of the kernels, one lane and four.
+
+#include <random>
+
+#include "aeroframe/extended/rounding.hpp"
+
+namespace {
+
+using namespace aeroframe::extended;
+
+template <bool Fma>
+double distance(Quick<Fma> q, DoubleDouble d) {
+  return std::fabs((q.hi - d.hi) + (q.lo - d.lo));
+}
+
+std::vector<double> kernel_angles() {
+  std::mt19937_64 g(20261215);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<double> x;
+  for (int i = 0; i < 200000; ++i) {
+    x.push_back(u(g) * 400);                               // any double
+    x.push_back(std::round(u(g) * 360e6) / 1e6);           // six decimals
+    x.push_back(std::ldexp(u(g), -static_cast<int>(i % 60)));  // small, to 1e-18 degrees
+  }
+  for (int k = -24; k <= 24; ++k) x.push_back(15.0 * k);  // multiples of 15 degrees
+  for (double v : {1e-300, -1e-300, 0.0, -0.0, 1e11, -1e11, 1e13, 3e15, 0.125, 44.875, 45.125})
+    x.push_back(v);
+  return x;
+}
+
+// Counts the values outside their bound, and checks the four-lane kernel
+// gives the one-lane kernel's values bit for bit.
+template <bool Fma>
+struct KernelCheck {
+  long outside = 0, lanes_differ = 0;
+  void sincos(const std::vector<double>& x) {
+    for (std::size_t i = 0; i + 4 <= x.size(); i += 4) {
+      Bounded<Quick<Fma>> in[4], s4[4], c4[4];
+      for (int l = 0; l < 4; ++l) in[l] = Bounded<Quick<Fma>>(x[i + l]);
+      sincosd4(in, s4, c4);
+      for (int l = 0; l < 4; ++l) {
+        Bounded<Quick<Fma>> s, c;
+        sincosd(in[l], s, c);
+        Bounded<DoubleDouble> S, C;
+        sincosd(Bounded<DoubleDouble>(x[i + l]), S, C);
+        if (distance(s.v, S.v) > s.e + S.e || distance(c.v, C.v) > c.e + C.e) ++outside;
+        if (s.v.hi != s4[l].v.hi || s.v.lo != s4[l].v.lo || c.v.hi != c4[l].v.hi || c.v.lo != c4[l].v.lo ||
+            s.e != s4[l].e || c.e != c4[l].e)
+          ++lanes_differ;
+      }
+    }
+  }
+  void atan2(const std::vector<double>& x) {
+    for (std::size_t i = 0; i + 8 <= x.size(); i += 8) {
+      Bounded<Quick<Fma>> y4[4], x4[4], a4[4];
+      for (int l = 0; l < 4; ++l) {
+        y4[l] = Bounded<Quick<Fma>>(x[i + l] / 400);
+        x4[l] = Bounded<Quick<Fma>>(x[i + 4 + l] / 400);
+      }
+      atan2d4(y4, x4, 4, a4);
+      for (int l = 0; l < 4; ++l) {
+        const Bounded<Quick<Fma>> a = atan2d(y4[l], x4[l]);
+        const Bounded<DoubleDouble> A = atan2d(Bounded<DoubleDouble>(y4[l].v.hi), Bounded<DoubleDouble>(x4[l].v.hi));
+        if (distance(a.v, A.v) > a.e + A.e) ++outside;
+        if (a.v.hi != a4[l].v.hi || a.v.lo != a4[l].v.lo || a.e != a4[l].e) ++lanes_differ;
+      }
+    }
+  }
+};
+
+[[gnu::flatten]] __attribute__((target("avx2,fma"))) KernelCheck<true> check_fma(const std::vector<double>& x) {
+  KernelCheck<true> k;
+  k.sincos(x);
+  k.atan2(x);
+  return k;
+}
+[[gnu::flatten]] KernelCheck<false> check_baseline(const std::vector<double>& x) {
+  KernelCheck<false> k;
+  k.sincos(x);
+  k.atan2(x);
+  return k;
+}
+
+}  // namespace
+
+TEST_CASE("first-tier kernels: within their bounds of the double-double ones, four lanes as one") {
+  const std::vector<double> x = kernel_angles();
+  const KernelCheck<false> b = check_baseline(x);
+  CHECK(b.outside == 0);
+  CHECK(b.lanes_differ == 0);
+  if (tier::has_fma) {
+    const KernelCheck<true> f = check_fma(x);
+    CHECK(f.outside == 0);
+    CHECK(f.lanes_differ == 0);
+  }
+}
+
+TEST_CASE("the FMA and the baseline first tier give the same correctly rounded path angles") {
+  if (!tier::has_fma) return;  // one tier only on this processor
+  std::mt19937_64 g(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  long differ = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const Attitude a{std::round(u(g) * 180e6) / 1e6, std::round(u(g) * 89e6) / 1e6, std::round(u(g) * 180e6) / 1e6};
+    const Incidence in{std::round(u(g) * 30e6) / 1e6, std::round(u(g) * 30e6) / 1e6};
+    tier::use_fma = true;
+    const Path p = path_from(a, in, 1e-9);
+    tier::use_fma = false;
+    const Path q = path_from(a, in, 1e-9);
+    tier::use_fma = tier::has_fma;
+    if (p.chi != q.chi || p.gamma != q.gamma || p.mu != q.mu) ++differ;
+  }
+  CHECK(differ == 0);
+}

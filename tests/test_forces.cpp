@@ -155,11 +155,12 @@ TEST_CASE("resolve_coefficients is the CLI's resolve kernel to the bit") {
   const Vec3 in(0.031, -0.12, 0.77);
   const Frame to[] = {Frame::earth, Frame::body, Frame::stability};
   for (Frame t : to) {
-    // what src/cli/resolve.cpp forms: the vector with the reference's signs, times transfer
-    const Vec3 wind = transfer(t, Frame::aero, k, 1e-9) * Vec3(-in[0], in[1], -in[2]);
+    // what src/cli/resolve.cpp forms: the vector with the reference's signs, resolved
+    // (correctly rounded: not the rounded transfer matrix times the vector)
+    const Vec3 wind = resolve(Vec3(-in[0], in[1], -in[2]), t, Frame::aero, k, 1e-9);
     CHECK(resolve_coefficients(in, CoefficientSet::wind, t, k, 1e-9) == wind);
   }
-  const Vec3 axial = transfer(Frame::aero, Frame::body, k, 1e-9) * Vec3(-in[0], in[1], -in[2]);
+  const Vec3 axial = resolve(Vec3(-in[0], in[1], -in[2]), Frame::aero, Frame::body, k, 1e-9);
   const Vec3 r = resolve_coefficients(in, CoefficientSet::axial, Frame::aero, k, 1e-9);
   CHECK(r == axial);
   const WindCoefficients wc = wind_coefficients(axial);

@@ -14,9 +14,9 @@
 // beside the value, and as tight where the formula cancels, because each
 // bound is formed from the operands' own magnitudes.
 //
-// R is double (64-bit significand, the first tier) or DoubleDouble
-// (the second).  The bounds are held in double in both: they need
-// range, not precision.
+// R is Quick<Fma> (the first tier, quick.hpp, which has its own sum and
+// product bounds) or DoubleDouble (the second).  The bounds are doubles:
+// they need range, not precision.
 #pragma once
 
 #include <cmath>

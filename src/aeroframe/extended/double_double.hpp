@@ -2,11 +2,12 @@
 // Copyright (c) 2026 the aeroframe authors
 // Internal (not installed): double-double numbers, hi + lo with |lo| <=
 // ulp(hi) / 2, about 106 bits.  The second tier of the extended evaluation
-// (extended/rounding.hpp): slower than long double, used for the few
-// values long double cannot round with certainty.
+// (extended/rounding.hpp): slower than the first (quick.hpp), used for the
+// few values the first cannot round with certainty.
 //
 // Error-free transformations of Knuth (two_sum) and Dekker (split,
-// two_prod; the baseline x86-64 has no fused multiply-add).  Each operation
+// two_prod; the second tier is compiled for the baseline x86-64, which
+// has no fused multiply-add).  Each operation
 // below is within 2^-104 |result| of the exact operation on its operands
 // (the accurate sum of Shewchuk and Bailey's QD library, not the sloppy
 // one that loses everything to cancellation).  Components must stay below

@@ -15,7 +15,6 @@
 
 #include <bit>
 #include <cstdint>
-#include <type_traits>
 
 #include "aeroframe/extended/double_double.hpp"
 
@@ -92,6 +91,24 @@ AEROFRAME_EXT_INLINE V4 gather(const double* base, I4 k, int stride) {
   return V4{base[k[0] * stride], base[k[1] * stride], base[k[2] * stride], base[k[3] * stride]};
 }
 
+/// The four doubles at base + 4 k, for each lane: row[j] is the j-th of
+/// them (a 4 x 4 transpose of the four rows, fewer operations than four
+/// gathers).
+AEROFRAME_EXT_INLINE void gather4(const double* base, std::int32_t k, double (&row)[4]) {
+  for (int j = 0; j < 4; ++j) row[j] = base[4 * k + j];
+}
+AEROFRAME_EXT_INLINE void gather4(const double* base, I4 k, V4 (&row)[4]) {
+  V4 r[4];
+  for (int i = 0; i < 4; ++i) __builtin_memcpy(&r[i], base + 4 * k[i], sizeof(V4));
+  using L = std::int64_t __attribute__((vector_size(32)));
+  const V4 t0 = __builtin_shuffle(r[0], r[1], L{0, 4, 2, 6}), t1 = __builtin_shuffle(r[0], r[1], L{1, 5, 3, 7});
+  const V4 t2 = __builtin_shuffle(r[2], r[3], L{0, 4, 2, 6}), t3 = __builtin_shuffle(r[2], r[3], L{1, 5, 3, 7});
+  row[0] = __builtin_shuffle(t0, t2, L{0, 1, 4, 5});
+  row[1] = __builtin_shuffle(t1, t3, L{0, 1, 4, 5});
+  row[2] = __builtin_shuffle(t0, t2, L{2, 3, 6, 7});
+  row[3] = __builtin_shuffle(t1, t3, L{2, 3, 6, 7});
+}
+
 /// a b + c, fused (one rounding) in the FMA tier, else two roundings;
 /// every bound of the kernels holds for both.  Written out because the
 /// library is compiled with -ffp-contract=off (the error-free
@@ -109,8 +126,12 @@ AEROFRAME_EXT_INLINE double mul_add(double a, double b, double c) {
 template <bool Fma>
 AEROFRAME_EXT_INLINE V4 mul_add(V4 a, V4 b, V4 c) {
   if constexpr (Fma) {
-    return V4{__builtin_fma(a[0], b[0], c[0]), __builtin_fma(a[1], b[1], c[1]), __builtin_fma(a[2], b[2], c[2]),
-              __builtin_fma(a[3], b[3], c[3])};
+    // One instruction, written as such: the intrinsic would need the FMA
+    // target on every function it is inlined through, and the compiler
+    // makes four scalar ones of the lane-by-lane __builtin_fma.  Only the
+    // FMA tier (compiled for AVX2, rounding.hpp) instantiates this.
+    asm("vfmadd231pd %t[b], %t[a], %t[c]" : [c] "+v"(c) : [a] "v"(a), [b] "v"(b));
+    return c;
   } else {
     return a * b + c;
   }

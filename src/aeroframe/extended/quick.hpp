@@ -6,18 +6,19 @@
 // Quick{hi, lo} is a double-double whose operations are the cheap ones:
 // the sum adds the low parts without a second error-free step (the
 // "sloppy" sum, exact to about 2^-104 of |a| + |b| rather than of the
-// result), the product drops lo * lo, and the kernels below use one table
-// step and a short series evaluated in double.  A result is good to about
-// 2^-66 of itself, 13 bits beyond a double: the rounding test of
-// rounding.hpp decides all but about one value in a thousand, and those go
-// to the second tier (DoubleDouble, double_double.hpp, and the kernels of
-// trig.hpp), which is four times slower.
+// result), the product drops lo * lo; the kernels below use one table step
+// and short series with their leading terms as pairs (sin and cos within
+// 2^-87, atan2 within 2^-67, 14 bits beyond a double), branch-free, on one
+// lane or four (lanes.hpp).  The rounding test of rounding.hpp decides all
+// but a few results in ten thousand, and those go to the second tier
+// (DoubleDouble, double_double.hpp, and the kernels of trig.hpp), which is
+// several times slower.
 //
 // The bounds stay rigorous: each operation adds a bound on its own
 // rounding, and each kernel a bound on its own, as worked out at the
 // kernel.  The error terms are written out so that a reader can check
 // them; tests/test_extended.cpp checks each kernel's bound against the
-// second tier on a million arguments.
+// second tier on 600,000 arguments, for both builds and four lanes.
 #pragma once
 
 #include <array>
@@ -238,9 +239,9 @@ AEROFRAME_EXT_INLINE SinCos<V> sincos_lanes(V d, V d_lo, U q) {
   const V ts_hi = -t6.hi;
   const V ts_lo = fma(r2 * r2 * r, fma(r2, fma(r2, broadcast<V>(1.0 / 362880), broadcast<V>(-1.0 / 5040)), broadcast<V>(1.0 / 120)),
                       -(t6.lo + fma(r3, broadcast<V>(sixth_lo), r3e * sixth)));
-  const double* table = &tables::sin_cos[0][0].hi;  // {sin hi, sin lo, cos hi, cos lo} per k
-  const V S = lanes::gather(table, k, 4), S_lo = lanes::gather(table + 1, k, 4);
-  const V C = lanes::gather(table + 2, k, 4), C_lo = lanes::gather(table + 3, k, 4);
+  V SC[4];  // {sin hi, sin lo, cos hi, cos lo} of k / 4 degrees
+  lanes::gather4(&tables::sin_cos[0][0].hi, k, SC);
+  const V S = SC[0], S_lo = SC[1], C = SC[2], C_lo = SC[3];
   const V rest = rl + ts_lo;  // rho - r + ts - ts_hi
   // sin: S, C r, S tc_hi, C ts_hi, each below half the one before (k >= 1:
   // S >= sin 1/4 degree > 2 |r|; or S = 0)

@@ -4,11 +4,15 @@
 //
 // A computation is written once, as a generic function of its number type,
 // and returns its results as Bounded values (bounded.hpp).  round_once()
-// runs it in double; a result whose bound lies on one side of every
-// midpoint between two doubles rounds to the one double nearest the exact
-// value, certainly.  When a result's bound straddles a midpoint (about one
-// result in a hundred), the whole computation runs again in double-double,
-// whose bounds are 2^40 times tighter, and every result is taken from it.
+// runs it with the first tier's numbers (quick.hpp: a double-double of
+// cheap operations, in a build for FMA and AVX2 where the processor has
+// them, else for the baseline; the two give the same values); a result
+// whose bound lies on one side of every midpoint between two doubles
+// rounds to the one double nearest the exact value, certainly.  When a
+// result's bound straddles a midpoint (one row in several thousand of the
+// batch benchmark), the whole computation runs again in the second tier,
+// the accurate double-double of double_double.hpp and trig.hpp, whose
+// bounds are about 2^20 times tighter, and every result is taken from it.
 // What double-double still cannot decide:
 // - a result within its bound of 0, which is a cancellation (an element of
 //   a rotation that is 0 in exact arithmetic, such as sin(psi - phi) at
@@ -126,6 +130,10 @@ template <std::size_t N, class F, class Q>
 /// Whether this processor has the fused multiply-add and AVX2 (x86-64-v3:
 /// every x86-64 processor since 2013-2015), once, at start-up.
 inline const bool has_fma = __builtin_cpu_supports("fma") && __builtin_cpu_supports("avx2");
+/// Which first tier round_once runs: the FMA one where the processor has
+/// it.  Not an option: the two give the same results (the tests set it to
+/// check that), the baseline more slowly.
+inline bool use_fma = has_fma;
 
 /// The N results of `compute` with the first tier of the given kind.
 template <bool Fma, std::size_t N, class F>
@@ -151,7 +159,7 @@ std::array<double, N> round_with(const F& compute) {
 ///   the second runs only on values the first has accepted.
 template <std::size_t N, class F>
 std::array<double, N> round_once(const F& compute) {
-  return tier::has_fma ? tier::round_with<true, N>(compute) : tier::round_with<false, N>(compute);
+  return tier::use_fma ? tier::round_with<true, N>(compute) : tier::round_with<false, N>(compute);
 }
 
 }  // namespace aeroframe::extended

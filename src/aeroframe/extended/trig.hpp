@@ -1,22 +1,23 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the aeroframe authors
 // Internal (not installed): sin, cos and atan2 in degrees on Bounded numbers
-// (extended/bounded.hpp), for double and double-double.
+// (extended/bounded.hpp), for the second tier (double-double); the first
+// tier's own kernels are in quick.hpp.
 //
-// Why our own kernels: glibc's sincosl and atan2l cost 5 and 4 times their
-// double versions on this hardware (x87 microcode), which the batch engine
-// cannot pay on every row; and their error bounds are not documented, which
-// a rounding test needs.  The kernels start from a table (trig_tables.hpp,
-// from mpmath) and need only a short polynomial:
+// Why our own kernels: a rounding test needs each kernel's error bound,
+// which libm does not document (and glibc's long double sincosl and
+// atan2l cost 5 and 4 times their double versions here).  The kernels
+// start from a table (trig_tables.hpp, from mpmath) and need only a short
+// polynomial:
 // - sincosd: x = d + 90 q exactly (as degrees.hpp), |d| = k/4 + b with
 //   |b| <= 1/8 degree exactly (Sterbenz), then sin and cos of k/4 from the
-//   table and of b from its Taylor series (b below 0.0022 rad: four terms
-//   for double, six for double-double), combined by the sum formulas.
+//   table and of b from its Taylor series (b below 0.0022 rad: six terms),
+//   combined by the sum formulas.
 //   Multiples of 30 and 45 degrees come out of the table unrounded, so
 //   sind(30) is 0.5 and cosd(90) is 0 exactly.
 // - atan2d: folded into the first octant, t = |y| / |x| in [0, 1] is
 //   t0 = k/256 plus the rest, atan t = atan t0 + atan w with
-//   w = (|y| - t0 |x|) / (|x| + t0 |y|), |w| <= 1/512 (five and six terms).
+//   w = (|y| - t0 |x|) / (|x| + t0 |y|), |w| <= 1/512 (six terms).
 // Each result's bound adds the kernel's rounding, counted operation by
 // operation below, to the argument's own error times the derivative's bound.
 #pragma once
