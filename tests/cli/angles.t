@@ -26,8 +26,8 @@ psi,theta,phi,alpha,beta,chi,gamma,mu,chi_approx,gamma_approx,mu_approx,chi_diff
 $ aeroframe angles --to path --psi 0 --theta 12 --phi 0 --alpha 0:10:5 --beta 0 --compare -f csv --fields alpha,gamma,gamma_approx,gamma_diff
 alpha,gamma,gamma_approx,gamma_diff
 0,12,12,0
-5,6.999999999999999,7,8.881784197001252e-16
-10,2.0000000000000004,2,-4.440892098500626e-16
+5,7,7,0
+10,2,2,0
 
 $ aeroframe angles --to attitude --chi 30.172673956945424 --gamma 4.61850122621366 --mu 19.93466192874472 --alpha 5 --beta 2 --precision 10 -f csv
 chi,gamma,mu,alpha,beta,psi,theta,phi
@@ -52,7 +52,7 @@ vn,ve,vd,wn,we,wd,V,chi,gamma
 
 $ aeroframe angles --to all --psi 10 --theta 5 --phi 0 --vn 100 --ve 0 --vd 0 -f csv --precision 8
 psi,theta,phi,vn,ve,vd,V,alpha,beta,chi,gamma,mu
-10,5,0,100,0,0,100,5,-10,0,0,9.9392334e-17
+10,5,0,100,0,0,100,5,-10,0,0,0
 
 # Headings: (-180, 180] by default, [0, 360) with --heading 360.
 $ aeroframe angles --to path --psi -90 --theta 0 --phi 0 --alpha 0 --beta 0 -f csv --fields chi
@@ -120,7 +120,7 @@ $ aeroframe angles --to attitude --chi 1 --gamma 2 --mu 3 --alpha 4 --beta 5 --a
 # an option the chosen way does not use: said, and the output is that without it
 $ aeroframe angles --to path --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2 --u 1 -f csv --fields chi
 chi
-30.17267395694543
+30.172673956945427
 2> aeroframe: warning: u is not used here (this takes psi, theta, phi, alpha, beta); it is ignored
 
 # ... but a sweep of it would repeat every row

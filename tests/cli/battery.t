@@ -113,7 +113,7 @@ $ printf '30,10,20\n1,2,3\n' | aeroframe matrix b/0 -f csv
 # Columns the command does not use are ignored.
 $ printf 'psi,theta,phi,zeta\n1,2,3,4\n' | aeroframe matrix b/0 -f csv
 psi,theta,phi,m11,m12,m13,m21,m22,m23,m31,m32,m33
-1,2,3,0.9992386149554826,0.017441774902830158,-0.03489949670250097,-0.015602268173062627,0.9985093154342031,0.05230407459247085,0.03575974845695518,-0.05171973974565148,0.9980211966240684
+1,2,3,0.9992386149554826,0.01744177490283016,-0.03489949670250097,-0.015602268173062627,0.9985093154342032,0.05230407459247084,0.03575974845695519,-0.05171973974565148,0.9980211966240684
 
 $ printf 'psi,theta,phi\n1,2,3\n' | aeroframe matrix b/0 --psi 5 -f csv
 2> aeroframe: psi is given both as a column and as --psi
@@ -125,7 +125,7 @@ $ printf 'psi,theta\n1,2\n' | aeroframe matrix b/0 -f csv
 
 $ printf '30,10,20\n' | aeroframe matrix b/0 --columns psi,theta,phi -f csv --fields psi,m13
 psi,m13
-30,-0.17364817766693033
+30,-0.17364817766693036
 
 $ printf '30,10\n' | aeroframe matrix b/0 --columns psi,theta,phi -f csv --fields psi,m13
 psi,m13

@@ -112,7 +112,7 @@ cy_a,cx,cy_a_other
 $ aeroframe angles --to path --psi 0 --theta 30 --phi 60 --alpha 0:80:40 --beta 89 --compare --fields alpha,mu,mu_approx,mu_diff -f csv
 alpha,mu,mu_approx,mu_diff
 0,49.83370354814267,,
-40,10.221158455688066,,
+40,10.221158455688062,,
 80,-29.906608562725687,36.50663704582256,66.41324560854824
 2> aeroframe: row 1: note: the small-angle form is undefined here (and maybe on later rows): _approx and _diff left empty
 
@@ -312,7 +312,7 @@ m13
 # choices ignore case, as frame names and sequences do
 $ aeroframe angles --to PATH --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2 -f CSV --fields chi
 chi
-30.17267395694543
+30.172673956945427
 
 $ aeroframe matrix x 90 --as QUAT -f csv --fields q0 --precision 6
 q0

@@ -4,7 +4,6 @@
 # its worked lines do not show, unused options for every command, --heading
 # 360 for sequences, and quaternion kinematics on the command line. Every
 # value is worked out by hand in the comment above it.
-
 # MATLAB angle2dcm(90, 0, 0, 'XYZ') (in degrees): Tx(90) passive = [1 0 0; 0 0 1; 0 -1 0]
 $ aeroframe matrix xyz 90 0 0 -f csv --fields m22,m23,m32,m33
 m22,m23,m32,m33
@@ -58,12 +57,12 @@ m11
 
 $ aeroframe rates --to euler --psi 10 --phi 30 --theta 20 --p 1 --q 2 --r 3 -f csv --fields psidot
 psidot
-3.8289927277965408
+3.828992727796541
 2> aeroframe: warning: psi is not used here (this takes phi, theta, p, q, r); it is ignored
 
 $ aeroframe rates --to euler --phi 30 --theta 20 --p 1 --q 2 --r 3 -f csv --fields psidot
 psidot
-3.8289927277965408
+3.828992727796541
 
 $ aeroframe resolve --from b --to i --alpha 0 --beta 90 --x 1 --y 2 --z 3 -f csv --fields x_i,y_i,z_i
 x_i,y_i,z_i

@@ -34,20 +34,20 @@ angle	m11	m12	m13	m21	m22	m23	m31	m32	m33
 # zyx 30 10 20 is Tx(20) Ty(10) Tz(30) = T_b0(psi 30, theta 10, phi 20).
 $ aeroframe matrix zyx 30 10 20 -f json
 [
-{"a1":30,"a2":10,"a3":20,"matrix":[[0.8528685319524432,0.492403876506104,-0.17364817766693033],[-0.41841204441673263,0.843493268656316,0.33682408883346515],[0.31232455601872633,-0.21461017714275638,0.9254165783983234]]}
+{"a1":30,"a2":10,"a3":20,"matrix":[[0.8528685319524432,0.492403876506104,-0.17364817766693036],[-0.4184120444167326,0.843493268656316,0.33682408883346515],[0.3123245560187264,-0.21461017714275643,0.9254165783983234]]}
 ]
 
 $ aeroframe matrix b/0 --psi 30 --theta 10 --phi 20 -f ndjson
-{"psi":30,"theta":10,"phi":20,"matrix":[[0.8528685319524432,0.492403876506104,-0.17364817766693033],[-0.41841204441673263,0.843493268656316,0.33682408883346515],[0.31232455601872633,-0.21461017714275638,0.9254165783983234]]}
+{"psi":30,"theta":10,"phi":20,"matrix":[[0.8528685319524432,0.492403876506104,-0.17364817766693036],[-0.4184120444167326,0.843493268656316,0.33682408883346515],[0.3123245560187264,-0.21461017714275643,0.9254165783983234]]}
 
 # The reverse direction is the transpose.
 $ aeroframe matrix 0/b --psi 30 --theta 10 --phi 20 -f ndjson
-{"psi":30,"theta":10,"phi":20,"matrix":[[0.8528685319524432,-0.41841204441673263,0.31232455601872633],[0.492403876506104,0.843493268656316,-0.21461017714275638],[-0.17364817766693033,0.33682408883346515,0.9254165783983234]]}
+{"psi":30,"theta":10,"phi":20,"matrix":[[0.8528685319524432,-0.4184120444167326,0.3123245560187264],[0.492403876506104,0.843493268656316,-0.21461017714275643],[-0.17364817766693036,0.33682408883346515,0.9254165783983234]]}
 
 # Quaternion, scalar first (MATLAB angle2quat(30,10,20 deg) = 0.9515 0.1449 0.1277 0.2393).
 $ aeroframe matrix b/0 --psi 30 --theta 10 --phi 20 --as quat -f csv
 psi,theta,phi,q0,q1,q2,q3
-30,10,20,0.9515485246437886,0.14487812541736914,0.12767944069578063,0.2392983377447303
+30,10,20,0.9515485246437886,0.14487812541736916,0.12767944069578066,0.23929833774473033
 
 # T_a0 composed through the body frame; the path angles of the issue: 30.172674 4.618501 19.934662.
 $ aeroframe matrix a/0 --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2 --as euler:zyx --fields angle1,angle2,angle3 --precision 8 -f csv
@@ -57,7 +57,7 @@ angle1,angle2,angle3
 # T_ba = Ty(alpha) Tz(-beta): m13 = -sin 5, m21 = sin 2, m23 = 0.
 $ aeroframe matrix b/a --alpha 5 --beta 2 -f csv
 alpha,beta,m11,m12,m13,m21,m22,m23,m31,m32,m33
-5,2,0.995587843197948,-0.03476669358110182,-0.08715574274765817,0.03489949670250097,0.9993908270190958,0,0.08710264982404566,-0.003041691556625919,0.9961946980917455
+5,2,0.9955878431979479,-0.03476669358110182,-0.08715574274765818,0.03489949670250097,0.9993908270190958,0,0.08710264982404566,-0.0030416915566259194,0.9961946980917455
 
 $ aeroframe matrix i/a --beta 2 -f csv --fields m11,m12,m21
 m11,m12,m21
@@ -70,7 +70,7 @@ alpha,beta,m11,m12,m13,m21,m22,m23,m31,m32,m33
 # Several representations at once.
 $ aeroframe matrix zyx 90 0 0 --as quat,euler:zxz -f csv
 a1,a2,a3,q0,q1,q2,q3,angle1,angle2,angle3,gimbal_lock
-90,0,0,0.7071067811865476,0,0,0.7071067811865475,90,0,0,1
+90,0,0,0.7071067811865476,0,0,0.7071067811865476,90,0,0,1
 2> aeroframe: warning: gimbal lock in zxz: only the sum or difference of angle1 and angle3 is defined; angle3 set to 0 (--gimbal zero-last)
 
 # A DCM in: Tx(90) = (1 0 0; 0 0 1; 0 -1 0) is zyx (0, 0, 90).
@@ -112,12 +112,12 @@ $ aeroframe matrix --dcm "1 0 0 0 1 0 0 0" --as quat
 # Gimbal lock: flagged, warned, the free angle set by --gimbal.
 $ aeroframe matrix zyx 50 90 20 --as euler:zyx -f csv
 a1,a2,a3,angle1,angle2,angle3,gimbal_lock
-50,90,20,30.000000000000004,90,0,1
+50,90,20,30,90,0,1
 2> aeroframe: warning: gimbal lock in zyx: only the sum or difference of angle1 and angle3 is defined; angle3 set to 0 (--gimbal zero-last)
 
 $ aeroframe matrix zyx 50 90 20 --as euler:zyx -f csv --gimbal zero-first
 a1,a2,a3,angle1,angle2,angle3,gimbal_lock
-50,90,20,0,90,-30.000000000000004,1
+50,90,20,0,90,-30,1
 2> aeroframe: warning: gimbal lock in zyx: only the sum or difference of angle1 and angle3 is defined; angle1 set to 0 (--gimbal zero-first)
 
 # Lock is detected with a tolerance, not an exact compare.
@@ -152,7 +152,7 @@ a1,a2,a3,q0,q1,q2,q3
 # Batch CSV: bad rows keep their place (record), vanish (skip) or stop the run (abort).
 $ aeroframe matrix b/0 --as euler:zyx --input attitude.csv
 psi,theta,phi,angle1,angle2,angle3,gimbal_lock
-30,10,20,30.000000000000004,10,20,0
+30,10,20,30,10,20,0
 0,90,0,0,90,0,1
 ,1,2,,,,
 -45,0,180,-45,0,180,0
@@ -164,7 +164,7 @@ psi,theta,phi,angle1,angle2,angle3,gimbal_lock
 
 $ aeroframe matrix b/0 --as euler:zyx --input attitude.csv --on-error skip
 psi,theta,phi,angle1,angle2,angle3,gimbal_lock
-30,10,20,30.000000000000004,10,20,0
+30,10,20,30,10,20,0
 0,90,0,0,90,0,1
 -45,0,180,-45,0,180,0
 2> aeroframe: line 3: warning: gimbal lock in zyx: only the sum or difference of angle1 and angle3 is defined; angle3 set to 0 (--gimbal zero-last)
@@ -174,7 +174,7 @@ psi,theta,phi,angle1,angle2,angle3,gimbal_lock
 
 $ aeroframe matrix b/0 --as euler:zyx --input attitude.csv --on-error abort
 psi,theta,phi,angle1,angle2,angle3,gimbal_lock
-30,10,20,30.000000000000004,10,20,0
+30,10,20,30,10,20,0
 0,90,0,0,90,0,1
 2> aeroframe: line 3: warning: gimbal lock in zyx: only the sum or difference of angle1 and angle3 is defined; angle3 set to 0 (--gimbal zero-last)
 2> aeroframe: line 4: psi: not a number: "abc"

@@ -23,9 +23,9 @@ phi,theta,p,q,r,phidot,thetadot,psidot
 # The inverse is singular at cos theta = 0: an error for that row, never inf or 0.
 $ aeroframe rates --to euler --input body_rates.csv
 phi,theta,p,q,r,phidot,thetadot,psidot
-10,20,1,2,3,2.2017276615237407,1.4486709730236251,3.5136166245608096
+10,20,1,2,3,2.2017276615237407,1.4486709730236251,3.51361662456081
 0,90,1,2,3,,,
-30,-89.99,0,0,1,-4961.960008410274,-0.5,4961.960083985247
+30,-89.99,0,0,1,-4961.960008410274,-0.5,4961.960083985248
 2> aeroframe: line 3: theta = 90: the rates are singular at cos theta = 0 (gimbal lock), |cos theta| = 0 is not above the tolerance 1e-09 (--tol)
 [1]
 

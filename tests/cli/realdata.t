@@ -8,18 +8,18 @@
 # --- columns the command does not use are ignored, in every input format
 $ printf 'time,psi,theta,phi,alpha,beta,alt\n0.5,30,10,20,5,2,1000\n' | aeroframe angles --to path --fields chi,gamma,mu
 chi,gamma,mu
-30.17267395694543,4.618501226213661,19.93466192874472
+30.172673956945427,4.61850122621366,19.93466192874472
 
 $ printf 'time\tpsi\ttheta\tphi\talpha\tbeta\n0.5\t30\t10\t20\t5\t2\n' | aeroframe angles --to path --fields chi
 chi
-30.17267395694543
+30.172673956945427
 
 $ printf '{"time":0.5,"psi":30,"theta":10,"phi":20,"alpha":5,"beta":2,"note":"x"}\n' | aeroframe angles --to path --fields chi
-{"chi":30.17267395694543}
+{"chi":30.172673956945427}
 
 $ printf '[{"time":0.5,"psi":30,"theta":10,"phi":20,"alpha":5,"beta":2,"tags":[1,2]}]' | aeroframe angles --to path --fields chi
 [
-{"chi":30.17267395694543}
+{"chi":30.172673956945427}
 ]
 
 # rates --to euler on a file that also holds psi
