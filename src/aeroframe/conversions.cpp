@@ -172,8 +172,10 @@ Path path_from(const Attitude& att, const Incidence& inc, double tol) {
     } else {
       e = path_elements(s, c);
     }
+    // one angle at a time: four lanes for three (atan2d_n) measured slower
+    // here, the packing costing more than the lanes save
     if (extended::to_long_double(e[5].v) > tol)
-      return extended::atan2d_n(std::array<B<R>, 3>{e[1], -e[2], e[3]}, std::array<B<R>, 3>{e[0], e[5], e[4]});
+      return std::array<B<R>, 3>{atan2d(e[1], e[0]), atan2d(-e[2], e[5]), atan2d(e[3], e[4])};
     return zyx_of<R>(extended::transpose(incidence_T<R>(inc)) * extended::zyx_matrix<R>(att.psi, att.theta, att.phi),
                      tol);
   });

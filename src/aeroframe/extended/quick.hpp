@@ -407,21 +407,14 @@ AEROFRAME_EXT_INLINE void atan2d4(const Bounded<Quick<Fma>>* y, const Bounded<Qu
   for (int i = 0; i < count; ++i) out[i] = {Quick<Fma>{r.a.hi[i], r.a.lo[i]}, r.e[i] + quick::atan2_propagated(y[i], x[i])};
 }
 
-/// N sines and cosines: four lanes at a time, the rest one by one.
+/// N sines and cosines: four lanes at a time, the rest one by one (a
+/// four-lane run for one angle costs more than the one-lane kernel).
 template <bool Fma, std::size_t N>
 AEROFRAME_EXT_INLINE void sincosd_n(const std::array<Bounded<Quick<Fma>>, N>& x, std::array<Bounded<Quick<Fma>>, N>& s,
                                     std::array<Bounded<Quick<Fma>>, N>& c) {
   std::size_t i = 0;
   for (; i + 4 <= N; i += 4) sincosd4(&x[i], &s[i], &c[i]);
-  if (i < N) {  // the rest in four lanes too (a lane costs less than one sincosd alone)
-    std::array<Bounded<Quick<Fma>>, 4> xr{}, sr, cr;
-    for (std::size_t j = i; j < N; ++j) xr[j - i] = x[j];
-    sincosd4(xr.data(), sr.data(), cr.data());
-    for (std::size_t j = i; j < N; ++j) {
-      s[j] = sr[j - i];
-      c[j] = cr[j - i];
-    }
-  }
+  for (; i < N; ++i) sincosd(x[i], s[i], c[i]);
 }
 
 /// N angles (N <= 4) in one four-lane run.
