@@ -36,6 +36,10 @@ function(aeroframe_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     # g++ 12 reports false -Wrestrict positives inside std::string (GCC bug 105329)
     -Wno-restrict
+    # the extended evaluation's four-lane vectors (src/aeroframe/extended/
+    # lanes.hpp) are always inlined, never passed between functions: the
+    # note that AVX would pass them differently does not apply
+    -Wno-psabi
     # the error-free transformations of the extended evaluation
     # (src/aeroframe/extended/) need each product rounded as written, also
     # where a -march with FMA lets the compiler fuse them

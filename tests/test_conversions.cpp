@@ -4,8 +4,13 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
+#include <random>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
@@ -293,4 +298,57 @@ TEST_CASE("path_from_velocity: V and gamma of tiny, huge and subnormal component
   CHECK_THROWS_WITH(path_from_velocity({1.5e308, 1.5e308, 0}), Contains("the air velocity is not representable"));
   const AirState s = all_from_ground_velocity({0, 0, 0}, {3e-200, 4e-200, -12e-200});
   CHECK(s.V == 1.3e-199);
+}
+
+TEST_CASE("path_from on many rows gives path_from's doubles and messages, row by row") {
+  // random six-decimal rows, integer rows, and rows that fail or lock
+  // (theta 90 + 1e-9, NaN, gamma at 90, a huge psi) in among them, at every
+  // position of a group of four
+  std::mt19937_64 g(99);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Attitude> att;
+  std::vector<Incidence> inc;
+  for (int i = 0; i < 100003; ++i) {
+    const int kind = static_cast<int>(g() % 23);
+    if (kind == 0) {
+      att.push_back({10, 90 + 2e-9, 0});
+      inc.push_back({1, 2});
+    } else if (kind == 1) {
+      att.push_back({std::nan(""), 0, 0});
+      inc.push_back({1, 2});
+    } else if (kind == 2) {
+      att.push_back({30, 80, 0});  // gamma = 90: gimbal lock of the path
+      inc.push_back({-10, 0});
+    } else if (kind == 3) {
+      att.push_back({1e13 + 0.5, 10, 20});
+      inc.push_back({3, 4});
+    } else if (kind == 4) {
+      att.push_back({double(g() % 360) - 179, double(g() % 179) - 89, double(g() % 360) - 179});
+      inc.push_back({double(g() % 41) - 20, double(g() % 41) - 20});
+    } else {
+      att.push_back({std::round(u(g) * 180e6) / 1e6, std::round(u(g) * 90e6) / 1e6, std::round(u(g) * 180e6) / 1e6});
+      inc.push_back({std::round(u(g) * 30e6) / 1e6, std::round(u(g) * 90e6) / 1e6});
+    }
+  }
+  std::vector<Path> out(att.size(), Path{-1, -1, -1});
+  std::vector<std::string> error(att.size(), "stale");
+  path_from(att, inc, out, error);
+  long differ = 0, failed = 0;
+  for (std::size_t i = 0; i < att.size(); ++i) {
+    std::string message;
+    Path p{-1, -1, -1};  // where path_from throws, the batch leaves out[i] as it was
+    try {
+      const Path q = path_from(att[i], inc[i]);
+      p = q;
+    } catch (const Error& e) {
+      message = e.what();
+    }
+    failed += !message.empty();
+    if (message != error[i] || std::memcmp(&p, &out[i], sizeof p) != 0) ++differ;
+  }
+  CHECK(differ == 0);
+  CHECK(failed > 8000);  // the failing kinds were there
+  std::vector<Path> short_out(2);
+  std::vector<std::string> short_error(3);
+  CHECK_THROWS_AS(path_from(std::span(att).first(3), std::span(inc).first(3), short_out, short_error), Error);
 }

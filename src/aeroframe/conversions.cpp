@@ -182,6 +182,112 @@ Path path_from(const Attitude& att, const Incidence& inc, double tol) {
   return {wrap180(r[0]), r[1] + 0.0, wrap180(r[2])};
 }
 
+namespace {
+
+/// Four rows of path_from's first tier, one a lane (the FMA tier's
+/// kernels, extended/quick.hpp, and path_elements on Quick4).  decided[l]
+/// is false for a row whose results the bounds do not decide, or at
+/// gimbal lock: path_from takes those one by one.
+[[gnu::flatten]] __attribute__((target("avx2,fma"))) void path_lanes(const Attitude* const att[4],
+                                                                     const Incidence* const inc[4], double tol,
+                                                                     Path out[4], bool decided[4]) {
+  using extended::Quick4;
+  using V4 = extended::lanes::V4;
+  namespace ext = extended;
+  std::array<Quick4, 5> s, c;
+  V4 eps{};
+  for (int j = 0; j < 5; ++j) {
+    V4 x;
+    for (int l = 0; l < 4; ++l) {
+      const double v[5] = {att[l]->psi, att[l]->theta, att[l]->phi, inc[l]->alpha, inc[l]->beta};
+      x[l] = v[j];
+    }
+    const auto near = ext::lanes::abs(x) < 1e12;
+    if (!(near[0] && near[1] && near[2] && near[3])) {  // the reduction's rare path: one by one
+      for (int l = 0; l < 4; ++l) decided[l] = false;
+      return;
+    }
+    ext::lanes::U4 q;
+    const V4 d = ext::quick::reduce90_near(x, q);
+    const ext::quick::SinCos<V4> r = ext::quick::sincos_lanes<true>(d, V4{}, q);
+    s[j] = {r.s.hi, r.s.lo};
+    c[j] = {r.c.hi, r.c.lo};
+    eps = ext::lanes::select(ext::lanes::mask(r.es > eps), r.es, eps);
+    eps = ext::lanes::select(ext::lanes::mask(r.ec > eps), r.ec, eps);
+  }
+  const std::array<Quick4, 6> e = path_elements(s, c);
+  const ext::quick::Angle<V4> chi = ext::quick::atan2_lanes<true>(e[1].hi, e[1].lo, e[0].hi, e[0].lo);
+  const ext::quick::Angle<V4> gamma = ext::quick::atan2_lanes<true>(-e[2].hi, -e[2].lo, e[5].hi, e[5].lo);
+  const ext::quick::Angle<V4> mu = ext::quick::atan2_lanes<true>(e[3].hi, e[3].lo, e[4].hi, e[4].lo);
+  using Q = ext::Bounded<ext::Quick<true>>;
+  for (int l = 0; l < 4; ++l) {
+    decided[l] = false;
+    if (!(e[5].hi[l] + e[5].lo[l] > tol)) continue;  // gimbal lock
+    const std::array<double, 6> bound = path_elements_bound(eps[l]);
+    Q el[6];
+    for (int k = 0; k < 6; ++k) el[k] = Q{ext::Quick<true>{e[k].hi[l], e[k].lo[l]}, bound[k]};
+    const Q a[3] = {
+        Q{ext::Quick<true>{chi.a.hi[l], chi.a.lo[l]}, chi.e[l] + ext::quick::atan2_propagated(el[1], el[0])},
+        Q{ext::Quick<true>{gamma.a.hi[l], gamma.a.lo[l]}, gamma.e[l] + ext::quick::atan2_propagated(-el[2], el[5])},
+        Q{ext::Quick<true>{mu.a.hi[l], mu.a.lo[l]}, mu.e[l] + ext::quick::atan2_propagated(el[3], el[4])}};
+    double r[3];
+    if (!(ext::round_decided(a[0], r[0]) && ext::round_decided(a[1], r[1]) && ext::round_decided(a[2], r[2])))
+      continue;
+    out[l] = {wrap180(r[0]), r[1] + 0.0, wrap180(r[2])};
+    decided[l] = true;
+  }
+}
+
+}  // namespace
+
+void path_from(std::span<const Attitude> att, std::span<const Incidence> inc, std::span<Path> out,
+               std::span<std::string> error, double tol) {
+  if (inc.size() != att.size() || out.size() != att.size() || error.size() != att.size())
+    throw Error("path_from: the attitudes, incidences, paths and errors differ in number");
+  std::size_t pending[4];
+  int n = 0;
+  // one row alone: the message, or the path
+  auto one = [&](std::size_t i) {
+    try {
+      out[i] = path_from(att[i], inc[i], tol);
+    } catch (const Error& e) {
+      error[i] = e.what();
+    }
+  };
+  auto four = [&] {
+    const Attitude* a[4];
+    const Incidence* b[4];
+    for (int l = 0; l < 4; ++l) {  // fewer than four: the last one again
+      a[l] = &att[pending[l < n ? l : n - 1]];
+      b[l] = &inc[pending[l < n ? l : n - 1]];
+    }
+    Path p[4];
+    bool decided[4] = {false, false, false, false};
+    if (extended::tier::use_fma) path_lanes(a, b, tol, p, decided);
+    for (int l = 0; l < n; ++l) {
+      if (decided[l]) {
+        out[pending[l]] = p[l];
+      } else {
+        one(pending[l]);
+      }
+    }
+    n = 0;
+  };
+  for (std::size_t i = 0; i < att.size(); ++i) {
+    error[i].clear();
+    try {
+      check(att[i]);
+      check(inc[i]);
+    } catch (const Error& e) {
+      error[i] = e.what();
+      continue;
+    }
+    pending[n++] = i;
+    if (n == 4) four();
+  }
+  if (n > 0) four();
+}
+
 Attitude attitude_from(const Path& path, const Incidence& inc, double tol) {
   // T_b0 = T_ba T_a0, with T_a0 of the same form as T_b0
   check(path);

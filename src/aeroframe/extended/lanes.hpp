@@ -18,13 +18,6 @@
 
 #include "aeroframe/extended/double_double.hpp"
 
-// The functions below are always inlined into the tier's code, so the
-// calling convention of a vector argument (which the baseline passes in
-// memory and AVX in a register) never applies: GCC's note about it is
-// silenced here.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace aeroframe::extended::lanes {
 
 using V4 = double __attribute__((vector_size(32)));
@@ -172,4 +165,3 @@ AEROFRAME_EXT_INLINE Pair<V> fast_two_sum(V hi, V lo) {
 
 }  // namespace aeroframe::extended::lanes
 
-#pragma GCC diagnostic pop

@@ -129,6 +129,36 @@ AEROFRAME_EXT_INLINE bool operator<(Quick<Fma> a, Quick<Fma> b) { return a.hi < 
 template <bool Fma>
 AEROFRAME_EXT_INLINE bool operator>(Quick<Fma> a, Quick<Fma> b) { return b < a; }
 
+/// Four first-tier numbers, one a lane: Quick<true>'s arithmetic on
+/// lanes::V4, for a formula written once for its number type and evaluated
+/// for four rows at a time (conversions.cpp's batch path_from).  Only the
+/// FMA tier uses it (the lanes are compiled for AVX2 there).
+struct Quick4 {
+  lanes::V4 hi{}, lo{};
+};
+AEROFRAME_EXT_INLINE Quick4 operator-(Quick4 a) { return {-a.hi, -a.lo}; }
+AEROFRAME_EXT_INLINE Quick4 operator+(Quick4 a, Quick4 b) {
+  const lanes::Pair<lanes::V4> s = lanes::two_sum(a.hi, b.hi);
+  const lanes::Pair<lanes::V4> r = lanes::fast_two_sum(s.hi, s.lo + (a.lo + b.lo));
+  return {r.hi, r.lo};
+}
+AEROFRAME_EXT_INLINE Quick4 operator-(Quick4 a, Quick4 b) { return a + -b; }
+AEROFRAME_EXT_INLINE Quick4 operator*(Quick4 a, Quick4 b) {
+  const lanes::Pair<lanes::V4> p = lanes::two_prod<true>(a.hi, b.hi);
+  const lanes::Pair<lanes::V4> r =
+      lanes::fast_two_sum(p.hi, lanes::mul_add<true>(a.hi, b.lo, lanes::mul_add<true>(a.lo, b.hi, p.lo)));
+  return {r.hi, r.lo};
+}
+/// As sqrt(Quick): 0 (or NaN) where a.hi <= 0 (or NaN).
+AEROFRAME_EXT_INLINE Quick4 sqrt(Quick4 a) {
+  lanes::V4 s;
+  for (int i = 0; i < 4; ++i) s[i] = std::sqrt(a.hi[i]);
+  const lanes::Pair<lanes::V4> ss = lanes::two_prod<true>(s, s);
+  const lanes::Pair<lanes::V4> r = lanes::fast_two_sum(s, (((a.hi - ss.hi) - ss.lo) + a.lo) / (2 * s));
+  const auto positive = lanes::mask(a.hi > 0);
+  return {lanes::select(positive, r.hi, s), lanes::select(positive, r.lo, lanes::V4{})};
+}
+
 // The sum and the difference of Bounded<Quick<Fma>>: the sloppy sum's rounding
 // is 2^-104 of the operands, not of the result (two roundings of the low
 // parts, each within 2^-53 of a value below 2^-51 |a| + |b|), so the bound
@@ -428,3 +458,4 @@ AEROFRAME_EXT_INLINE std::array<Bounded<Quick<Fma>>, N> atan2d_n(const std::arra
 }
 
 }  // namespace aeroframe::extended
+
