@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -30,7 +31,7 @@ int main() {
     inc[i] = {std::round(u(g) * 20e6) / 1e6, std::round(u(g) * 20e6) / 1e6};
   }
   std::vector<Path> one(n), batch(n);
-  std::vector<std::string> error(n);
+  std::vector<std::optional<Error>> error(n);
   double t_one = 1e9, t_batch = 1e9;
   for (int rep = 0; rep < 7; ++rep) {
     auto t0 = std::chrono::steady_clock::now();

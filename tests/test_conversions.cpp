@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -331,7 +332,7 @@ TEST_CASE("path_from on many rows gives path_from's doubles and messages, row by
     }
   }
   std::vector<Path> out(att.size(), Path{-1, -1, -1});
-  std::vector<std::string> error(att.size(), "stale");
+  std::vector<std::optional<Error>> error(att.size(), Error("stale"));
   path_from(att, inc, out, error);
   long differ = 0, failed = 0;
   for (std::size_t i = 0; i < att.size(); ++i) {
@@ -344,11 +345,11 @@ TEST_CASE("path_from on many rows gives path_from's doubles and messages, row by
       message = e.what();
     }
     failed += !message.empty();
-    if (message != error[i] || std::memcmp(&p, &out[i], sizeof p) != 0) ++differ;
+    if (message != (error[i] ? error[i]->what() : "") || std::memcmp(&p, &out[i], sizeof p) != 0) ++differ;
   }
   CHECK(differ == 0);
   CHECK(failed > 8000);  // the failing kinds were there
   std::vector<Path> short_out(2);
-  std::vector<std::string> short_error(3);
+  std::vector<std::optional<Error>> short_error(3);
   CHECK_THROWS_AS(path_from(std::span(att).first(3), std::span(inc).first(3), short_out, short_error), Error);
 }

@@ -5,7 +5,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <random>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -206,4 +208,75 @@ TEST_CASE("a result named as an input replaces it: once in the record, the input
   CHECK(run(plan, {}, opt) == 1);
   CHECK(out.read() == "x,z,y\n1,2,3\n2,,11\n");
   CHECK(err.read() == "aeroframe: line 3: y too big\n");
+}
+
+namespace {
+
+// The toy spec with a batch kernel that runs the row kernel on each row:
+// the engine's batching (rows waiting in the worker, computed together,
+// written in order) must be invisible.
+Planner toy_batch_planner() {
+  return [](const Known& known) {
+    for (const char* n : {"x", "y"})
+      if (!has(known, n)) throw MissingInputs(std::string("missing ") + n);
+    Spec s = toy_spec();
+    const Kernel one = s.kernel;
+    s.batch = [one](std::span<const RowRef> rows, std::span<std::optional<aeroframe::Error>> errors) {
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        try {
+          one(rows[i]);
+        } catch (const aeroframe::Error& e) {
+          errors[i] = e;
+        }
+      }
+    };
+    return s;
+  };
+}
+
+Result run_with(const Planner& planner, const std::string& input, RunOptions opt) {
+  TempFile in, out, err;
+  in.write(input);
+  opt.in_fd = in.fd();
+  opt.out_fd = out.fd();
+  opt.err_fd = err.fd();
+  opt.input = "-";
+  const int status = run(planner, {}, opt);
+  return {status, out.read(), err.read()};
+}
+
+}  // namespace
+
+TEST_CASE("a batch kernel changes nothing: the bytes, messages and status of the row kernel") {
+  // bad rows of each kind (not a number, out of range, a kernel error, a
+  // wrong field count) at every position of a 64-row batch and across
+  // batch and chunk edges, a bad first and last row
+  std::mt19937_64 g(5);
+  for (const char* format : {"csv", "ndjson"}) {
+    std::string input = std::string(format) == "csv" ? "x,y\n" : "";
+    for (int i = 0; i < 3000; ++i) {
+      const int kind = (i == 0 || i == 2999) ? 1 : static_cast<int>(g() % 40);
+      const std::string x = kind == 1 ? "q" : kind == 2 ? "400" : std::to_string(static_cast<int>(g() % 300) - 150);
+      const std::string y = kind == 3 ? "-1" : std::to_string(static_cast<int>(g() % 50));
+      if (std::string(format) == "csv") {
+        input += kind == 4 ? x + "\n" : x + "," + y + "\n";
+      } else {
+        input += kind == 4 ? "{\"x\":" + x + "}\n" : "{\"x\":\"" + x + "\",\"y\":" + y + "}\n";
+      }
+    }
+    for (OnError mode : {OnError::record, OnError::skip, OnError::abort})
+      for (int threads : {1, 2}) {
+        RunOptions opt;
+        opt.on_error = mode;
+        opt.threads = threads;
+        opt.cores = 2;
+        opt.chunk_bytes = 4096;
+        const Result a = run_with(toy_planner(), input, opt), b = run_with(toy_batch_planner(), input, opt);
+        INFO(format << " mode " << static_cast<int>(mode) << " threads " << threads);
+        CHECK(a.status == b.status);
+        CHECK(a.out == b.out);
+        CHECK(a.err == b.err);
+        CHECK(!a.err.empty());
+      }
+  }
 }

@@ -84,6 +84,19 @@ std::vector<double> kernel_angles() {
   for (int k = -24; k <= 24; ++k) x.push_back(15.0 * k);  // multiples of 15 degrees
   for (double v : {1e-300, -1e-300, 0.0, -0.0, 1e11, -1e11, 1e13, 3e15, 0.125, 44.875, 45.125})
     x.push_back(v);
+  // the neighbours of every table step's edge, k/4 +- 1/8 (an independent
+  // review found 1/8 - 2^-56 reduced inexactly): a few ulps either side
+  for (int k = 0; k <= 180; ++k)
+    for (double edge : {k / 4.0 - 0.125, k / 4.0 + 0.125})
+      for (int n = -3; n <= 3; ++n) {
+        double v = edge;
+        for (int j = 0; j < n; ++j) v = std::nextafter(v, 1e9);
+        for (int j = 0; j > n; --j) v = std::nextafter(v, -1e9);
+        x.push_back(v);
+        x.push_back(-v);
+        x.push_back(v + 90);
+      }
+  while (x.size() % 8) x.push_back(1);
   return x;
 }
 
@@ -170,4 +183,10 @@ TEST_CASE("the FMA and the baseline first tier give the same correctly rounded p
     if (p.chi != q.chi || p.gamma != q.gamma || p.mu != q.mu) ++differ;
   }
   CHECK(differ == 0);
+}
+
+TEST_CASE("path angles at a table step's edge: psi = -(1/8 - 2^-56) degree (an independent review's row)") {
+  // chi from mpmath at 420 digits: 0.047673956945427447058...
+  const Path p = path_from({-0.12499999999999999, 10, 20}, {5, 2}, 1e-9);
+  CHECK(p.chi == 0.04767395694542745);
 }

@@ -241,7 +241,7 @@ namespace {
 }  // namespace
 
 void path_from(std::span<const Attitude> att, std::span<const Incidence> inc, std::span<Path> out,
-               std::span<std::string> error, double tol) {
+               std::span<std::optional<Error>> error, double tol) {
   if (inc.size() != att.size() || out.size() != att.size() || error.size() != att.size())
     throw Error("path_from: the attitudes, incidences, paths and errors differ in number");
   std::size_t pending[4];
@@ -251,7 +251,7 @@ void path_from(std::span<const Attitude> att, std::span<const Incidence> inc, st
     try {
       out[i] = path_from(att[i], inc[i], tol);
     } catch (const Error& e) {
-      error[i] = e.what();
+      error[i] = e;
     }
   };
   auto four = [&] {
@@ -274,12 +274,12 @@ void path_from(std::span<const Attitude> att, std::span<const Incidence> inc, st
     n = 0;
   };
   for (std::size_t i = 0; i < att.size(); ++i) {
-    error[i].clear();
+    error[i].reset();
     try {
       check(att[i]);
       check(inc[i]);
     } catch (const Error& e) {
-      error[i] = e.what();
+      error[i] = e;
       continue;
     }
     pending[n++] = i;

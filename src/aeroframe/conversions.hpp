@@ -12,10 +12,11 @@
 // (pi/2 rad in degrees is 90.00000000000001).  An Error names the quantity.
 #pragma once
 
+#include <optional>
 #include <span>
-#include <string>
 
 #include "aeroframe/angles.hpp"
+#include "aeroframe/error.hpp"
 #include "aeroframe/rotation.hpp"
 
 namespace aeroframe {
@@ -31,12 +32,12 @@ Path path_from(const Attitude& att, const Incidence& inc, double tol = 1e-9);
 
 /// path_from for many rows: out[i] = path_from(att[i], inc[i], tol), the
 /// same doubles, where error[i] is left empty; where path_from would throw,
-/// error[i] is its message and out[i] is untouched.  Four rows at a time
-/// go through the evaluation together (one a vector lane), which is what
-/// makes it faster than a loop of path_from.
+/// error[i] holds what it would throw and out[i] is untouched.  Four rows
+/// at a time go through the evaluation together (one a vector lane), which
+/// is what makes it faster than a loop of path_from.
 /// @throws Error when the four spans differ in length.
 void path_from(std::span<const Attitude> att, std::span<const Incidence> inc, std::span<Path> out,
-               std::span<std::string> error, double tol = 1e-9);
+               std::span<std::optional<Error>> error, double tol = 1e-9);
 
 /// Attitude from path and incidence: T_b0 = T_ba T_a0.  At theta = ±90°,
 /// phi is set to 0.

@@ -4,6 +4,10 @@
 // angle sets, and from velocities; exact, small-angle, or both.
 #include <fmt/format.h>
 
+#include <optional>
+#include <span>
+#include <vector>
+
 #include "aeroframe/conversions.hpp"
 #include "aeroframe/frames.hpp"
 #include "app.hpp"
@@ -30,9 +34,28 @@ io::Spec to_path(const io::Known& known, Approximation mode, double tol) {
       return s;
     }
     const PathOut out(s);
-    return approximated(
+    io::Spec spec = approximated(
         s, [=](io::RowRef r) { out(r, path_from(att(r), inc(r), tol)); },
         [=](io::RowRef r) { out(r, path_from_approx(att(r), inc(r))); }, mode);
+    if (mode == Approximation::exact) {
+      // the library's batch form: the same doubles, four rows a time
+      spec.batch = [=](std::span<const io::RowRef> rows, std::span<std::optional<Error>> errors) {
+        thread_local std::vector<Attitude> a;
+        thread_local std::vector<Incidence> b;
+        thread_local std::vector<Path> p;
+        a.clear();
+        b.clear();
+        for (const io::RowRef& r : rows) {
+          a.push_back(att(r));
+          b.push_back(inc(r));
+        }
+        p.resize(rows.size());
+        path_from(a, b, p, errors, tol);
+        for (std::size_t i = 0; i < rows.size(); ++i)
+          if (!errors[i]) out(rows[i], p[i]);
+      };
+    }
+    return spec;
   }
   if (io::all_known(ned_velocity, known)) {
     if (mode != Approximation::exact)

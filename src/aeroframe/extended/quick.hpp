@@ -248,8 +248,13 @@ AEROFRAME_EXT_INLINE SinCos<V> sincos_lanes(V d, V d_lo, U q) {
   // of ulp(x))
   const U negative = lanes::bits(d + d_lo);
   const V a = lanes::abs(d), a_lo = lanes::flip(d_lo, negative);
-  const auto k = lanes::min(lanes::to_index(a * tables::sin_steps + 0.5), tables::sin_last);
-  const V b = a - lanes::to_real(k) * (1.0 / tables::sin_steps);  // exact (Sterbenz, or k = 0)
+  // k: the integer nearest 4 a (which is exact), by the 1.5 * 2^52 shift.
+  // Not trunc(4 a + 0.5): at a = 1/8 - 2^-56 that sum rounds up to 1, and
+  // a - 1/4 is then not a double.  With |4 a - k| <= 1/2, b below is exact
+  // (Sterbenz: k/4 <= 2 a for k >= 1, or k = 0).
+  constexpr double shift = 0x1.8p52;
+  const auto k = lanes::min(lanes::to_index((a * tables::sin_steps + shift) - shift), tables::sin_last);
+  const V b = a - lanes::to_real(k) * (1.0 / tables::sin_steps);
   const double P = tables::rad_per_deg.hi, P_lo = tables::rad_per_deg.lo;
   const Pair<V> rb = two_prod<Fma>(b, broadcast<V>(P));
   const V r = rb.hi, rl = rb.lo + fma(b, broadcast<V>(P_lo), a_lo * P);

@@ -55,44 +55,85 @@ void ComputeStage::init(double* rec, char* present) const {
   }
 }
 
-void ComputeStage::apply(RowData& row, double* rec, char* present) {
+// The row's values into its record, checked against their limits, and
+// into `in` in degrees.  False (row.error set) when it cannot be computed.
+bool ComputeStage::begin(RowData& row, double* rec, char* present, double* in) {
   for (const std::size_t s : row_slots_) {
     rec[s] = row.value[s];
     present[s] = row.present[s];
   }
-  std::string& err = row.error;
-  if (err.empty()) {
-    for (std::size_t s = 0; s < nin_; ++s) {
-      in_[s] = in_rad_[s] ? to_degrees(rec[s]) : rec[s];
-      if (!(std::fabs(in_[s]) <= in_limit_[s])) {
-        const Field& f = spec_.inputs()[s];
-        err = fmt::format("{}: {} is out of range: |{}| must be at most {}", f.name, rec[s], f.name,
-                          !input_radians_   ? fmt::format("{} degrees", f.limit)
-                          : f.limit == 90 ? std::string("pi/2 rad")
-                                          : fmt::format("{:.6g} rad", to_radians(f.limit)));
-        break;
-      }
+  if (!row.error.empty()) return false;
+  for (std::size_t s = 0; s < nin_; ++s) {
+    in[s] = in_rad_[s] ? to_degrees(rec[s]) : rec[s];
+    if (!(std::fabs(in[s]) <= in_limit_[s])) {
+      const Field& f = spec_.inputs()[s];
+      row.error = fmt::format("{}: {} is out of range: |{}| must be at most {}", f.name, rec[s], f.name,
+                              !input_radians_   ? fmt::format("{} degrees", f.limit)
+                              : f.limit == 90 ? std::string("pi/2 rad")
+                                              : fmt::format("{:.6g} rad", to_radians(f.limit)));
+      return false;
     }
   }
-  if (err.empty()) {
+  return true;
+}
+
+// A computed row's outputs into its record: wrapped, rounded in range,
+// scaled to the output unit.  Throws Error for a result that is not finite.
+void ComputeStage::end(double* rec, const double* out) {
+  for (std::size_t k = 0; k < nout_; ++k) {
+    double v = out[k];
+    if (!std::isfinite(v) && !(spec_.outputs()[k].optional && std::isnan(v)))
+      throw Error(spec_.outputs()[k].name + ": the result is not finite");
+    if (out_wrap_[k] == Wrap::pm180) v = wrap180(v);
+    else if (out_wrap_[k] == Wrap::heading) v = wrap360(v);
+    if (out_scale_[k] == 1) v = rounded_in_range(v, out_wrap_[k], precision_);
+    rec[nin_ + k] = v * out_scale_[k];
+  }
+}
+
+void ComputeStage::mark(const RowData& row, char* present) const {
+  const char ok = row.error.empty();
+  for (std::size_t k = 0; k < nout_; ++k) present[nin_ + k] = ok;
+}
+
+void ComputeStage::apply(RowData& row, double* rec, char* present) {
+  if (begin(row, rec, present, in_.data())) {
     try {
       notes_.clear();
       spec_.kernel(RowRef(in_.data(), out_.data(), &notes_));
-      for (std::size_t k = 0; k < nout_; ++k) {
-        double v = out_[k];
-        if (!std::isfinite(v) && !(spec_.outputs()[k].optional && std::isnan(v)))
-          throw Error(spec_.outputs()[k].name + ": the result is not finite");
-        if (out_wrap_[k] == Wrap::pm180) v = wrap180(v);
-        else if (out_wrap_[k] == Wrap::heading) v = wrap360(v);
-        if (out_scale_[k] == 1) v = rounded_in_range(v, out_wrap_[k], precision_);
-        rec[nin_ + k] = v * out_scale_[k];
-      }
+      end(rec, out_.data());
     } catch (const Error& e) {
-      err = describe_ ? describe_(e) : std::string(e.what());
+      row.error = describe(e);
     }
   }
-  const char ok = err.empty();
-  for (std::size_t k = 0; k < nout_; ++k) present[nin_ + k] = ok;
+  mark(row, present);
+}
+
+void ComputeStage::apply_batch(std::span<RowData* const> rows, std::span<double* const> recs,
+                               std::span<char* const> presents) {
+  const std::size_t n = rows.size();
+  batch_in_.resize(n * nin_ + 1);
+  batch_out_.resize(n * nout_ + 1);
+  refs_.clear();
+  computed_.clear();
+  notes_.clear();  // a batch kernel has none
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!begin(*rows[i], recs[i], presents[i], &batch_in_[i * nin_])) continue;
+    refs_.emplace_back(&batch_in_[i * nin_], &batch_out_[i * nout_]);
+    computed_.push_back(i);
+  }
+  errors_.assign(refs_.size(), std::nullopt);
+  if (!refs_.empty()) spec_.batch(refs_, errors_);
+  for (std::size_t j = 0; j < computed_.size(); ++j) {
+    const std::size_t i = computed_[j];
+    try {
+      if (errors_[j]) throw *errors_[j];
+      end(recs[i], &batch_out_[i * nout_]);
+    } catch (const Error& e) {
+      rows[i]->error = describe(e);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) mark(*rows[i], presents[i]);
 }
 
 }  // namespace aeroframe::io

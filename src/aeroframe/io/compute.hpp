@@ -8,6 +8,8 @@
 #pragma once
 
 #include <functional>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -52,6 +54,9 @@ class ComputeStage {
   /// rec[n_in, n_in + n_out) the results (user units); present[k] says
   /// which are known.  A row that fails gets row.error and no results.
   void apply(RowData& row, double* rec, char* present);
+  /// apply() for many rows through the spec's batch kernel (which it must
+  /// have): the same records and errors, row for row.
+  void apply_batch(std::span<RowData* const> rows, std::span<double* const> recs, std::span<char* const> presents);
 
   std::size_t inputs() const { return nin_; }
   std::size_t width() const { return nin_ + nout_; }
@@ -62,6 +67,11 @@ class ComputeStage {
   const std::vector<std::string>& notes() const { return notes_; }
 
  private:
+  bool begin(RowData& row, double* rec, char* present, double* in);
+  void end(double* rec, const double* out);
+  void mark(const RowData& row, char* present) const;
+  std::string describe(const Error& e) const { return describe_ ? describe_(e) : std::string(e.what()); }
+
   Spec spec_;
   std::vector<SlotSource> sources_;
   std::vector<std::size_t> row_slots_;  // the slots the rows fill (columns, sweeps)
@@ -75,6 +85,11 @@ class ComputeStage {
   std::vector<std::pair<std::size_t, std::string>> warnings_;
   DescribeError describe_;
   std::vector<std::string> notes_;
+  // apply_batch's rows: their inputs and outputs, and the kernel's view
+  std::vector<double> batch_in_, batch_out_;
+  std::vector<RowRef> refs_;
+  std::vector<std::size_t> computed_;
+  std::vector<std::optional<Error>> errors_;
 };
 
 }  // namespace aeroframe::io

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -92,6 +93,10 @@ class RowRef {
 
 /// Throws Error for a row that has no result; the message is shown as it is.
 using Kernel = std::function<void(RowRef)>;
+/// The kernel of many rows at once, where the library has a batch form
+/// that is faster than one call a row: the outputs of rows[i], or what
+/// Kernel would throw for it in errors[i] (each errors[i] comes empty).
+using BatchKernel = std::function<void(std::span<const RowRef> rows, std::span<std::optional<Error>> errors)>;
 
 class Spec {
  public:
@@ -107,6 +112,8 @@ class Spec {
   const std::vector<Field>& outputs() const { return outputs_; }
 
   Kernel kernel;
+  /// Optional: the same results as `kernel`, for many rows at once.
+  BatchKernel batch;
 
  private:
   std::vector<Field> inputs_, outputs_;

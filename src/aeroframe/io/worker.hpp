@@ -61,6 +61,10 @@ class Worker {
 
  private:
   bool handle(Chunk& c, std::uint64_t line);
+  bool emit(Chunk& c, RowData& row, double* rec, char* present, std::uint64_t line);
+  RowData& next_row();
+  bool parsed(Chunk& c, std::uint64_t line);
+  bool flush(Chunk& c);
   const Plan& plan_;
   Sink& sink_;
   ComputeStage stage_;
@@ -70,6 +74,19 @@ class Worker {
   RowData row_;
   std::vector<double> rec_;
   std::vector<char> present_;
+  // With a batch kernel (Spec::batch), rows wait here to be computed
+  // together, up to batch_rows_, then go to the sink in order.
+  struct Waiting {
+    RowData row;
+    std::vector<double> rec;
+    std::vector<char> present;
+    std::uint64_t line = 0;
+  };
+  std::vector<Waiting> waiting_;
+  std::size_t waiting_count_ = 0;
+  std::vector<RowData*> batch_rows_;
+  std::vector<double*> batch_recs_;
+  std::vector<char*> batch_presents_;
   std::string_view unit_;
 };
 
