@@ -184,6 +184,7 @@ Path path_from(const Attitude& att, const Incidence& inc, double tol) {
 
 namespace {
 
+#if AEROFRAME_EXT_LANES
 /// Four rows of path_from's first tier, one a lane (the FMA tier's
 /// kernels, extended/quick.hpp, and path_elements on Quick4).  decided[l]
 /// is false for a row whose results the bounds do not decide, or at
@@ -238,6 +239,8 @@ namespace {
   }
 }
 
+#endif  // AEROFRAME_EXT_LANES
+
 }  // namespace
 
 void path_from(std::span<const Attitude> att, std::span<const Incidence> inc, std::span<Path> out,
@@ -263,7 +266,9 @@ void path_from(std::span<const Attitude> att, std::span<const Incidence> inc, st
     }
     Path p[4];
     bool decided[4] = {false, false, false, false};
+#if AEROFRAME_EXT_LANES
     if (extended::tier::use_fma) path_lanes(a, b, tol, p, decided);
+#endif
     for (int l = 0; l < n; ++l) {
       if (decided[l]) {
         out[pending[l]] = p[l];

@@ -15,8 +15,19 @@
 
 #include <bit>
 #include <cstdint>
+#include <type_traits>
 
 #include "aeroframe/extended/double_double.hpp"
+
+/// Whether the four-lane kernels are compiled: with GCC.  clang (which
+/// builds only the fuzzing targets) refuses AVX vector arguments outside
+/// AVX functions even where they are inlined; there everything runs one
+/// lane at a time, with the same results.
+#if defined(__GNUC__) && !defined(__clang__)
+#define AEROFRAME_EXT_LANES 1
+#else
+#define AEROFRAME_EXT_LANES 0
+#endif
 
 namespace aeroframe::extended::lanes {
 
@@ -48,8 +59,13 @@ AEROFRAME_EXT_INLINE V4 from_bits(U4 u) { return reinterpret_cast<V4>(u); }
 AEROFRAME_EXT_INLINE std::uint64_t mask(bool b) { return -static_cast<std::uint64_t>(b); }
 AEROFRAME_EXT_INLINE std::uint64_t mask(std::uint64_t m) { return m; }
 AEROFRAME_EXT_INLINE U4 mask(U4 m) { return m; }
-using M4 = std::int64_t __attribute__((vector_size(32)));  ///< what a comparison of V4 or U4 gives
-AEROFRAME_EXT_INLINE U4 mask(M4 m) { return reinterpret_cast<U4>(m); }
+/// What a comparison of V4 or U4 gives (a vector of signed 64-bit lanes,
+/// whose element type GCC and clang name differently).
+template <class M>
+  requires(sizeof(M) == sizeof(U4) && !std::is_same_v<M, U4>)
+AEROFRAME_EXT_INLINE U4 mask(M m) {
+  return reinterpret_cast<U4>(m);
+}
 
 /// where m, a; elsewhere b (bit by bit: exact).
 template <class V, class M>
@@ -93,13 +109,13 @@ AEROFRAME_EXT_INLINE void gather4(const double* base, std::int32_t k, double (&r
 AEROFRAME_EXT_INLINE void gather4(const double* base, I4 k, V4 (&row)[4]) {
   V4 r[4];
   for (int i = 0; i < 4; ++i) __builtin_memcpy(&r[i], base + 4 * k[i], sizeof(V4));
-  using L = std::int64_t __attribute__((vector_size(32)));
-  const V4 t0 = __builtin_shuffle(r[0], r[1], L{0, 4, 2, 6}), t1 = __builtin_shuffle(r[0], r[1], L{1, 5, 3, 7});
-  const V4 t2 = __builtin_shuffle(r[2], r[3], L{0, 4, 2, 6}), t3 = __builtin_shuffle(r[2], r[3], L{1, 5, 3, 7});
-  row[0] = __builtin_shuffle(t0, t2, L{0, 1, 4, 5});
-  row[1] = __builtin_shuffle(t1, t3, L{0, 1, 4, 5});
-  row[2] = __builtin_shuffle(t0, t2, L{2, 3, 6, 7});
-  row[3] = __builtin_shuffle(t1, t3, L{2, 3, 6, 7});
+  // __builtin_shufflevector: GCC (12 and later) and clang alike
+  const V4 t0 = __builtin_shufflevector(r[0], r[1], 0, 4, 2, 6), t1 = __builtin_shufflevector(r[0], r[1], 1, 5, 3, 7);
+  const V4 t2 = __builtin_shufflevector(r[2], r[3], 0, 4, 2, 6), t3 = __builtin_shufflevector(r[2], r[3], 1, 5, 3, 7);
+  row[0] = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+  row[1] = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+  row[2] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+  row[3] = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
 }
 
 /// a b + c, fused (one rounding) in the FMA tier, else two roundings;
@@ -123,8 +139,15 @@ AEROFRAME_EXT_INLINE V4 mul_add(V4 a, V4 b, V4 c) {
     // target on every function it is inlined through, and the compiler
     // makes four scalar ones of the lane-by-lane __builtin_fma.  Only the
     // FMA tier (compiled for AVX2, rounding.hpp) instantiates this.
+#if defined(__clang__)
+    // clang (the fuzzing build only) checks the asm outside the AVX2 tier:
+    // lane by lane there
+    return V4{__builtin_fma(a[0], b[0], c[0]), __builtin_fma(a[1], b[1], c[1]), __builtin_fma(a[2], b[2], c[2]),
+              __builtin_fma(a[3], b[3], c[3])};
+#else
     asm("vfmadd231pd %t[b], %t[a], %t[c]" : [c] "+v"(c) : [a] "v"(a), [b] "v"(b));
     return c;
+#endif
   } else {
     return a * b + c;
   }

@@ -129,6 +129,7 @@ AEROFRAME_EXT_INLINE bool operator<(Quick<Fma> a, Quick<Fma> b) { return a.hi < 
 template <bool Fma>
 AEROFRAME_EXT_INLINE bool operator>(Quick<Fma> a, Quick<Fma> b) { return b < a; }
 
+#if AEROFRAME_EXT_LANES
 /// Four first-tier numbers, one a lane: Quick<true>'s arithmetic on
 /// lanes::V4, for a formula written once for its number type and evaluated
 /// for four rows at a time (conversions.cpp's batch path_from).  Only the
@@ -158,6 +159,8 @@ AEROFRAME_EXT_INLINE Quick4 sqrt(Quick4 a) {
   const auto positive = lanes::mask(a.hi > 0);
   return {lanes::select(positive, r.hi, s), lanes::select(positive, r.lo, lanes::V4{})};
 }
+
+#endif  // AEROFRAME_EXT_LANES
 
 // The sum and the difference of Bounded<Quick<Fma>>: the sloppy sum's rounding
 // is 2^-104 of the operands, not of the result (two roundings of the low
@@ -399,6 +402,7 @@ AEROFRAME_EXT_INLINE void sincosd(const Bounded<Quick<Fma>>& x, Bounded<Quick<Fm
   c = {Quick<Fma>{r.c.hi, r.c.lo}, r.ec + prop};
 }
 
+#if AEROFRAME_EXT_LANES
 /// sin and cos of four angles at once (four lanes), as four sincosd.
 template <bool Fma>
 AEROFRAME_EXT_INLINE void sincosd4(const Bounded<Quick<Fma>>* x, Bounded<Quick<Fma>>* s, Bounded<Quick<Fma>>* c) {
@@ -419,6 +423,8 @@ AEROFRAME_EXT_INLINE void sincosd4(const Bounded<Quick<Fma>>* x, Bounded<Quick<F
   }
 }
 
+#endif  // AEROFRAME_EXT_LANES
+
 /// The angle of (x, y) in degrees, the first tier (quick::atan2_lanes).
 template <bool Fma>
 AEROFRAME_EXT_INLINE Bounded<Quick<Fma>> atan2d(const Bounded<Quick<Fma>>& y, const Bounded<Quick<Fma>>& x) {
@@ -426,6 +432,7 @@ AEROFRAME_EXT_INLINE Bounded<Quick<Fma>> atan2d(const Bounded<Quick<Fma>>& y, co
   return {Quick<Fma>{r.a.hi, r.a.lo}, r.e + quick::atan2_propagated(y, x)};
 }
 
+#if AEROFRAME_EXT_LANES
 /// Up to four angles at once (four lanes), as atan2d; unused lanes are (0, 1).
 template <bool Fma>
 AEROFRAME_EXT_INLINE void atan2d4(const Bounded<Quick<Fma>>* y, const Bounded<Quick<Fma>>* x, int count,
@@ -442,13 +449,17 @@ AEROFRAME_EXT_INLINE void atan2d4(const Bounded<Quick<Fma>>* y, const Bounded<Qu
   for (int i = 0; i < count; ++i) out[i] = {Quick<Fma>{r.a.hi[i], r.a.lo[i]}, r.e[i] + quick::atan2_propagated(y[i], x[i])};
 }
 
+#endif  // AEROFRAME_EXT_LANES
+
 /// N sines and cosines: four lanes at a time, the rest one by one (a
 /// four-lane run for one angle costs more than the one-lane kernel).
 template <bool Fma, std::size_t N>
 AEROFRAME_EXT_INLINE void sincosd_n(const std::array<Bounded<Quick<Fma>>, N>& x, std::array<Bounded<Quick<Fma>>, N>& s,
                                     std::array<Bounded<Quick<Fma>>, N>& c) {
   std::size_t i = 0;
+#if AEROFRAME_EXT_LANES
   for (; i + 4 <= N; i += 4) sincosd4(&x[i], &s[i], &c[i]);
+#endif
   for (; i < N; ++i) sincosd(x[i], s[i], c[i]);
 }
 
@@ -458,7 +469,11 @@ AEROFRAME_EXT_INLINE std::array<Bounded<Quick<Fma>>, N> atan2d_n(const std::arra
                                                                  const std::array<Bounded<Quick<Fma>>, N>& x) {
   static_assert(N <= 4);
   std::array<Bounded<Quick<Fma>>, N> out;
+#if AEROFRAME_EXT_LANES
   atan2d4(y.data(), x.data(), static_cast<int>(N), out.data());
+#else
+  for (std::size_t i = 0; i < N; ++i) out[i] = atan2d(y[i], x[i]);
+#endif
   return out;
 }
 
