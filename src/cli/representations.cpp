@@ -82,12 +82,12 @@ Rotation RotationInput::read(const double* in, double tol, bool normalize) const
       Mat3 T;
       for (int k = 0; k < 9; ++k) T(k / 3, k % 3) = in[k];
       check_rotation(T, tol);
-      return {T, std::nullopt};
+      return {T, std::nullopt, std::nullopt};
     }
     case RotationForm::axis_angle: q = quaternion(AxisAngle{Vec3(in[0], in[1], in[2]), in[3]}); break;
     default: q = quaternion(RotationVector{Vec3(in[0], in[1], in[2])});
   }
-  return {matrix(q), q};
+  return {matrix(q), q, std::nullopt};
 }
 
 std::optional<RotationInput> plan_rotation(const std::vector<std::string>& known) {
@@ -260,7 +260,7 @@ void write_representations(const std::vector<Representation>& reps, const Rotati
   const Mat3& T = rot.T;
   std::optional<Quaternion> known = rot.q;  // from the matrix once, when first wanted
   auto quat = [&] {
-    if (!known) known = quaternion(T);
+    if (!known) known = rot.turns ? quaternion(*rot.turns) : quaternion(T);
     return *known;
   };
   for (const auto& r : reps) {
@@ -284,7 +284,7 @@ void write_representations(const std::vector<Representation>& reps, const Rotati
         break;
       }
       case Representation::euler: {
-        const EulerAngles e = euler_angles(T, r.seq, policy, tol);
+        const EulerAngles e = rot.turns ? euler_angles(*rot.turns, r.seq, policy, tol) : euler_angles(T, r.seq, policy, tol);
         *o++ = e.angle1, *o++ = e.angle2, *o++ = e.angle3, *o++ = e.gimbal_lock ? 1 : 0;
       }
     }
