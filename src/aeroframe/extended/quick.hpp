@@ -62,29 +62,11 @@ struct Unit<Quick<Fma>> {  // a product's rounding, 2^-102 of it (with room), se
 
 namespace quick {
 
-/// hi + lo as a normalized pair, exactly, when |hi| >= |lo| or hi = 0.
+/// A lane pair (lanes.hpp, whose error-free transformations serve both
+/// the one-lane and the four-lane code) as a first-tier number.
 template <bool Fma>
-AEROFRAME_EXT_INLINE Quick<Fma> fast_two_sum(double hi, double lo) {
-  const double s = hi + lo;
-  return {s, lo - (s - hi)};
-}
-
-/// a b = hi + lo exactly.  __builtin_fma is one instruction only where the
-/// caller is compiled for FMA (rounding.hpp's first tier); elsewhere a call.
-template <bool Fma>
-AEROFRAME_EXT_INLINE DoubleDouble two_prod(double a, double b) {
-  if constexpr (Fma) {
-    const double p = a * b;
-    return {p, __builtin_fma(a, b, -p)};
-  } else {
-    return dd::two_prod(a, b);
-  }
-}
-
-/// a b + c (lanes::mul_add).
-template <bool Fma>
-AEROFRAME_EXT_INLINE double mul_add(double a, double b, double c) {
-  return lanes::mul_add<Fma>(a, b, c);
+AEROFRAME_EXT_INLINE Quick<Fma> number(lanes::Pair<double> p) {
+  return {p.hi, p.lo};
 }
 
 }  // namespace quick
@@ -93,30 +75,31 @@ template <bool Fma>
 AEROFRAME_EXT_INLINE Quick<Fma> operator-(Quick<Fma> a) { return {-a.hi, -a.lo}; }
 template <bool Fma>
 AEROFRAME_EXT_INLINE Quick<Fma> operator+(Quick<Fma> a, Quick<Fma> b) {
-  const DoubleDouble s = dd::two_sum(a.hi, b.hi);
-  return quick::fast_two_sum<Fma>(s.hi, s.lo + (a.lo + b.lo));
+  const lanes::Pair<double> s = lanes::two_sum(a.hi, b.hi);
+  return quick::number<Fma>(lanes::fast_two_sum(s.hi, s.lo + (a.lo + b.lo)));
 }
 template <bool Fma>
 AEROFRAME_EXT_INLINE Quick<Fma> operator-(Quick<Fma> a, Quick<Fma> b) { return a + -b; }
 template <bool Fma>
 AEROFRAME_EXT_INLINE Quick<Fma> operator*(Quick<Fma> a, Quick<Fma> b) {
-  const DoubleDouble p = quick::two_prod<Fma>(a.hi, b.hi);
-  return quick::fast_two_sum<Fma>(p.hi, quick::mul_add<Fma>(a.hi, b.lo, quick::mul_add<Fma>(a.lo, b.hi, p.lo)));
+  const lanes::Pair<double> p = lanes::two_prod<Fma>(a.hi, b.hi);
+  return quick::number<Fma>(
+      lanes::fast_two_sum(p.hi, lanes::mul_add<Fma>(a.hi, b.lo, lanes::mul_add<Fma>(a.lo, b.hi, p.lo))));
 }
 template <bool Fma>
 AEROFRAME_EXT_INLINE Quick<Fma> operator/(Quick<Fma> a, Quick<Fma> b) {
   const double q = a.hi / b.hi;
-  const DoubleDouble qb = quick::two_prod<Fma>(q, b.hi);
+  const lanes::Pair<double> qb = lanes::two_prod<Fma>(q, b.hi);
   // the remainder a - q b, of which (a.hi - qb.hi) is exact (Sterbenz)
   const double r = ((a.hi - qb.hi) - qb.lo) + (a.lo - q * b.lo);
-  return quick::fast_two_sum<Fma>(q, r / b.hi);
+  return quick::number<Fma>(lanes::fast_two_sum(q, r / b.hi));
 }
 template <bool Fma>
 AEROFRAME_EXT_INLINE Quick<Fma> sqrt(Quick<Fma> a) {
   if (a.hi <= 0) return {std::sqrt(a.hi), 0};
   const double s = std::sqrt(a.hi);
-  const DoubleDouble ss = quick::two_prod<Fma>(s, s);
-  return quick::fast_two_sum<Fma>(s, (((a.hi - ss.hi) - ss.lo) + a.lo) / (2 * s));
+  const lanes::Pair<double> ss = lanes::two_prod<Fma>(s, s);
+  return quick::number<Fma>(lanes::fast_two_sum(s, (((a.hi - ss.hi) - ss.lo) + a.lo) / (2 * s)));
 }
 template <bool Fma>
 AEROFRAME_EXT_INLINE double magnitude(Quick<Fma> a) { return std::fabs(a.hi); }
@@ -179,8 +162,8 @@ AEROFRAME_EXT_INLINE Bounded<Quick<Fma>> operator-(const Bounded<Quick<Fma>>& a,
 template <bool Fma>
 AEROFRAME_EXT_INLINE Bounded<Quick<Fma>> operator*(const Bounded<Quick<Fma>>& a, const Bounded<Quick<Fma>>& b) {
   const Quick<Fma> v = a.v * b.v;
-  const double e = quick::mul_add<Fma>(magnitude(a.v) + a.e, b.e,
-                                       quick::mul_add<Fma>(magnitude(b.v), a.e, Unit<Quick<Fma>>::value * magnitude(v)));
+  const double e = lanes::mul_add<Fma>(magnitude(a.v) + a.e, b.e,
+                                       lanes::mul_add<Fma>(magnitude(b.v), a.e, Unit<Quick<Fma>>::value * magnitude(v)));
   return {v, e};
 }
 
