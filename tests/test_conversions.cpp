@@ -353,3 +353,38 @@ TEST_CASE("path_from on many rows gives path_from's doubles and messages, row by
   std::vector<std::optional<Error>> short_error(3);
   CHECK_THROWS_AS(path_from(std::span(att).first(3), std::span(inc).first(3), short_out, short_error), Error);
 }
+
+TEST_CASE("air data, path and incidence from velocities are correctly rounded where double arithmetic was not") {
+  // expected: mpmath at 40 digits on the same doubles (tests/accuracy);
+  // the double formulas printed each of these 1 ulp off
+  CHECK(air_data({81.658863, 19.793051, 253.277614}).incidence.beta == 4.253686497818409);
+  CHECK(air_data({30.89792, -234.482925, 17.236258}).incidence.alpha == 29.15475560837936);
+  CHECK(air_data({183.2764, -52.966405, -11.084933}).incidence.alpha == -3.461150114902059);
+  CHECK(path_from_velocity({-86.166818, -8.924093, 7.82878}, {8.165886, 1.979305, 25.327761}).gamma ==
+        10.441100471145653);
+  CHECK(path_from_velocity({297.16348, -30.962588, 153.735089}, {-26.194618, -26.425664, 28.297557}).chi ==
+        -0.8038442308229963);
+  // V of ground - wind from the exact difference, not from the rounded one
+  const AirState s = all_from_ground_velocity({178.298088, -9.288776, 92.241053}, {-261.946184, -264.256638, 282.975566},
+                                              {-18.489685, 12.531743, -6.593901});
+  CHECK(s.V == 468.75724099004833);
+  // beta from the air velocity itself, not from the rounded chi and gamma
+  const AirState t = all_from_ground_velocity({-51.700091, -2.677228, 4.697268}, {81.658863, 19.793051, 253.277614},
+                                              {15.430412, 20.562777, 2.933423});
+  CHECK(t.incidence.beta == 16.06110324814441);
+}
+
+TEST_CASE("air data: each angle scales its own two components, and tiny angles round to their own grid") {
+  // u and w far below v: alpha = atan2(w, u) is still 45 (a common scale
+  // for the three would lose both below 2^-1074)
+  CHECK(air_data({3e-310, -1e300, 3e-310}).incidence.alpha == 45);
+  CHECK(air_data({1e-200, 1e200, 3e-310}).incidence.alpha == 1.7188733853924646e-108);
+  // angles below 1e-301 degrees: normal, then subnormal results (mpmath)
+  CHECK(air_data({-1e300, 1e-9, 0}).incidence.beta == 5.729577951308232e-308);
+  CHECK(air_data({0.275197, 0, 3e-310}).incidence.alpha == 6.245974285302762e-308);
+  CHECK(air_data({-0.88115, 3e-310, 0}).incidence.beta == 1.950715979563598e-308);
+  CHECK(air_data({250, -1e300, 3e-310}).incidence.alpha == 6.87549354157e-311);
+  // near 180 and 90 a tiny difference rounds away
+  CHECK(air_data({-1, 0, 1e-310}).incidence.alpha == 180);
+  CHECK(air_data({1e-310, 1, 0}).incidence.beta == 90);
+}

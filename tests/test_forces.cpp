@@ -251,3 +251,30 @@ TEST_CASE("fin at and beyond |beta| = 90: the root of the slack, k = 0") {
   REQUIRE(d.other_root);
   CHECK(*d.other_root == 0);
 }
+
+TEST_CASE("fin: every result is correctly rounded, where double arithmetic was 1 ulp off") {
+  // expected: mpmath at 40 digits on the same doubles (tests/accuracy)
+  const FinResult a = fin(-1.930834, 0.485127, 0.513048, 8.165886);
+  CHECK(a.discriminant == 1.0399533358415336);
+  CHECK(a.fx_b == -0.4724515472344298);
+  REQUIRE(a.other_root);
+  CHECK(*a.other_root == 13.788635191185485);
+  const FinResult b = fin(-1.401035, 0.922129, 0.757174, 20.562777);
+  CHECK(b.cy_a == -0.1817277575802026);
+  CHECK(b.fx_b == -0.8229618656021168);
+  CHECK(*b.other_root == 3.702337256389621);
+  const FinResult c = fin(-1.353329, 0.092924, 0.282336, -15.081461);
+  CHECK(c.cy_a == 0.33533597346421);
+  CHECK(c.cx == 0.12467274393024473);
+  // k = 0: the linear root c / cos beta; cy = Cy_beta beta in radians
+  const FinResult d = fin(-1.5, 0.3, 0, 5);
+  CHECK(d.cy_a == -0.1051531104069678);
+  CHECK(d.cy == -0.13089969389957473);
+  // fy_b = cy_a cos beta - cx sin beta is cy exactly (the quadratic), even
+  // where its terms are 1e90 times larger than it
+  CHECK(d.fy_b == d.cy);
+  const FinResult e = fin(-1.5, 0.3, 0.2, 1e-90);
+  CHECK(e.cy == -2.6179938779914944e-92);
+  CHECK(e.fy_b == e.cy);
+  CHECK(e.cy_a == -2.0943951023931956e-92);
+}

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <string>
 
 #include "aeroframe/degrees.hpp"
@@ -304,6 +305,36 @@ Attitude attitude_from(const Path& path, const Incidence& inc, double tol) {
   return {wrap180(r[0]), r[1] + 0.0, wrap180(r[2])};
 }
 
+namespace {
+
+/// alpha, beta and mu of an air velocity along the unit vector d (R0
+/// components) whose direction angles chi and gamma have the sines and
+/// cosines sc, cc, sg, cg, at the attitude att.
+template <class R>
+std::array<B<R>, 3> incidence_bank(const Attitude& att, const std::array<B<R>, 3>& d, const B<R>& sc, const B<R>& cc,
+                                   const B<R>& sg, const B<R>& cg, double tol) {
+  const extended::M3<R> T = extended::zyx_matrix<R>(att.psi, att.theta, att.phi);  // T_b0
+  // x_a in Rb is T_b0 d, and (ca cb, sb, sa cb)
+  B<R> xa[3];
+  for (int i = 0; i < 3; ++i) xa[i] = (T(i, 0) * d[0] + T(i, 1) * d[1]) + T(i, 2) * d[2];
+  const B<R> cb = sqrt(xa[0] * xa[0] + xa[2] * xa[2]);
+  if (extended::to_long_double(cb.v) <= tol)
+    throw Error("the air velocity is along y_b (beta = ±90 degrees): alpha and mu are undefined");
+  // Tx(mu) = T_a0 (Ty(gamma) Tz(chi))^T with T_a0 = T_ab T_b0: mu is the
+  // angle of rows 1 and 2 of Ty(gamma) Tz(chi) seen from y_a, whose
+  // components in R0 are (T_ba column 1)^T T_b0, with cos alpha, sin
+  // alpha = xa_x / cb, xa_z / cb, and sin beta = xa_y
+  const B<R> ca = xa[0] / cb, sa = xa[2] / cb;
+  const B<R> col[3] = {-(ca * xa[1]), cb, -(sa * xa[1])};
+  B<R> ya[3];
+  for (int j = 0; j < 3; ++j) ya[j] = (col[0] * T(0, j) + col[1] * T(1, j)) + col[2] * T(2, j);
+  const B<R> m11 = ya[1] * cc - ya[0] * sc;
+  const B<R> m12 = (ya[0] * (sg * cc) + ya[1] * (sg * sc)) + ya[2] * cg;
+  return {atan2d(xa[2], xa[0]), atan2d(xa[1], cb), atan2d(m12, m11)};
+}
+
+}  // namespace
+
 IncidenceBank incidence_from(const Attitude& att, double chi, double gamma, double tol) {
   check(att);
   check_direction(chi, gamma);
@@ -312,25 +343,7 @@ IncidenceBank incidence_from(const Attitude& att, double chi, double gamma, doub
     B<R> sc, cc, sg, cg;
     extended::sincosd(B<R>(chi), sc, cc);
     extended::sincosd(B<R>(gamma), sg, cg);
-    const extended::M3<R> T = extended::zyx_matrix<R>(att.psi, att.theta, att.phi);  // T_b0
-    // x_a in R0 is (cg cc, cg sc, -sg); in Rb it is (ca cb, sb, sa cb)
-    const B<R> d[3] = {cg * cc, cg * sc, -sg};
-    B<R> xa[3];
-    for (int i = 0; i < 3; ++i) xa[i] = (T(i, 0) * d[0] + T(i, 1) * d[1]) + T(i, 2) * d[2];
-    const B<R> cb = sqrt(xa[0] * xa[0] + xa[2] * xa[2]);
-    if (extended::to_long_double(cb.v) <= tol)
-      throw Error("the air velocity is along y_b (beta = ±90 degrees): alpha and mu are undefined");
-    // Tx(mu) = T_a0 (Ty(gamma) Tz(chi))^T with T_a0 = T_ab T_b0: mu is the
-    // angle of rows 1 and 2 of Ty(gamma) Tz(chi) seen from y_a, whose
-    // components in R0 are (T_ba column 1)^T T_b0, with cos alpha, sin
-    // alpha = xa_x / cb, xa_z / cb, and sin beta = xa_y
-    const B<R> ca = xa[0] / cb, sa = xa[2] / cb;
-    const B<R> col[3] = {-(ca * xa[1]), cb, -(sa * xa[1])};
-    B<R> ya[3];
-    for (int j = 0; j < 3; ++j) ya[j] = (col[0] * T(0, j) + col[1] * T(1, j)) + col[2] * T(2, j);
-    const B<R> m11 = ya[1] * cc - ya[0] * sc;
-    const B<R> m12 = (ya[0] * (sg * cc) + ya[1] * (sg * sc)) + ya[2] * cg;
-    return std::array<B<R>, 3>{atan2d(xa[2], xa[0]), atan2d(xa[1], cb), atan2d(m12, m11)};
+    return incidence_bank<R>(att, {cg * cc, cg * sc, -sg}, sc, cc, sg, cg, tol);  // x_a in R0
   });
   IncidenceBank b{};
   b.incidence = {r[0], r[1] + 0.0};
@@ -340,67 +353,208 @@ IncidenceBank incidence_from(const Attitude& att, double chi, double gamma, doub
 
 namespace {
 
-// atan2d(z, |(x, y)|): the elevation of (x, y, z) above the x-y plane, with
-// |(x, y)| correctly rounded.  Where |(x, y)| would be subnormal (fewer
-// bits) or beyond the largest double, all three are scaled by a power of
-// two first: the angle depends on their ratios only.
-double elevation(double z, double x, double y) {
-  const double m = std::fmax(std::fabs(x), std::fabs(y));
-  if (m == 0) return atan2d(z, 0.0);
-  if (m < 0x1p-1000) {
-    // up: exact, or z overflows, which is an angle of ±90 all the same
-    const int k = -std::ilogb(m);
-    return atan2d(std::ldexp(z, k), detail::norm<2>({std::ldexp(x, k), std::ldexp(y, k)}));
+/// A velocity a - b exactly, each component a pair hi + lo of doubles
+/// (Knuth's two-sum).  The computations take the components scaled by a
+/// power of two (exact): the angles depend on ratios only, and the
+/// magnitudes are scaled back.  Each angle scales its own pair of
+/// arguments, so that a component tiny beside a third one does not lose
+/// the bits its angle needs.
+struct ExactVelocity {
+  std::array<double, 3> hi{}, lo{};
+  /// The component i times 2^k, as a first- or second-tier number: exact,
+  /// except for a part that falls below 2^-1022, whose bits a double
+  /// cannot hold at that scale.
+  template <class R>
+  B<R> at(std::size_t i, int k) const {
+    return B<R>(R(std::ldexp(hi[i], k), std::ldexp(lo[i], k)), 0.0);
   }
-  const double h = detail::norm<2>({x, y});
-  if (std::isfinite(h)) return atan2d(z, h);
-  // down by 4: exact for x and y; a z that loses bits is an angle below
-  // 2^-2000 degrees, which is 0 all the same
-  return atan2d(z / 4, detail::norm<2>({x / 4, y / 4}));
+  /// The k for which the largest of the components in `which` times 2^k is
+  /// in [1, 2); they must not all be 0.
+  int scale(std::initializer_list<std::size_t> which) const {
+    double m = 0;
+    for (const std::size_t i : which) m = std::fmax(m, std::fabs(hi[i]));
+    return -std::ilogb(m);
+  }
+};
+
+ExactVelocity exact_difference(const Vec3& a, const Vec3& b) {
+  ExactVelocity v;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const int j = static_cast<int>(i);
+    const double s = a[j] - b[j], bb = s - a[j];
+    v.hi[i] = s;
+    v.lo[i] = (a[j] - (s - bb)) + (-b[j] - bb);
+  }
+  return v;
 }
 
-// |v|, correctly rounded; an Error when it exceeds the largest double.
-double speed(const Vec3& v, const char* what) {
-  const double V = detail::norm<3>({v.x(), v.y(), v.z()});
-  if (!std::isfinite(V))
-    throw Error(std::string("V = ") + what + " is more than the largest double (1.8e308): the air velocity is not representable");
-  return V;
+/// x 2^k: exact, but for parts that fall below 2^-1022.
+template <class R>
+B<R> scaled(const B<R>& x, int k) {
+  return {R(std::ldexp(x.v.hi, k), std::ldexp(x.v.lo, k)), std::ldexp(x.e, k)};
+}
+
+/// The elevation atan2(z, h) of the component z of v above a horizontal
+/// magnitude h 2^-kh (h of a few units, from components scaled by 2^kh):
+/// both are brought to the scale of the larger, so that only an argument
+/// below 2^-1022 of the other loses bits (an angle within 1e-300 of 0 or
+/// ±90, which rounds to ±90 all the same).
+template <class R>
+B<R> elevation(const ExactVelocity& v, std::size_t z, bool negate, const B<R>& h, int kh) {
+  if (v.hi[z] == 0) return B<R>(0.0);
+  const int ez = std::ilogb(v.hi[z]) + kh;  // z 2^kh is about 2^ez
+  const B<R> y = ez > 0 ? v.at<R>(z, kh - ez) : v.at<R>(z, kh);
+  return atan2d(negate ? -y : y, ez > 0 ? scaled(h, -ez) : h);
+}
+
+/// Angles below 2^-1000 degrees (1e-301): there double-double's low halves
+/// are subnormal, and its bounds do not hold.  Such an angle is taken
+/// again from its own formula, tiny_atan2d.
+constexpr double tiny_angle = 0x1p-1000;
+bool is_tiny(double angle) { return angle != 0 && std::fabs(angle) < tiny_angle; }
+
+/// atan2d(y, x) where |y / x| is below 2^-990 (a tiny angle, or ±180 beside
+/// it), y = Y 2^-ky and x = X 2^-kx with Y, X double-double numbers of a few
+/// units (scaled components).  atan t = t to 2^-1900 here, so the angle is
+/// (Y / X) 180 / pi times 2^(kx - ky), formed in double-double and rounded
+/// once: to 53 bits, or to the subnormal grid of 2^-1074 where it falls
+/// there.  A result within 2^-100 of an ulp of a midpoint could round the
+/// wrong way; nothing checks it (README, Accuracy).
+double tiny_atan2d(extended::DoubleDouble Y, int ky, extended::DoubleDouble X, int kx) {
+  using extended::DoubleDouble;
+  if (X.hi < 0) return std::copysign(180.0, Y.hi);
+  const DoubleDouble deg(extended::tables::deg_per_rad.hi, extended::tables::deg_per_rad.lo);
+  const DoubleDouble A = (Y / X) * deg;
+  const int e = kx - ky;  // the angle is A 2^e
+  if (std::ilogb(A.hi) + e >= -1022) return std::ldexp(A.hi + A.lo, e);
+  // in units of 2^-1074 (exact: A is scaled up), rounded to an integer
+  const double t_hi = std::ldexp(A.hi, e + 1074), t_lo = std::ldexp(A.lo, e + 1074);
+  double n = std::nearbyint(t_hi);
+  const double rest = (t_hi - n) + t_lo;
+  if (rest > 0.5) n += 1;
+  if (rest < -0.5) n -= 1;
+  return std::ldexp(n, -1074) + 0.0;
+}
+
+/// One double component scaled into [1, 2), as tiny_atan2d takes it.
+extended::DoubleDouble unit_scaled(double x, int& k) {
+  k = -std::ilogb(x);
+  return std::ldexp(x, k);
+}
+
+/// |(v_i, v_j)| 2^k, in double-double, for tiny_atan2d.
+extended::DoubleDouble horizontal(const ExactVelocity& v, std::size_t i, std::size_t j, int k) {
+  const auto x = v.at<extended::DoubleDouble>(i, k), y = v.at<extended::DoubleDouble>(j, k);
+  return sqrt(x.v * x.v + y.v * y.v);
+}
+
+/// |v| from its value scaled by 2^k: exact scaling back, except where |v|
+/// is below 2^-1000 (then every component is: a difference that small is
+/// exact, and detail::norm rounds a subnormal result once, to its grid).
+double magnitude_of(const ExactVelocity& v, int k, double scaled_norm) {
+  if (k > 1000) return detail::norm<3>(v.hi);
+  return std::ldexp(scaled_norm, -k);
 }
 
 }  // namespace
 
 AirData air_data(const Vec3& uvw) {
   check(uvw, "u", "v", "w");
-  const double V = speed(uvw, "|(u, v, w)|");
-  if (V == 0) throw Error("V = 0: alpha and beta are undefined without an air velocity");
+  if (uvw.x() == 0 && uvw.y() == 0 && uvw.z() == 0)
+    throw Error("V = 0: alpha and beta are undefined without an air velocity");
   if (uvw.x() == 0 && uvw.z() == 0)
     throw Error("u = w = 0: the air velocity is along y_b, so alpha = atan2(w, u) is undefined");
+  const ExactVelocity s = exact_difference(uvw, Vec3::Zero());
+  const int k = s.scale({0, 1, 2}), kuw = s.scale({0, 2});
   // beta = asin(v / V) = atan2(v, |(u, w)|), accurate at ±90 too
-  return {V, {atan2d(uvw.z(), uvw.x()), elevation(uvw.y(), uvw.x(), uvw.z())}};
+  const auto r = extended::round_once<3>([&](auto zero) {
+    using R = decltype(zero.v);
+    const B<R> u = s.at<R>(0, k), v = s.at<R>(1, k), w = s.at<R>(2, k);
+    const B<R> u1 = s.at<R>(0, kuw), w1 = s.at<R>(2, kuw);
+    return std::array<B<R>, 3>{sqrt((u * u + w * w) + v * v), atan2d(w1, u1),
+                               elevation(s, 1, false, sqrt(u1 * u1 + w1 * w1), kuw)};
+  });
+  const double V = magnitude_of(s, k, r[0]);
+  if (!std::isfinite(V))
+    throw Error("V = |(u, v, w)| is more than the largest double (1.8e308): the air velocity is not representable");
+  double alpha = r[1], beta = r[2];
+  if (is_tiny(alpha) || is_tiny(beta)) {
+    int kw, kv, ku = 0;
+    const extended::DoubleDouble w = unit_scaled(uvw.z(), kw), v = unit_scaled(uvw.y(), kv);
+    const extended::DoubleDouble u = uvw.x() != 0 ? unit_scaled(uvw.x(), ku) : extended::DoubleDouble(0.0);
+    if (is_tiny(alpha)) alpha = tiny_atan2d(w, kw, u, ku);
+    if (is_tiny(beta)) beta = tiny_atan2d(v, kv, horizontal(s, 0, 2, kuw), kuw);
+  }
+  return {V, {alpha, beta + 0.0}};
 }
 
-PathVelocity path_from_velocity(const Vec3& ground_ned, const Vec3& wind_ned) {
+namespace {
+
+/// ground - wind exactly, after the checks of path_from_velocity.
+ExactVelocity air_velocity(const Vec3& ground_ned, const Vec3& wind_ned) {
   check(ground_ned, "vn", "ve", "vd");
   check(wind_ned, "wn", "we", "wd");
-  const Vec3 air = ground_ned - wind_ned;
   static const char* const names[3] = {"vn - wn", "ve - we", "vd - wd"};
   for (int i = 0; i < 3; ++i)
-    if (!std::isfinite(air[i]))
+    if (!std::isfinite(ground_ned[i] - wind_ned[i]))
       throw Error(std::string("the air velocity ground - wind is not representable: ") + names[i] +
                   " is more than the largest double (1.8e308)");
-  const double V = speed(air, "|ground - wind|");
-  if (V == 0) throw Error("V = 0: chi and gamma are undefined without an air velocity");
-  if (air.x() == 0 && air.y() == 0)
+  const ExactVelocity air = exact_difference(ground_ned, wind_ned);
+  if (air.hi[0] == 0 && air.hi[1] == 0 && air.hi[2] == 0)
+    throw Error("V = 0: chi and gamma are undefined without an air velocity");
+  if (air.hi[0] == 0 && air.hi[1] == 0)
     throw Error("vertical flight (vn = ve = 0 relative to the air): chi = atan2(ve, vn) is undefined");
+  return air;
+}
+
+template <class R>
+B<R> norm3(const ExactVelocity& v, int k) {
+  const B<R> x = v.at<R>(0, k), y = v.at<R>(1, k), z = v.at<R>(2, k);
+  return sqrt((x * x + y * y) + z * z);
+}
+
+}  // namespace
+
+PathVelocity path_from_velocity(const Vec3& ground_ned, const Vec3& wind_ned) {
+  const ExactVelocity air = air_velocity(ground_ned, wind_ned);
+  const int k = air.scale({0, 1, 2}), kh = air.scale({0, 1});
   // gamma = -asin(vd / V) = atan2(-vd, |(vn, ve)|)
-  return {V, atan2d(air.y(), air.x()), elevation(-air.z(), air.x(), air.y())};
+  const auto r = extended::round_once<3>([&](auto zero) {
+    using R = decltype(zero.v);
+    const B<R> n = air.at<R>(0, kh), e = air.at<R>(1, kh);
+    return std::array<B<R>, 3>{norm3<R>(air, k), atan2d(e, n), elevation(air, 2, true, sqrt(n * n + e * e), kh)};
+  });
+  const double V = magnitude_of(air, k, r[0]);
+  if (!std::isfinite(V))
+    throw Error("V = |ground - wind| is more than the largest double (1.8e308): the air velocity is not representable");
+  double chi = r[1], gamma = r[2];
+  if (is_tiny(chi)) {
+    const int ke = air.scale({1}), kn = air.scale({0});
+    chi = tiny_atan2d(air.at<extended::DoubleDouble>(1, ke).v, ke, air.at<extended::DoubleDouble>(0, kn).v, kn);
+  }
+  if (is_tiny(gamma)) {
+    const int kd = air.scale({2});
+    gamma = tiny_atan2d(-air.at<extended::DoubleDouble>(2, kd).v, kd, horizontal(air, 0, 1, kh), kh);
+  }
+  return {V, chi, gamma + 0.0};
 }
 
 AirState all_from_ground_velocity(const Attitude& att, const Vec3& ground_ned, const Vec3& wind_ned, double tol) {
   check(att);
   const PathVelocity pv = path_from_velocity(ground_ned, wind_ned);
-  const IncidenceBank r = incidence_from(att, pv.chi, pv.gamma, tol);
-  return {pv.V, r.incidence, {pv.chi, pv.gamma, r.mu}};
+  const ExactVelocity air = air_velocity(ground_ned, wind_ned);
+  const int k = air.scale({0, 1, 2}), kh = air.scale({0, 1});
+  // alpha, beta and mu from the air velocity itself, not from the rounded
+  // chi and gamma: d = air / V, cos chi = vn / h, sin chi = ve / h,
+  // cos gamma = h / V, sin gamma = -vd / V
+  const auto r = extended::round_once<3>([&](auto zero) {
+    using R = decltype(zero.v);
+    const B<R> n = air.at<R>(0, k), e = air.at<R>(1, k), d = air.at<R>(2, k);
+    const B<R> V = sqrt((n * n + e * e) + d * d), h = sqrt(n * n + e * e);
+    const B<R> n1 = air.at<R>(0, kh), e1 = air.at<R>(1, kh), h1 = sqrt(n1 * n1 + e1 * e1);
+    return incidence_bank<R>(att, {n / V, e / V, d / V}, e1 / h1, n1 / h1, -d / V, h / V, tol);
+  });
+  return {pv.V, {r[0], r[1] + 0.0}, {pv.chi, pv.gamma, r[2]}};
 }
 
 Path path_from_approx(const Attitude& att, const Incidence& inc) {

@@ -68,9 +68,9 @@ struct AirData {
   double V;
   Incidence incidence;
 };
-/// V and |(u, w)| (the cos beta term of beta = atan2(v, |(u, w)|)) are
-/// correctly rounded and formed without overflow or underflow, so any
-/// finite components work: 1e-200, 1e155, 1e300 or subnormal alike.
+/// V, alpha and beta are each the double nearest the exact value
+/// (README, Accuracy), formed without overflow or underflow, so any finite
+/// components work: 1e-200, 1e155, 1e300 or subnormal alike.
 /// @param uvw (u, v, w), any unit of speed, finite, of any size.
 /// @return V in that unit; alpha in [-180, 180], beta in [-90, 90].
 /// @throws Error for V = 0, for u = w = 0 (the air velocity along y_b:
@@ -85,7 +85,8 @@ AirData air_data(const Vec3& uvw);
 struct PathVelocity {
   double V, chi, gamma;
 };
-/// V and the horizontal speed |(vN, vE)| are correctly rounded and formed
+/// V, chi and gamma are each the double nearest the exact value of the
+/// formula on ground - wind taken exactly (not rounded first), formed
 /// without overflow or underflow, as in air_data.
 /// @param ground_ned (vn, ve, vd), the ground velocity; @param wind_ned
 ///   (wn, we, wd), the wind; one unit of speed, finite, of any size.
@@ -97,8 +98,9 @@ struct PathVelocity {
 PathVelocity path_from_velocity(const Vec3& ground_ned, const Vec3& wind_ned = Vec3::Zero());
 
 /// Everything a ground velocity, a wind and an attitude fix: V, chi and
-/// gamma by path_from_velocity, then alpha, beta and mu by incidence_from
-/// at (chi, gamma).
+/// gamma by path_from_velocity, then alpha, beta and mu as incidence_from
+/// gives them, but from the air velocity itself rather than from the
+/// rounded chi and gamma: each the double nearest the exact value.
 struct AirState {
   double V;
   Incidence incidence;  ///< alpha, beta

@@ -2,12 +2,14 @@
 // Copyright (c) 2026 the aeroframe authors
 #include "aeroframe/forces.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
+#include "aeroframe/extended/rounding.hpp"
 #include "aeroframe/frames.hpp"
 #include "aeroframe/validate.hpp"
 
@@ -85,6 +87,57 @@ void check_representable(double x, const char* what) {
   throw Error(buf);
 }
 
+/// Which root fin took: the branches of its formula.
+enum class FinRoot { linear, plus, minus, at_90 };
+
+/// The range where fin's extended evaluation holds its bounds: inputs 0 or
+/// of magnitudes in [2^-400, 2^100] (about 1e-120 to 1e30), and results 0
+/// or in [2^-850, 2^900] (1e-256 to 1e270).  Then every intermediate that
+/// a result depends on is above 2^-950, where double-double's low halves
+/// lose at most 2^-124 of it to underflow, and no product overflows.
+/// Outside, fin's values are those of double arithmetic (README, Accuracy).
+bool moderate_input(double x) { return x == 0 || (std::fabs(x) >= 0x1p-400 && std::fabs(x) <= 0x1p100); }
+bool moderate_result(double x) { return x == 0 || (std::fabs(x) >= 0x1p-850 && std::fabs(x) <= 0x1p900); }
+
+/// fin's results, each the double nearest its exact value, for the root
+/// the double evaluation took (its branches and its checks stand; only
+/// the values are replaced).
+void correctly_rounded(FinResult& r, FinRoot root, double cy_beta, double cx0, double k, double beta, bool per_degree) {
+  const auto v = extended::round_once<7>([&](auto zero) {
+    using R = decltype(zero.v);
+    using B = extended::Bounded<R>;
+    B sb, cb;
+    extended::sincosd(B(beta), sb, cb);
+    const B rad(R(extended::tables::rad_per_deg.hi, extended::tables::rad_per_deg.lo), 0x1p-105 * 0.0175);
+    const B cy = per_degree ? B(cy_beta) * B(beta) : (B(cy_beta) * B(beta)) * rad;
+    const B c = cy + B(cx0) * sb, p = B(k) * sb;
+    const B disc = cb * cb - B(4.0) * (p * c), sq = sqrt(disc);
+    B cy_a, other(0.0);
+    if (root == FinRoot::linear) {
+      cy_a = c / cb;
+    } else if (root == FinRoot::plus) {
+      const B h = (cb + sq) * B(0.5);
+      cy_a = c / h;
+      other = h / p;
+    } else {
+      const B h = (cb - sq) * B(0.5);
+      cy_a = h / p;
+      other = c / h;
+    }
+    const B cx = B(cx0) + B(k) * (cy_a * cy_a);
+    // fy_b = cy_a cb - cx sb is cy exactly, by the quadratic: its terms
+    // cancel down to cy, which is below their rounding where beta is small
+    return std::array<B, 7>{cy, disc, cy_a, other, cx, -(cx * cb) - cy_a * sb, cy};
+  });
+  r.cy = v[0] + 0.0;
+  r.discriminant = v[1] + 0.0;
+  r.cy_a = v[2] + 0.0;
+  if (r.other_root) r.other_root = v[3] + 0.0;
+  r.cx = v[4] + 0.0;
+  r.fx_b = v[5] + 0.0;
+  r.fy_b = v[6] + 0.0;
+}
+
 }  // namespace
 
 FinResult fin(double cy_beta, double cx0, double k, double beta, bool per_degree) {
@@ -108,6 +161,7 @@ FinResult fin(double cy_beta, double cx0, double k, double beta, bool per_degree
   check_representable(r.discriminant, "the discriminant cos^2 beta - 4 k sin beta c");
   const double sq = std::sqrt(r.discriminant);
   std::optional<double> other;  // none when the equation is linear
+  FinRoot root = FinRoot::at_90;
   if (p == 0) {
     // -cb y + c = 0 (k = 0, or beta = 0 where cb = 1)
     if (cb == 0)
@@ -115,17 +169,20 @@ FinResult fin(double cy_beta, double cx0, double k, double beta, bool per_degree
                          : "no root: at |beta| = 90 degrees with k = 0 the equation is c = cy_beta beta + cx0 sin beta = 0, "
                            "which it is not");
     r.cy_a = c / cb + 0.0;  // = 2c / (cb + |cb|) for cb > 0, to the bit
+    root = FinRoot::linear;
   } else if (cb > 0 || (cb == 0 && r.discriminant > 0)) {
     // 2c / (cb + sqrt(disc)), free of cancellation; halving d is exact
     const double h = (cb + sq) / 2;
     r.cy_a = c / h + 0.0;
     other = h / p;  // product of the roots: c / p
+    root = FinRoot::plus;
   } else if (cb < 0) {
     // beta within the slack beyond ±90: the same root (cb - sqrt(disc)) / 2p,
     // whose terms now have one sign
     const double h = (cb - sq) / 2;
     r.cy_a = h / p + 0.0;
     other = c / h;
+    root = FinRoot::minus;
   } else {
     // |beta| = 90 and disc = -4 p c = 0: c = 0 (a double root at 0), or
     // p c underflowed; then p y^2 + c = 0 is solved directly, for the root
@@ -147,6 +204,11 @@ FinResult fin(double cy_beta, double cx0, double k, double beta, bool per_degree
   r.fy_b = -r.cx * sb + r.cy_a * cb + 0.0;
   check_representable(r.fx_b, "fx_b = -cx cos beta - cy_a sin beta");
   check_representable(r.fy_b, "fy_b = -cx sin beta + cy_a cos beta");
+  const double in[4] = {cy_beta, cx0, k, beta};
+  const double out[6] = {r.cy, r.discriminant, r.cy_a, other.value_or(1.0), r.cx, r.fx_b};
+  if (root != FinRoot::at_90 && std::all_of(in, in + 4, moderate_input) &&
+      std::all_of(out, out + 6, moderate_result) && moderate_result(r.fy_b))
+    correctly_rounded(r, root, cy_beta, cx0, k, beta, per_degree);
   return r;
 }
 

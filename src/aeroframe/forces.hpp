@@ -111,6 +111,10 @@ struct FinResult {
 /// The root is 2c / (cb + sqrt(disc)), free of cancellation, exact at
 /// beta = 0 and k = 0 (there c / cb); within the slack beyond |beta| = 90,
 /// where cb < 0, the same root is (cb - sqrt(disc)) / (2 k sb).
+/// Every result is the double nearest its exact value (fy_b is cy exactly)
+/// where the inputs are 0 or of magnitudes 1e-120 to 1e30 and the results
+/// 0 or 1e-256 to 1e270; outside, and at |beta| = 90 exactly, they are
+/// double arithmetic's (README, Accuracy).
 /// @param cy_beta lateral force slope, per radian of beta (per degree when
 ///   per_degree), finite.
 /// @param cx0 zero-lift drag, finite.  @param k induced-drag factor, finite.

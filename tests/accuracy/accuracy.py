@@ -208,6 +208,82 @@ def make_att_dir(kind, rng):
     return a + [angle(kind, rng), angle(kind, rng, -80, 80)]
 
 
+def speed(kind, rng):
+    """A velocity component: six decimals, integers, or the hard ones:
+    tiny, huge, zero (the angles of one component's ratio to another)."""
+    if kind == "six":
+        return six(rng, -300, 300)
+    if kind == "int":
+        return rng.randint(-300, 300)
+    return rng.choice([0, 1e-9, -1e-9, 1e-200, 3e-310, 1e200, -1e300, 250, -0.5, six(rng, -1, 1)])
+
+
+def make_uvw(kind, rng):
+    r = [speed(kind, rng) for _ in range(3)]
+    if r[0] == 0 and r[2] == 0:  # along y_b: alpha undefined
+        r[0] = 1
+    return r
+
+
+def make_velocities(kind, rng):
+    g = [speed(kind, rng) for _ in range(3)]
+    w = [six(rng, -30, 30) if kind != "int" else rng.randint(-30, 30) for _ in range(3)]
+    if kind == "hard" and rng.random() < 0.5:  # a wind that cancels the ground speed but for a bit
+        w = [x - six(rng, -1, 1) * 1e-9 for x in g]
+    if g[0] == w[0] and g[1] == w[1]:  # vertical flight: chi undefined
+        g[0] = w[0] + 1
+    return g + w
+
+
+def make_att_velocities(kind, rng):
+    a = make_attitude(kind, rng)
+    v = make_velocities(kind if kind != "hard" else "six", rng)
+    return a + v
+
+
+def ref_air_data(r):
+    u, v, w = r
+    return [sqrt(u * u + v * v + w * w), deg(atan2(w, u)), deg(atan2(v, sqrt(u * u + w * w)))]
+
+
+def ref_path_velocity(r):
+    n, e, d = r[0] - r[3], r[1] - r[4], r[2] - r[5]
+    return [sqrt(n * n + e * e + d * d), deg(atan2(e, n)), deg(atan2(-d, sqrt(n * n + e * e)))]
+
+
+def ref_all(r):
+    psi, theta, phi = r[:3]
+    V, chi, gamma = ref_path_velocity(r[3:])
+    alpha, beta, mu = ref_incidence([psi, theta, phi, chi, gamma])
+    return [V, alpha, beta, chi, gamma, mu]
+
+
+def make_fin(kind, rng):
+    if kind == "six":
+        return [six(rng, -3, 0), six(rng, 0, 1), six(rng, 0, 1), six(rng, -30, 30)]
+    if kind == "int":
+        return [rng.randint(-3, 0), rng.randint(0, 1), rng.randint(0, 1), rng.randint(-20, 20)]
+    return [rng.choice([-1.5, six(rng, -3, 0)]), rng.choice([0, 0.3]), rng.choice([0, 0.2, 1e-9]),
+            rng.choice([1e-9, -1e-9, 0, 30, -45, 1e-90, six(rng, -60, 60)])]
+
+
+def ref_fin(r):
+    cy_beta, cx0, k, beta = r
+    sb, cb = sin(rad(beta)), cos(rad(beta))
+    cy = cy_beta * rad(beta)
+    c = cy + cx0 * sb
+    p = k * sb
+    disc = cb * cb - 4 * p * c
+    if p == 0:
+        cy_a, other = c / cb, None
+    else:
+        cy_a, other = 2 * c / (cb + sqrt(disc)), (cb + sqrt(disc)) / (2 * p)
+    cx = cx0 + k * cy_a ** 2
+    # fy_b = -cx sb + cy_a cb is cy exactly (the quadratic); at 50 digits the
+    # formula leaves a residue of 1e-52 where cy = 0
+    return [cy_a, cx, cy, disc, -cx * cb - cy_a * sb, cy, other]
+
+
 def make_rates(kind, rng):
     theta = pitch(kind, rng)
     if kind == "hard" and abs(theta) > 90 - 1e-6:
@@ -232,13 +308,27 @@ COMMANDS = [
      ["phidot", "thetadot", "psidot"], False, make_rates, ref_euler_rates),
     ("rates --to body", ["rates", "--to", "body"], ["phi", "theta", "phidot", "thetadot", "psidot"],
      ["p", "q", "r"], False, make_rates, ref_body_rates),
+    ("fin", ["fin"], ["cy_beta", "cx0", "k", "beta"],
+     ["cy_a", "cx", "cy", "discriminant", "fx_b", "fy_b", "cy_a_other"], False, make_fin, ref_fin),
+    ("angles --to incidence (u v w)", ["angles", "--to", "incidence"], ["u", "v", "w"],
+     ["V", "alpha", "beta"], {"alpha", "beta"}, make_uvw, ref_air_data),
+    ("angles --to path (velocities)", ["angles", "--to", "path"], ["vn", "ve", "vd", "wn", "we", "wd"],
+     ["V", "chi", "gamma"], {"chi", "gamma"}, make_velocities, ref_path_velocity),
+    ("angles --to all", ["angles", "--to", "all"], ["psi", "theta", "phi", "vn", "ve", "vd", "wn", "we", "wd"],
+     ["V", "alpha", "beta", "chi", "gamma", "mu"], {"alpha", "beta", "chi", "gamma", "mu"}, make_att_velocities, ref_all),
 ]
+
+# commands whose tiny results are true values (a velocity's small component),
+# not cancellations: their references are not taken as 0 below 1e-40
+EXACT_ZEROS_ONLY = {"angles --to incidence (u v w)", "angles --to path (velocities)", "fin"}
 
 
 def nearest_double(x):
     """The double nearest x; a reference within 1e-40 (relative) of a
     midpoint is one that 50 digits could not settle, an exact midpoint (90 +
     alpha when the sum needs one bit more than a double): ties to even."""
+    if abs(x) < mpf(2) ** -1022:  # subnormal: mpmath's float() rounds twice there
+        return float(mp.nint(x * mpf(2) ** 1074) * mpf(2) ** -1074)
     d = float(x)
     n = math.nextafter(d, math.inf if x > d else -math.inf)
     m = (mpf(d) + mpf(n)) / 2
@@ -268,28 +358,36 @@ def main():
     ap.add_argument("tool")
     ap.add_argument("--rows", type=int, default=10000)
     ap.add_argument("--table", action="store_true", help="print the table as Markdown")
+    ap.add_argument("--only", help="the commands whose name contains this text")
     args = ap.parse_args()
     rng = random.Random(20261215)
     failures = 0
     lines = ["| command | outputs | correctly rounded | largest error (ulp) | largest error (degrees) | deep cancellations (largest ulp) |",
              "|---|---|---|---|---|---|"]
     for name, argv, columns, outputs, angular, make, ref in COMMANDS:
+        if args.only and args.only not in name:
+            continue
         rows = rows_of(rng, args.rows, make)
         got = run(args.tool, argv, columns, rows, outputs)
         n = right = errors = deep = 0
         worst_ulp = worst_deg = worst_deep = 0.0
         for r, g in zip(rows, got):
-            if all(g[c] == "" for c in outputs):  # an error record (the message is on stderr)
+            if all(g[c] == "" for c in outputs[:1]):  # an error record (the message is on stderr)
                 errors += 1
                 continue
             exact = ref([mpf(v) for v in r])
             for col, x in zip(outputs, exact):
                 if x is None:
                     continue
-                if abs(x) < mpf("1e-40"):
+                if g[col] == "":
+                    print(f"  {name}: {dict(zip(columns, r))} {col} is empty, expected {mp.nstr(x, 25)}")
+                    failures += 1
+                    continue
+                is_angle = angular is True or (angular and col in angular)
+                if abs(x) < mpf("1e-40") and name not in EXACT_ZEROS_ONLY:
                     x = mpf(0)
                 want = nearest_double(x)
-                if angular and want == -180.0:
+                if is_angle and want == -180.0:
                     want = 180.0
                 have = float(g[col])
                 n += 1
@@ -297,7 +395,7 @@ def main():
                     right += 1
                     continue
                 err = abs(mpf(have) - x)
-                if abs(x) < mpf("1e-6") and err <= mpf("1e-28"):
+                if abs(x) < mpf("1e-6") and err <= mpf("1e-28") and name not in EXACT_ZEROS_ONLY:
                     # a cancellation far below its terms (T_b0 m21 of 1e-18 at theta =
                     # 89.9999999 from terms of 0.5): double-double's 106 bits are the
                     # last tier; within 2^-100 of the terms, counted apart
@@ -308,7 +406,7 @@ def main():
                     print(f"  {name}: {dict(zip(columns, r))} {col} = {g[col]}, correctly rounded {want!r} ({mp.nstr(x, 25)})")
                 failures += 1
                 worst_ulp = max(worst_ulp, float(err / ulp(want)))
-                if angular:
+                if is_angle:
                     worst_deg = max(worst_deg, float(err))
         if errors > len(rows) // 100:
             sys.exit(f"{name}: {errors} of {len(rows)} rows were errors: the inputs are not in the domain")

@@ -25,7 +25,7 @@ $ aeroframe fin --cy-beta -1.5 --cx0 0.3 --k 0.2 --beta 0 -f json
 # k = 0: Cy_a = (Cy_beta beta + Cx0 sb) / cb, linear.
 $ aeroframe fin --cy-beta -1.5 --cx0 0.3 --k 0 --beta 5 -f csv
 cy_beta,cx0,k,beta,cy_a,cx,cy,discriminant,fx_b,fy_b,cy_a_other
--1.5,0.3,0,5,-0.10515311040696779,0.3,-0.1308996938995747,0.9924038765061041,-0.2896937119877779,-0.1308996938995747,
+-1.5,0.3,0,5,-0.1051531104069678,0.3,-0.13089969389957473,0.9924038765061041,-0.2896937119877779,-0.13089969389957473,
 
 # The natural table of the command: a sweep over beta, constants shown once.
 $ aeroframe fin --cy-beta -1.5 --cx0 0.3 --k 0.2 --beta -10:10:1 --precision 6
