@@ -388,3 +388,22 @@ TEST_CASE("air data: each angle scales its own two components, and tiny angles r
   CHECK(air_data({-1, 0, 1e-310}).incidence.alpha == 180);
   CHECK(air_data({1e-310, 1, 0}).incidence.beta == 90);
 }
+
+TEST_CASE("the small-angle forms are correctly rounded evaluations of their formulas") {
+  // expected: mpmath at 40 digits of the approximate formulas on the same
+  // doubles (tests/accuracy); double arithmetic printed each 1 to 2 ulp off
+  CHECK(path_from_approx({-78.358966, -15.081461, 18.538752}, {-7.816097, 0.574542}).gamma == -7.853623744175403);
+  CHECK(path_from_approx({109.96584, -5.29664, -6.65096}, {9.905449, -1.032086}).chi == 110.08795513545793);
+  CHECK(path_from_approx({92.241053, -26.194618, -158.553983}, {9.432519, -6.163228}).mu == -160.5533667848113);
+  const IncidenceBank a = incidence_from_approx({109.96584, -5.29664, -6.65096}, 119.871289, -4.264554);
+  CHECK(a.incidence.alpha == 0.1221151354579366);
+  CHECK(incidence_from_approx({-51.700091, -0.892409, 4.697268}, -48.978129, -1.552177).mu == 4.633041312248987);
+  // sin mu = 1 + 3e-22 is beyond 1, though its double is 1: refused, and
+  // the message shows the excess
+  CHECK_THROWS_WITH(path_from_approx({90, 1e-9, 90}, {0, 1e-9}),
+                    Equals("the small-angle sin mu = 1 + 3.04617e-22 is outside [-1, 1]: the approximation does not "
+                           "hold here"));
+  CHECK_THROWS_WITH(path_from_approx({90, 1e-9, -90}, {0, -1e-9}), Contains("sin mu = -(1 + 3.04617e-22)"));
+  // exactly 1 is in the domain: mu = 90
+  CHECK(path_from_approx({0, 0, 90}, {0, 0}).mu == 90);
+}

@@ -103,3 +103,12 @@ TEST_CASE("rates: the singular case carries the tolerance tag, inputs are checke
   CHECK_THROWS_WITH(aero_rates_approx(0, 0, NAN, 0, {1, 2, 3}), Equals("alphadot is not a finite number"));
   CHECK_THROWS_WITH(aero_rates(0, 0, 0, 0, {1, 2, -INFINITY}), Equals("r is not a finite number"));
 }
+
+TEST_CASE("aero_rates_approx is a correctly rounded evaluation of its formula") {
+  // expected: mpmath at 40 digits (tests/accuracy); double arithmetic
+  // printed each 1 ulp off
+  CHECK(aero_rates_approx(3.92863, -8.020563, -83.282849, 76.752335, {70.335115, -31.093423, -49.752396}).r ==
+        22.17723399117195);
+  CHECK(aero_rates_approx(6.904594, -8.741016, 58.398007, -48.555712, {2.865319, -34.076741, -85.215219}).p ==
+        -7.403787988617587);
+}

@@ -23,19 +23,6 @@ namespace {
 
 const Sequence zyx = Sequence::parse("zyx");
 
-std::string fmt3(const char* f, double v) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
-// mu from the approximate sin mu, on the side of phi.
-double approx_mu(double sin_mu, double phi) {
-  if (!(std::fabs(sin_mu) <= 1))
-    throw Error(fmt3("the small-angle sin mu = %.6g is outside [-1, 1]: the approximation does not hold here", sin_mu));
-  const double m = asind(sin_mu);
-  return std::fabs(wrap180(phi)) > 90 ? wrap180(180 - m) : m;
-}
 
 void check(const Attitude& a) {
   detail::check_finite(a.psi, "psi");
@@ -557,32 +544,81 @@ AirState all_from_ground_velocity(const Attitude& att, const Vec3& ground_ned, c
   return {pv.V, {r[0], r[1] + 0.0}, {pv.chi, pv.gamma, r[2]}};
 }
 
+namespace {
+
+/// The small-angle mu from its approximate sine, on the side of phi:
+/// asin(sin mu), or 180 - asin(sin mu) wrapped, written as -180 - asin for
+/// a negative sine so that the exact value is wrapped before it is rounded.
+/// The first tier refuses |sin mu| > 1 (the approximation does not hold).
+template <class R>
+B<R> approx_mu(const B<R>& sin_mu, double phi) {
+  const double s = extended::to_long_double(sin_mu.v);
+  // refused when certainly beyond ±1 (a value within its bound of ±1 is
+  // taken as ±1 by asind); the double shows 1 for 1 + 3e-22, so the excess
+  // is printed too
+  const R a = s < 0 ? -sin_mu.v : sin_mu.v;
+  const double excess = extended::to_long_double(a - R(1));
+  if (!(excess - sin_mu.e <= 0)) {
+    char buf[200];
+    if (std::fabs(s) == 1)
+      std::snprintf(buf, sizeof buf, "the small-angle sin mu = %s1 + %.6g%s is outside [-1, 1]: the approximation "
+                    "does not hold here", s < 0 ? "-(" : "", excess, s < 0 ? ")" : "");
+    else
+      std::snprintf(buf, sizeof buf, "the small-angle sin mu = %.6g is outside [-1, 1]: the approximation does not "
+                    "hold here", s);
+    throw Error(buf);
+  }
+  const B<R> m = extended::asind(sin_mu);
+  if (!(std::fabs(wrap180(phi)) > 90)) return m;
+  return (s < 0 ? B<R>(-180.0) : B<R>(180.0)) - m;
+}
+
+/// sin mu of the small-angle forms: sin phi + beta (theta - alpha cos phi),
+/// the angles in radians.
+template <class R>
+B<R> approx_sin_mu(const B<R>& sp, const B<R>& cp, const B<R>& theta, const B<R>& alpha, const B<R>& beta) {
+  using extended::radians;
+  return sp + radians(beta) * (radians(theta) - radians(alpha) * cp);
+}
+
+}  // namespace
+
+// The small-angle forms are approximations, but each is evaluated exactly
+// in principle and rounded once, as the exact conversions are: the printed
+// double is the one nearest the approximate formula's value.
+
 Path path_from_approx(const Attitude& att, const Incidence& inc) {
   check(att);
   check(inc);
-  double sp, cp;
-  sincosd(att.phi, sp, cp);
-  Path p{};
-  p.chi = att.psi + inc.beta * cp - inc.alpha * sp;
-  p.gamma = att.theta - inc.alpha * cp - inc.beta * sp;
-  const double sin_mu = sp + to_radians(inc.beta) * (to_radians(att.theta) - to_radians(inc.alpha) * cp);
-  p.mu = approx_mu(sin_mu, att.phi);
-  return p;
+  const auto r = extended::round_once<3>([&](auto zero) {
+    using R = decltype(zero.v);
+    B<R> sp, cp;
+    extended::sincosd(B<R>(att.phi), sp, cp);
+    const B<R> alpha(inc.alpha), beta(inc.beta);
+    return std::array<B<R>, 3>{(B<R>(att.psi) + beta * cp) - alpha * sp, (B<R>(att.theta) - alpha * cp) - beta * sp,
+                               approx_mu(approx_sin_mu(sp, cp, B<R>(att.theta), alpha, beta), att.phi)};
+  });
+  return {r[0] + 0.0, r[1] + 0.0, wrap180(r[2])};
 }
 
 IncidenceBank incidence_from_approx(const Attitude& att, double chi, double gamma) {
   check(att);
   check_direction(chi, gamma);
-  double sp, cp;
-  sincosd(att.phi, sp, cp);
-  const double dchi = wrap180(chi - att.psi), dth = att.theta - gamma;
-  IncidenceBank r{};
-  r.incidence.alpha = dth * cp - dchi * sp;
-  r.incidence.beta = dchi * cp + dth * sp;
-  const double sin_mu =
-      sp + to_radians(r.incidence.beta) * (to_radians(att.theta) - to_radians(r.incidence.alpha) * cp);
-  r.mu = approx_mu(sin_mu, att.phi);
-  return r;
+  // chi - psi wrapped into (-180, 180] by the multiple of 360 the double
+  // difference takes, subtracted exactly
+  const double d = chi - att.psi, turns = d - wrap180(d);
+  const auto r = extended::round_once<3>([&](auto zero) {
+    using R = decltype(zero.v);
+    B<R> sp, cp;
+    extended::sincosd(B<R>(att.phi), sp, cp);
+    const B<R> dchi = (B<R>(chi) - B<R>(att.psi)) - B<R>(turns), dth = B<R>(att.theta) - B<R>(gamma);
+    const B<R> alpha = dth * cp - dchi * sp, beta = dchi * cp + dth * sp;
+    return std::array<B<R>, 3>{alpha, beta, approx_mu(approx_sin_mu(sp, cp, B<R>(att.theta), alpha, beta), att.phi)};
+  });
+  IncidenceBank b{};
+  b.incidence = {r[0] + 0.0, r[1] + 0.0};
+  b.mu = wrap180(r[2]);
+  return b;
 }
 
 }  // namespace aeroframe

@@ -108,8 +108,7 @@ void correctly_rounded(FinResult& r, FinRoot root, double cy_beta, double cx0, d
     using B = extended::Bounded<R>;
     B sb, cb;
     extended::sincosd(B(beta), sb, cb);
-    const B rad(R(extended::tables::rad_per_deg.hi, extended::tables::rad_per_deg.lo), 0x1p-105 * 0.0175);
-    const B cy = per_degree ? B(cy_beta) * B(beta) : (B(cy_beta) * B(beta)) * rad;
+    const B cy = per_degree ? B(cy_beta) * B(beta) : extended::radians(B(cy_beta) * B(beta));
     const B c = cy + B(cx0) * sb, p = B(k) * sb;
     const B disc = cb * cb - B(4.0) * (p * c), sq = sqrt(disc);
     B cy_a, other(0.0);

@@ -114,8 +114,13 @@ BodyRates aero_rates(double alpha, double beta, double alphadot, double betadot,
 
 BodyRates aero_rates_approx(double alpha, double beta, double alphadot, double betadot, const BodyRates& b) {
   check_incidence_rates(alpha, beta, alphadot, betadot, b);
-  const double a = to_radians(alpha);
-  return {b.p + b.r * a, b.q - alphadot, b.r - b.p * a + betadot};
+  // the approximate formulas, each rounded once (as the exact ones)
+  const auto r = extended::round_once<3>([&](auto zero) {
+    using B = decltype(zero);
+    const B a = extended::radians(B(alpha)), p(b.p), rr(b.r);
+    return std::array<B, 3>{p + rr * a, B(b.q) - B(alphadot), (rr - p * a) + B(betadot)};
+  });
+  return {r[0] + 0.0, r[1] + 0.0, r[2] + 0.0};
 }
 
 }  // namespace aeroframe

@@ -284,6 +284,64 @@ def ref_fin(r):
     return [cy_a, cx, cy, disc, -cx * cb - cy_a * sb, cy, other]
 
 
+def small(kind, rng, limit):
+    if kind == "six":
+        return six(rng, -limit, limit)
+    if kind == "int":
+        return rng.randint(-limit, limit)
+    return rng.choice([0, 1e-9, -1e-9, limit, -limit, six(rng, -1, 1)])
+
+
+def make_small_att_inc(kind, rng):
+    """The small-angle forms' domain: alpha, beta, theta small, phi and psi any."""
+    return [angle(kind, rng), small(kind, rng, 30), angle(kind, rng), small(kind, rng, 10), small(kind, rng, 10)]
+
+
+def make_small_att_dir(kind, rng):
+    psi, theta, phi = angle(kind, rng), small(kind, rng, 30), angle(kind, rng)
+    return [psi, theta, phi, psi + small(kind, rng, 10), theta - small(kind, rng, 10)]
+
+
+def approx_mu(sin_mu, phi):
+    """mu on the side of phi; the tool's (-180, 180] for the wrapped side."""
+    if abs(sin_mu) > 1:
+        raise ValueError(f"sin mu = {mp.nstr(sin_mu, 20)} is outside [-1, 1]: the tool should refuse this row")
+    m = deg(asin(sin_mu))
+    if abs(((phi + 180) % 360) - 180) > 90 or phi % 360 == 180:
+        return -180 - m if sin_mu < 0 else 180 - m
+    return m
+
+
+def ref_path_approx(r):
+    psi, theta, phi, alpha, beta = r
+    sp, cp = sin(rad(phi)), cos(rad(phi))
+    sin_mu = sp + rad(beta) * (rad(theta) - rad(alpha) * cp)
+    return [psi + beta * cp - alpha * sp, theta - alpha * cp - beta * sp, approx_mu(sin_mu, phi)]
+
+
+def ref_incidence_approx(r):
+    psi, theta, phi, chi, gamma = r
+    sp, cp = sin(rad(phi)), cos(rad(phi))
+    dchi = ((chi - psi + 180) % 360) - 180
+    if dchi == -180:
+        dchi = mpf(180)
+    dth = theta - gamma
+    alpha, beta = dth * cp - dchi * sp, dchi * cp + dth * sp
+    sin_mu = sp + rad(beta) * (rad(theta) - rad(alpha) * cp)
+    return [alpha, beta, approx_mu(sin_mu, phi)]
+
+
+def make_aero_rates(kind, rng):
+    return [small(kind, rng, 10), small(kind, rng, 10), rate(kind, rng), rate(kind, rng),
+            rate(kind, rng), rate(kind, rng), rate(kind, rng)]
+
+
+def ref_aero_rates_approx(r):
+    alpha, beta, alphadot, betadot, p, q, rr = r
+    a = rad(alpha)
+    return [p + rr * a, q - alphadot, rr - p * a + betadot]
+
+
 def make_rates(kind, rng):
     theta = pitch(kind, rng)
     if kind == "hard" and abs(theta) > 90 - 1e-6:
@@ -308,6 +366,12 @@ COMMANDS = [
      ["phidot", "thetadot", "psidot"], False, make_rates, ref_euler_rates),
     ("rates --to body", ["rates", "--to", "body"], ["phi", "theta", "phidot", "thetadot", "psidot"],
      ["p", "q", "r"], False, make_rates, ref_body_rates),
+    ("angles --to path --approx", ["angles", "--to", "path", "--approx"], ["psi", "theta", "phi", "alpha", "beta"],
+     ["chi", "gamma", "mu"], True, make_small_att_inc, ref_path_approx),
+    ("angles --to incidence --approx", ["angles", "--to", "incidence", "--approx"], ["psi", "theta", "phi", "chi", "gamma"],
+     ["alpha", "beta", "mu"], True, make_small_att_dir, ref_incidence_approx),
+    ("rates --to aero --approx", ["rates", "--to", "aero", "--approx"], ["alpha", "beta", "alphadot", "betadot", "p", "q", "r"],
+     ["pa", "qa", "ra"], False, make_aero_rates, ref_aero_rates_approx),
     ("fin", ["fin"], ["cy_beta", "cx0", "k", "beta"],
      ["cy_a", "cx", "cy", "discriminant", "fx_b", "fy_b", "cy_a_other"], False, make_fin, ref_fin),
     ("angles --to incidence (u v w)", ["angles", "--to", "incidence"], ["u", "v", "w"],
@@ -373,9 +437,21 @@ def main():
         worst_ulp = worst_deg = worst_deep = 0.0
         for r, g in zip(rows, got):
             if all(g[c] == "" for c in outputs[:1]):  # an error record (the message is on stderr)
+                if "--approx" in argv:  # refused: right only where the formula's sin mu is beyond ±1
+                    try:
+                        ref([mpf(v) for v in r])
+                    except ValueError:
+                        continue
+                    print(f"  {name}: {dict(zip(columns, r))} was refused, but its sin mu is within [-1, 1]")
+                    failures += 1
                 errors += 1
                 continue
-            exact = ref([mpf(v) for v in r])
+            try:
+                exact = ref([mpf(v) for v in r])
+            except ValueError as e:
+                print(f"  {name}: {dict(zip(columns, r))}: {e}; the tool printed {dict((c, g[c]) for c in outputs)}")
+                failures += 1
+                continue
             for col, x in zip(outputs, exact):
                 if x is None:
                     continue
@@ -386,6 +462,10 @@ def main():
                 is_angle = angular is True or (angular and col in angular)
                 if abs(x) < mpf("1e-40") and name not in EXACT_ZEROS_ONLY:
                     x = mpf(0)
+                if is_angle and not -180 < x <= 180:  # the tool wraps its angles into (-180, 180]
+                    x = x - 360 * mp.floor((x + 180) / 360)
+                    if x == -180:
+                        x = mpf(180)
                 want = nearest_double(x)
                 if is_angle and want == -180.0:
                     want = 180.0

@@ -113,7 +113,7 @@ $ aeroframe angles --to path --psi 0 --theta 30 --phi 60 --alpha 0:80:40 --beta 
 alpha,mu,mu_approx,mu_diff
 0,49.83370354814267,,
 40,10.221158455688062,,
-80,-29.906608562725687,36.50663704582256,66.41324560854824
+80,-29.906608562725687,36.506637045822565,66.41324560854825
 2> aeroframe: row 1: note: the small-angle form is undefined here (and maybe on later rows): _approx and _diff left empty
 
 # --- 7. numeric options: finite, in range, one number syntax with the data

@@ -170,6 +170,14 @@ Bounded<R> asind(const Bounded<R>& x) {
   return atan2d(x, sqrt((one - x) * (one + x)));
 }
 
+/// x degrees in radians: x times pi / 180, whose pair is within 2^-114
+/// of it (tables::rad_per_deg).
+template <class R>
+Bounded<R> radians(const Bounded<R>& x) {
+  const Bounded<R> per_degree(R(tables::rad_per_deg.hi, tables::rad_per_deg.lo), 0x1p-114);
+  return x * per_degree;
+}
+
 /// N sines and cosines (quick.hpp takes the first tier's four at a time).
 template <class R, std::size_t N>
 AEROFRAME_EXT_INLINE void sincosd_n(const std::array<Bounded<R>, N>& x, std::array<Bounded<R>, N>& s, std::array<Bounded<R>, N>& c) {
