@@ -64,6 +64,7 @@ configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/aerofram
 add_library(aeroframe
   src/aeroframe/rotation.cpp
   src/aeroframe/representations.cpp
+  src/aeroframe/given_rotation.cpp
   src/aeroframe/frames.cpp
   src/aeroframe/conversions.cpp
   src/aeroframe/rates.cpp
@@ -159,6 +160,7 @@ install(FILES
   src/aeroframe/quaternion_rates.hpp
   src/aeroframe/rotation.hpp
   src/aeroframe/representations.hpp
+  src/aeroframe/given_rotation.hpp
   src/aeroframe/symbolic.hpp
   ${CMAKE_CURRENT_BINARY_DIR}/include/aeroframe/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aeroframe)

@@ -12,6 +12,7 @@ add_executable(unit_tests
   test_drawing.cpp
   test_extended.cpp
   test_representations.cpp
+  test_given_rotation.cpp
   test_symbolic.cpp
   test_frames.cpp
   test_number.cpp

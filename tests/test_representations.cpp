@@ -21,9 +21,12 @@ namespace {
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
 double qdiff(const Quaternion& a, const Quaternion& b) {
-  // a half turn whose largest components tie (0, r, -r) is canonical only up
-  // to the rounding that breaks the tie: there q and -q both count
-  if (a.q0 == 0 && b.q0 == 0 && std::fabs(a.q1 + b.q1) + std::fabs(a.q2 + b.q2) + std::fabs(a.q3 + b.q3) <= 4 * eps)
+  // a half turn is canonical only up to the rounding that decides the sign
+  // of q0 (a rotation vector of 180.00000000000003 degrees is a turn by a
+  // little less about the opposite axis) or breaks a tie of its largest
+  // components (0, r, -r): there q and -q both count
+  if (std::fabs(a.q0) <= 4 * eps && std::fabs(b.q0) <= 4 * eps &&
+      std::fabs(a.q0 + b.q0) + std::fabs(a.q1 + b.q1) + std::fabs(a.q2 + b.q2) + std::fabs(a.q3 + b.q3) <= 4 * eps)
     return 0;
   return std::max({std::fabs(a.q0 - b.q0), std::fabs(a.q1 - b.q1), std::fabs(a.q2 - b.q2), std::fabs(a.q3 - b.q3)});
 }

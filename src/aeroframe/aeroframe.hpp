@@ -7,6 +7,7 @@
 //   error.hpp            aeroframe::Error and its Parameter tag
 //   rotation.hpp         elementary rotations, Euler sequences, DCM checks
 //   representations.hpp  quaternions, axis-angle, rotation vectors
+//   given_rotation.hpp   a rotation as given, each representation from it
 //   frames.hpp           the frames 0 b i a, transfer(), resolve()
 //   conversions.hpp      between the angle sets, and from velocities
 //   rates.hpp            body, Euler and aerodynamic rates
@@ -22,6 +23,7 @@
 #include "aeroframe/error.hpp"
 #include "aeroframe/forces.hpp"
 #include "aeroframe/frames.hpp"
+#include "aeroframe/given_rotation.hpp"
 #include "aeroframe/quaternion_rates.hpp"
 #include "aeroframe/rates.hpp"
 #include "aeroframe/representations.hpp"

@@ -75,6 +75,10 @@ Mat3 matrix(const Quaternion& q);
 ///   when | |q| - 1 | > tol (the message gives |q|, "inf" only when |q|
 ///   exceeds the largest double).
 Quaternion normalised(const Quaternion& q, double tol);
+/// The check of normalised alone, for a caller that keeps q as it is
+/// (GivenRotation takes q / |q| itself).
+/// @throws Error as normalised does.
+void check_unit(const Quaternion& q, double tol);
 /// q scaled to unit norm and made canonical, with no tolerance: any
 /// non-zero quaternion is a direction (as MATLAB's quat2angle and scipy's
 /// Rotation.from_quat take it).  The components are scaled by a power of

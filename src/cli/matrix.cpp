@@ -75,16 +75,16 @@ io::Planner planner(const Matrix& m, const Globals& g) {
     const io::Out out = declare_representations(spec, reps, policy);
     const std::optional<RotationInput> r = rot;
     spec.kernel = [=](io::RowRef row) {
-      Rotation R;
       const double* in = first ? row.inputs() + first->slot : nullptr;
-      switch (subject.kind) {
-        case MatrixSubject::Kind::axis: R.turns = axis_turns(subject.axis, in[0]); break;
-        case MatrixSubject::Kind::sequence: R.turns = euler_turns(seq, in[0], in[1], in[2]); break;
-        case MatrixSubject::Kind::none: R = r->read(in, tol, normalize); break;
-        case MatrixSubject::Kind::pair: R.turns = transfer_turns(to, from, frames.read(row), tol);
-      }
-      if (R.turns) R.T = matrix(*R.turns);
-      write_representations(reps, R, policy, tol, &row[out]);
+      auto given = [&] {
+        switch (subject.kind) {
+          case MatrixSubject::Kind::axis: return GivenRotation(axis_turns(subject.axis, in[0]));
+          case MatrixSubject::Kind::sequence: return GivenRotation(euler_turns(seq, in[0], in[1], in[2]));
+          case MatrixSubject::Kind::none: return r->read(in, tol, normalize);
+          default: return GivenRotation(transfer_turns(to, from, frames.read(row), tol));
+        }
+      };
+      write_representations(reps, given(), policy, tol, &row[out]);
     };
     return spec;
   };

@@ -72,22 +72,22 @@ io::In RotationInput::declare(io::Spec& spec) const {
   return *first;
 }
 
-Rotation RotationInput::read(const double* in, double tol, bool normalize) const {
-  Quaternion q;
+GivenRotation RotationInput::read(const double* in, double tol, bool normalize) const {
   switch (form) {
-    case RotationForm::quat:
-      q = normalize ? unit({in[0], in[1], in[2], in[3]}) : normalised({in[0], in[1], in[2], in[3]}, tol);
-      break;
+    case RotationForm::quat: {
+      const Quaternion q{in[0], in[1], in[2], in[3]};
+      if (!normalize) check_unit(q, tol);  // q / |q| is GivenRotation's
+      return GivenRotation(q);
+    }
     case RotationForm::dcm: {
       Mat3 T;
       for (int k = 0; k < 9; ++k) T(k / 3, k % 3) = in[k];
       check_rotation(T, tol);
-      return {T, std::nullopt, std::nullopt};
+      return GivenRotation(T);
     }
-    case RotationForm::axis_angle: q = quaternion(AxisAngle{Vec3(in[0], in[1], in[2]), in[3]}); break;
-    default: q = quaternion(RotationVector{Vec3(in[0], in[1], in[2])});
+    case RotationForm::axis_angle: return GivenRotation(AxisAngle{Vec3(in[0], in[1], in[2]), in[3]});
+    default: return GivenRotation(RotationVector{Vec3(in[0], in[1], in[2])});
   }
-  return {matrix(q), q, std::nullopt};
 }
 
 std::optional<RotationInput> plan_rotation(const std::vector<std::string>& known) {
@@ -162,7 +162,7 @@ io::Spec with_attitude_forms(const io::Known& known, const io::Planner& inner, d
   const std::uint32_t first = rotation->slot;
   spec.kernel = [=](io::RowRef row) {
     static const Sequence zyx = Sequence::parse("zyx");
-    const EulerAngles e = euler_angles(r.read(row.inputs() + first, tol, normalize).T, zyx, policy, tol);
+    const EulerAngles e = r.read(row.inputs() + first, tol, normalize).euler_angles(zyx, policy, tol);
     const double att[3] = {e.angle1, e.angle2, e.angle3};
     double buf[32];
     for (std::size_t k = 0; k < n; ++k) buf[k] = from[k] >= 0 ? row.inputs()[from[k]] : att[-1 - from[k]];
@@ -255,36 +255,32 @@ io::Out declare_representations(io::Spec& spec, const std::vector<Representation
   return *first;
 }
 
-void write_representations(const std::vector<Representation>& reps, const Rotation& rot, GimbalPolicy policy,
+void write_representations(const std::vector<Representation>& reps, const GivenRotation& rot, GimbalPolicy policy,
                            double tol, double* o) {
-  const Mat3& T = rot.T;
-  std::optional<Quaternion> known = rot.q;  // from the matrix once, when first wanted
-  auto quat = [&] {
-    if (!known) known = rot.turns ? quaternion(*rot.turns) : quaternion(T);
-    return *known;
-  };
   for (const auto& r : reps) {
     switch (r.kind) {
-      case Representation::matrix:
+      case Representation::matrix: {
+        const Mat3 T = rot.matrix();
         for (int k = 0; k < 9; ++k) *o++ = T(k / 3, k % 3);
         break;
+      }
       case Representation::quat: {
-        const Quaternion q = quat();
+        const Quaternion q = rot.quaternion();
         *o++ = q.q0, *o++ = q.q1, *o++ = q.q2, *o++ = q.q3;
         break;
       }
       case Representation::axis_angle: {
-        const AxisAngle a = axis_angle(quat());
+        const AxisAngle a = rot.axis_angle();
         *o++ = a.axis.x(), *o++ = a.axis.y(), *o++ = a.axis.z(), *o++ = a.angle;
         break;
       }
       case Representation::rotvec: {
-        const RotationVector v = rotation_vector(quat());
+        const RotationVector v = rot.rotation_vector();
         *o++ = v.r.x(), *o++ = v.r.y(), *o++ = v.r.z();
         break;
       }
       case Representation::euler: {
-        const EulerAngles e = rot.turns ? euler_angles(*rot.turns, r.seq, policy, tol) : euler_angles(T, r.seq, policy, tol);
+        const EulerAngles e = rot.euler_angles(r.seq, policy, tol);
         *o++ = e.angle1, *o++ = e.angle2, *o++ = e.angle3, *o++ = e.gimbal_lock ? 1 : 0;
       }
     }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "aeroframe/given_rotation.hpp"
 #include "aeroframe/representations.hpp"
 #include "aeroframe/io/engine.hpp"
 #include "app.hpp"
@@ -21,28 +22,17 @@ namespace aeroframe::cli {
 /// rx ry rz (--rotvec).
 enum class RotationForm { quat, dcm, axis_angle, rotvec };
 
-/// A rotation as a matrix, and as the quaternion it was given as (if so):
-/// quaternion outputs then come from it, not through the matrix, and keep
-/// their last digits (axis-angle 90 about z gives q0 = q3 = sqrt 0.5 exactly).
-/// A rotation made of angles keeps them (turns): its quaternion and Euler
-/// angles are then evaluated from the angles and rounded once, not from the
-/// rounded matrix (integer angles come back as the integers).
-struct Rotation {
-  Mat3 T;
-  std::optional<Quaternion> q;
-  std::optional<Turns> turns;
-};
-
 struct RotationInput {
   RotationForm form;
   std::vector<io::Field> fields;
   /// Declares the fields as inputs of spec, one after the other; the first's handle.
   io::In declare(io::Spec& spec) const;
-  /// The rotation of the row from its fields (in[0] the first); throws
-  /// Error for a quaternion off unit norm by more than tol (any non-zero
-  /// one with `normalize`), a matrix that is no rotation within tol, a zero
-  /// axis.
-  Rotation read(const double* in, double tol, bool normalize) const;
+  /// The rotation of the row from its fields (in[0] the first), kept as it
+  /// was given: each representation is evaluated from it (GivenRotation).
+  /// Throws Error for a quaternion off unit norm by more than tol (any
+  /// non-zero one with `normalize`), a matrix that is no rotation within
+  /// tol, a zero axis.
+  GivenRotation read(const double* in, double tol, bool normalize) const;
 };
 
 /// The names of a form, and the option that gives them.
@@ -83,7 +73,7 @@ std::vector<std::string> representation_names();
 /// the first's handle.
 io::Out declare_representations(io::Spec& spec, const std::vector<Representation>& reps, GimbalPolicy policy);
 /// Writes the outputs that declare_representations declared, from out[0] on.
-void write_representations(const std::vector<Representation>& reps, const Rotation& r, GimbalPolicy policy,
+void write_representations(const std::vector<Representation>& reps, const GivenRotation& r, GimbalPolicy policy,
                            double tol, double* out);
 
 }  // namespace aeroframe::cli

@@ -81,8 +81,11 @@ def zyx(T):
     """psi theta phi of a passive T = Tx(phi) Ty(theta) Tz(psi); at gimbal lock
     (cos theta <= 1e-9, the tool's --tol) the first and third are not
     compared (None): only their sum or difference is defined."""
-    angles = [deg(atan2(T[0][1], T[0][0])), deg(asin(-T[0][2])), deg(atan2(T[1][2], T[2][2]))]
-    if sqrt(T[1][2] ** 2 + T[2][2] ** 2) <= mpf("1e-9"):
+    # theta = asin(-T02), as atan2 of its sine and cosine (a 50-digit T02 may
+    # exceed 1 by 1e-50 where theta is 90)
+    angles = [deg(atan2(T[0][1], T[0][0])), deg(atan2(-T[0][2], sqrt(T[0][0] ** 2 + T[0][1] ** 2))),
+              deg(atan2(T[1][2], T[2][2]))]
+    if sqrt(T[1][2] ** 2 + T[2][2] ** 2) <= mpf(1e-9):  # --tol 1e-9 as the tool has it: a double
         angles[0] = angles[2] = None
     return angles
 
@@ -342,6 +345,116 @@ def ref_aero_rates_approx(r):
     return [p + rr * a, q - alphadot, rr - p * a + betadot]
 
 
+# ---- representations: a rotation given as a quaternion (any size, with
+# --normalize), an axis and angle, or a rotation vector; every other form
+# from it, evaluated from what was given
+
+
+
+
+def canonical_q(q):
+    if q[0] < 0 or (q[0] == 0 and q[max(range(1, 4), key=lambda k: abs(q[k]))] < 0):
+        return [-x for x in q]
+    return q
+
+
+def q_matrix(q):
+    a, b, c, d = q
+    return [[a * a + b * b - c * c - d * d, 2 * (b * c + a * d), 2 * (b * d - a * c)],
+            [2 * (b * c - a * d), a * a - b * b + c * c - d * d, 2 * (c * d + a * b)],
+            [2 * (b * d + a * c), 2 * (c * d - a * b), a * a - b * b - c * c + d * d]]
+
+
+def q_axis_angle(q):
+    q = canonical_q(q)
+    v = sqrt(q[1] ** 2 + q[2] ** 2 + q[3] ** 2)
+    if v == 0:  # the identity: axis (1, 0, 0) by convention
+        return [mpf(1), mpf(0), mpf(0), mpf(0)], [mpf(0)] * 3
+    angle = 2 * deg(atan2(v, q[0]))
+    return [q[1] / v, q[2] / v, q[3] / v, angle], [angle * q[k] / v for k in (1, 2, 3)]
+
+
+def sincos_deg(x):
+    """sin and cos of x degrees, exact at multiples of 90 (as the tool's)."""
+    if x % 90 == 0:
+        k = int(mp.floor(x / 90)) % 4
+        return [(0, 1), (1, 0), (0, -1), (-1, 0)][k]
+    return sin(rad(x)), cos(rad(x))
+
+
+def q_about(axis, angle):
+    n = sqrt(sum(x * x for x in axis))
+    s, c = sincos_deg(mpf(angle) / 2)
+    return [mpf(c)] + [s * x / n for x in axis]
+
+
+def rodrigues(axis, angle):
+    """T = cos a I + (1 - cos a) n n^T - sin a [n]x, exact at multiples of 90."""
+    n = [x / sqrt(sum(y * y for y in axis)) for x in axis]
+    s, c = sincos_deg(mpf(angle))
+    sh, _ = sincos_deg(mpf(angle) / 2)
+    k = 2 * sh * sh
+    T = [[c + k * n[i] * n[i] if i == j else k * n[i] * n[j] for j in range(3)] for i in range(3)]
+    T[0][1] += s * n[2]; T[1][0] -= s * n[2]
+    T[0][2] -= s * n[1]; T[2][0] += s * n[1]
+    T[1][2] += s * n[0]; T[2][1] -= s * n[0]
+    return T
+
+
+def outputs_of(q, want, T=None):
+    """q of any size: the matrix is quat2dcm(q) / |q|^2 and the rest depend on
+    ratios, so that a rational q gives exact zeros (no 50-digit residue)."""
+    out = []
+    n2 = sum(x * x for x in q)
+    aa, rv = q_axis_angle(q)
+    if T is None:
+        T = [[x / n2 for x in row] for row in q_matrix(q)]
+    if "matrix" in want:
+        out += [x for row in T for x in row]
+    if "quat" in want:
+        out += [x / sqrt(n2) for x in canonical_q(q)]
+    if "axis-angle" in want:
+        out += aa
+    if "rotvec" in want:
+        out += rv
+    if "euler" in want:
+        out += zyx(T)
+    return out
+
+
+def make_quat(kind, rng):
+    if kind == "six":
+        return [six(rng, -1, 1) for _ in range(4)]
+    if kind == "int":
+        return [rng.randint(-3, 3) or 1 for _ in range(4)]
+    return rng.choice([[1, 1e-9, 0, 0], [1e-9, 1, 1e-9, 0], [3, 4, 1e-200, 1e-200], [1e200, -1e200, 3e199, 0],
+                       [six(rng, -1, 1), 1e-9, six(rng, -1, 1), 0]])
+
+
+def make_axis_angle(kind, rng):
+    if kind == "hard":
+        return [rng.choice([1, 0, 1e-9, 1e200]), rng.choice([0, 1, -1e-9]), 1, rng.choice([180, -180, 360, 1e-9, 90, 720, 1e6])]
+    return [speed(kind, rng) or 1, speed(kind, rng), speed(kind, rng), angle(kind, rng, -360, 360)]
+
+
+def make_rotvec(kind, rng):
+    if kind == "hard":
+        return rng.choice([[180, 0, 0], [0, 1e-9, 0], [90, 90, 0], [1e-6, -1e-6, 3e-7], [1e5, 0, 0], [0, 0, -360]])
+    return [angle(kind, rng, -150, 150) for _ in range(3)]
+
+
+REP_OUT = {"matrix": ["m11", "m12", "m13", "m21", "m22", "m23", "m31", "m32", "m33"], "quat": ["q0", "q1", "q2", "q3"],
+           "axis-angle": ["ax", "ay", "az", "angle"], "rotvec": ["rx", "ry", "rz"], "euler": ["angle1", "angle2", "angle3"]}
+
+
+def rep_command(given, flag, columns, wants, make, to_q, to_T=lambda r: None):
+    outs = [c for w in wants for c in REP_OUT[w]]
+    angular = {"angle", "angle1", "angle2", "angle3"}
+    as_ = ",".join("euler:zyx" if w == "euler" else w for w in wants)
+    return (f"matrix --{flag} --as {as_}", ["matrix", "--as", as_] + (["--normalize"] if flag == "quat" else []),
+            columns, outs, angular, make, lambda r: outputs_of(to_q(r), wants, to_T(r)))
+
+
 def make_rates(kind, rng):
     theta = pitch(kind, rng)
     if kind == "hard" and abs(theta) > 90 - 1e-6:
@@ -372,6 +485,13 @@ COMMANDS = [
      ["alpha", "beta", "mu"], True, make_small_att_dir, ref_incidence_approx),
     ("rates --to aero --approx", ["rates", "--to", "aero", "--approx"], ["alpha", "beta", "alphadot", "betadot", "p", "q", "r"],
      ["pa", "qa", "ra"], False, make_aero_rates, ref_aero_rates_approx),
+    rep_command("quat", "quat", ["q0", "q1", "q2", "q3"], ["matrix", "axis-angle", "rotvec", "euler"], make_quat,
+                lambda r: r),
+    rep_command("axis-angle", "axis-angle", ["ax", "ay", "az", "angle"], ["matrix", "quat", "rotvec", "euler"],
+                make_axis_angle, lambda r: q_about(r[:3], r[3]), lambda r: rodrigues(r[:3], r[3])),
+    rep_command("rotvec", "rotvec", ["rx", "ry", "rz"], ["matrix", "quat", "axis-angle", "euler"], make_rotvec,
+                lambda r: q_about(r, sqrt(sum(x * x for x in r))) if any(r) else [mpf(1), 0, 0, 0],
+                lambda r: rodrigues(r, sqrt(sum(x * x for x in r))) if any(r) else None),
     ("fin", ["fin"], ["cy_beta", "cx0", "k", "beta"],
      ["cy_a", "cx", "cy", "discriminant", "fx_b", "fy_b", "cy_a_other"], False, make_fin, ref_fin),
     ("angles --to incidence (u v w)", ["angles", "--to", "incidence"], ["u", "v", "w"],
@@ -384,7 +504,12 @@ COMMANDS = [
 
 # commands whose tiny results are true values (a velocity's small component),
 # not cancellations: their references are not taken as 0 below 1e-40
-EXACT_ZEROS_ONLY = {"angles --to incidence (u v w)", "angles --to path (velocities)", "fin"}
+EXACT_ZEROS_ONLY = {"angles --to incidence (u v w)", "angles --to path (velocities)", "fin",
+                    "matrix --quat --as matrix,axis-angle,rotvec,euler:zyx"}
+# and commands whose references are exact (no 50-digit residue where the
+# value is 0) but whose formulas cancel: not snapped, deep cancellations apart
+NO_SNAP = EXACT_ZEROS_ONLY | {"matrix --axis-angle --as matrix,quat,rotvec,euler:zyx",
+                              "matrix --rotvec --as matrix,quat,axis-angle,euler:zyx"}
 
 
 def nearest_double(x):
@@ -422,6 +547,7 @@ def main():
     ap.add_argument("tool")
     ap.add_argument("--rows", type=int, default=10000)
     ap.add_argument("--table", action="store_true", help="print the table as Markdown")
+    ap.add_argument("--show-deep", action="store_true", help="print the first deep cancellations of each command")
     ap.add_argument("--only", help="the commands whose name contains this text")
     args = ap.parse_args()
     rng = random.Random(20261215)
@@ -460,7 +586,7 @@ def main():
                     failures += 1
                     continue
                 is_angle = angular is True or (angular and col in angular)
-                if abs(x) < mpf("1e-40") and name not in EXACT_ZEROS_ONLY:
+                if abs(x) < mpf("1e-40") and name not in NO_SNAP:
                     x = mpf(0)
                 if is_angle and not -180 < x <= 180:  # the tool wraps its angles into (-180, 180]
                     x = x - 360 * mp.floor((x + 180) / 360)
@@ -480,6 +606,8 @@ def main():
                     # 89.9999999 from terms of 0.5): double-double's 106 bits are the
                     # last tier; within 2^-100 of the terms, counted apart
                     deep += 1
+                    if args.show_deep and deep <= 10:
+                        print(f"  deep: {name}: {dict(zip(columns, r))} {col} = {g[col]}, exact {mp.nstr(x, 25)}")
                     worst_deep = max(worst_deep, float(err / ulp(want)))
                     continue
                 if failures < 20:

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
+// A rotation as it was given -- a chain of turns (Euler angles), a matrix,
+// a quaternion, an axis and angle, or a rotation vector -- and each of its
+// representations evaluated from what was given and rounded once.
+//
+// Why a class: converting through an intermediate rounds twice.  The
+// quaternion of an axis-angle, rounded, then turned into a matrix, gives
+// matrix elements up to an ulp or two from the matrix of the axis-angle
+// itself; a GivenRotation keeps the axis-angle and evaluates the matrix
+// from it (README, Accuracy).  The conventions are representations.hpp's:
+// passive transfers, scalar-first quaternions, canonical forms.
+#pragma once
+
+#include <variant>
+
+#include "aeroframe/representations.hpp"
+#include "aeroframe/rotation.hpp"
+
+namespace aeroframe {
+
+class GivenRotation {
+ public:
+  /// The rotation of a chain of turns (euler_turns, axis_turns).
+  explicit GivenRotation(const Turns& t);
+  /// A rotation matrix, as it is: the caller checks it (check_rotation,
+  /// with its tolerance); its elements are taken as exact.
+  /// @throws Error for a non-finite element.
+  explicit GivenRotation(const Mat3& T);
+  /// A quaternion of any non-zero size, taken as the direction q / |q|
+  /// (normalised() is the check of a unit quaternion, for callers that
+  /// want one).
+  /// @throws Error as unit() does.
+  explicit GivenRotation(const Quaternion& q);
+  /// An axis of any non-zero length and any finite angle, degrees.
+  /// @throws Error as quaternion(AxisAngle) does.
+  explicit GivenRotation(const AxisAngle& aa);
+  /// A rotation vector, degrees, finite components.
+  /// @throws Error as quaternion(RotationVector) does.
+  explicit GivenRotation(const RotationVector& rv);
+
+  /// Each element the double nearest the exact element (a matrix as given
+  /// comes back as it is).
+  Mat3 matrix() const;
+  /// The canonical unit quaternion, each component the double nearest the
+  /// exact one (the sign rule applies to the rounded components).
+  Quaternion quaternion() const;
+  /// The canonical axis-angle: angle in [0, 180] and the unit axis, each
+  /// the double nearest the exact value; axis (1, 0, 0) and angle 0 for
+  /// the identity.
+  AxisAngle axis_angle() const;
+  /// The canonical rotation vector, angle times axis, each component the
+  /// double nearest the exact one; (0, 0, 0) for the identity.
+  RotationVector rotation_vector() const;
+  /// The Euler angles of seq, each the double nearest the exact angle, as
+  /// euler_angles(Mat3, ...) defines them.
+  /// @param tol gimbal lock where the lock measure is at most tol.
+  EulerAngles euler_angles(Sequence seq, GimbalPolicy policy, double tol) const;
+
+  /// What was given.
+  using Form = std::variant<Turns, Mat3, Quaternion, AxisAngle, RotationVector>;
+  const Form& given() const { return given_; }
+
+ private:
+  Form given_;
+};
+
+}  // namespace aeroframe
