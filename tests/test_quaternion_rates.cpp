@@ -86,3 +86,27 @@ TEST_CASE("quaternion_rates: hand values, -q gives -qdot, and the checks") {
     CHECK(e.parameter() == Error::Parameter::tolerance);
   }
 }
+
+TEST_CASE("quaternion kinematics are correctly rounded, from psi theta phi and from q as given") {
+  // expected: mpmath at 40 digits (tests/accuracy); the double formulas,
+  // through the rounded quaternion, printed each 1 ulp off
+  const QuaternionRates a = quaternion_rates(Attitude{-51.700091, -2.677228, 4.697268}, BodyRates{27.219621, 6.597684, 84.425871});
+  CHECK(a.q0dot == 0.31614321242643806);
+  const QuaternionRates b = quaternion_rates(Attitude{92.582472, 61.68833, 17.600538}, BodyRates{-81.41528, -43.532759, -50.271535});
+  CHECK(b.q0dot == 0.21862997653778496);
+  CHECK(b.q1dot == -0.43966564680768316);
+  const BodyRates w = body_rates(Quaternion{0.8993543180363986, 0.02669204521732677, -0.038868961987354206, -0.43467062144274954},
+                                 QuaternionRates{0.22220306738231818, 0.3545801114917449, 0.6255962947393942, 0.4255808163125022});
+  CHECK(w.p == 6.5976839999999966);
+  const BodyRates v = body_rates(Quaternion{-0.07140526633474208, 0.4723020173181998, 0.8301754595708315, -0.28747312692351285},
+                                 QuaternionRates{-0.06349564030962146, -0.5090854640841626, 0.4418464780533544, 0.4553536388311075});
+  CHECK(v.q == 10.299307);
+  // the angles' quaternion is the canonical one: (180, -90, 180) has q0 < 0
+  // before its sign is made canonical
+  const QuaternionRates c = quaternion_rates(Attitude{180, -90, 180}, BodyRates{0, 0, 0});
+  CHECK((c.q0dot == 0 && c.q1dot == 0 && c.q2dot == 0 && c.q3dot == 0));
+  const BodyRates back = body_rates(Attitude{30, 10, 20}, quaternion_rates(Attitude{30, 10, 20}, BodyRates{1, 2, 3}));
+  CHECK_THAT(back.p, Catch::Matchers::WithinULP(1.0, 2));
+  CHECK_THAT(back.r, Catch::Matchers::WithinULP(3.0, 2));
+  CHECK_THROWS_WITH(quaternion_rates(Attitude{NAN, 0, 0}, BodyRates{0, 0, 0}), Catch::Matchers::Contains("not a finite"));
+}

@@ -65,25 +65,12 @@ constexpr double tiny_angle = 0x1p-900;
 // ---- the extended evaluation: every form as a unit quaternion and as a
 // matrix, for any number type of extended/rounding.hpp
 
-// A k for which the components times 2^k have squares that neither
-// overflow nor underflow in double-double: 0 where max |x_i| is in
-// [2^-400, 2^400] (no scaling), else the k that brings it into [1, 2).
-template <std::size_t N>
-int scale_of(const std::array<double, N>& x) {
-  double m = 0;
-  for (double v : x) m = std::fmax(m, std::fabs(v));
-  return m == 0 || (m >= 0x1p-400 && m <= 0x1p400) ? 0 : -std::ilogb(m);
-}
-
-// x 2^k, skipping the call where k = 0.
-inline double times_pow2(double x, int k) { return k == 0 ? x : std::ldexp(x, k); }
-
 // axis / |axis|, from the axis scaled by a power of two (exact).
 template <class R>
 AEROFRAME_EXT_INLINE std::array<B<R>, 3> unit_axis(const std::array<double, 3>& axis) {
-  const int k = scale_of(axis);
+  const int k = extended::scale_of(axis);
   std::array<B<R>, 3> x;
-  for (std::size_t i = 0; i < 3; ++i) x[i] = B<R>(times_pow2(axis[i], k));
+  for (std::size_t i = 0; i < 3; ++i) x[i] = B<R>(extended::times_pow2(axis[i], k));
   const B<R> n = sqrt((x[0] * x[0] + x[1] * x[1]) + x[2] * x[2]);
   for (B<R>& v : x) v = v / n;
   return x;
@@ -125,22 +112,11 @@ AEROFRAME_EXT_INLINE extended::M3<R> rodrigues(const std::array<B<R>, 3>& n, con
 template <class R>
 AEROFRAME_EXT_INLINE void angle_and_axis(const RotationVector& rv, B<R>& angle, std::array<B<R>, 3>& n) {
   const std::array<double, 3> r = {rv.r.x(), rv.r.y(), rv.r.z()};
-  const int k = scale_of(r);
-  for (std::size_t i = 0; i < 3; ++i) n[i] = B<R>(times_pow2(r[i], k));
+  const int k = extended::scale_of(r);
+  for (std::size_t i = 0; i < 3; ++i) n[i] = B<R>(extended::times_pow2(r[i], k));
   const B<R> norm = sqrt((n[0] * n[0] + n[1] * n[1]) + n[2] * n[2]);
-  angle = B<R>(R(times_pow2(norm.v.hi, -k), times_pow2(norm.v.lo, -k)), times_pow2(norm.e, -k));
+  angle = B<R>(R(extended::times_pow2(norm.v.hi, -k), extended::times_pow2(norm.v.lo, -k)), extended::times_pow2(norm.e, -k));
   for (B<R>& v : n) v = v / norm;
-}
-
-template <class R>
-AEROFRAME_EXT_INLINE Q4<R> unit_quaternion(const Quaternion& q) {
-  const std::array<double, 4> c = {q.q0, q.q1, q.q2, q.q3};
-  const int k = scale_of(c);
-  Q4<R> x;
-  for (std::size_t i = 0; i < 4; ++i) x[i] = B<R>(times_pow2(c[i], k));
-  const B<R> n = sqrt(((x[0] * x[0] + x[1] * x[1]) + x[2] * x[2]) + x[3] * x[3]);
-  for (B<R>& v : x) v = v / n;
-  return x;
 }
 
 // quat2dcm of a quaternion that is unit in exact arithmetic.
@@ -166,7 +142,7 @@ template <class R>
 struct QuaternionOf {
   AEROFRAME_EXT_INLINE Q4<R> operator()(const Turns& t) const { return extended::quaternion(extended::chain_matrix<R>(t)); }
   AEROFRAME_EXT_INLINE Q4<R> operator()(const Mat3& T) const { return extended::quaternion(extended::exact<R>(T)); }
-  AEROFRAME_EXT_INLINE Q4<R> operator()(const Quaternion& q) const { return unit_quaternion<R>(q); }
+  AEROFRAME_EXT_INLINE Q4<R> operator()(const Quaternion& q) const { return extended::unit_quaternion<R>({q.q0, q.q1, q.q2, q.q3}); }
   AEROFRAME_EXT_INLINE Q4<R> operator()(const AxisAngle& aa) const {
     return turn_about<R>(unit_axis<R>({aa.axis.x(), aa.axis.y(), aa.axis.z()}), B<R>(aa.angle) * B<R>(0.5));
   }
@@ -183,7 +159,7 @@ template <class R>
 struct MatrixOf {
   AEROFRAME_EXT_INLINE extended::M3<R> operator()(const Turns& t) const { return extended::chain_matrix<R>(t); }
   AEROFRAME_EXT_INLINE extended::M3<R> operator()(const Mat3& T) const { return extended::exact<R>(T); }
-  AEROFRAME_EXT_INLINE extended::M3<R> operator()(const Quaternion& q) const { return matrix_of<R>(unit_quaternion<R>(q)); }
+  AEROFRAME_EXT_INLINE extended::M3<R> operator()(const Quaternion& q) const { return matrix_of<R>(extended::unit_quaternion<R>({q.q0, q.q1, q.q2, q.q3})); }
   AEROFRAME_EXT_INLINE extended::M3<R> operator()(const AxisAngle& aa) const {
     const B<R> angle(aa.angle);
     return rodrigues<R>(unit_axis<R>({aa.axis.x(), aa.axis.y(), aa.axis.z()}), angle, angle * B<R>(0.5));
@@ -299,7 +275,7 @@ AEROFRAME_EXT_INLINE ScaledAxis<R> scaled_axis(const F& form, bool flip, int k) 
   const Q4<R> q = QuaternionOf<R>{}(form);
   ScaledAxis<R> a;
   auto times = [&](const B<R>& x) {  // x 2^k, negated where canonical() negates
-    const B<R> y(R(times_pow2(x.v.hi, k), times_pow2(x.v.lo, k)), times_pow2(x.e, k));
+    const B<R> y(R(extended::times_pow2(x.v.hi, k), extended::times_pow2(x.v.lo, k)), extended::times_pow2(x.e, k));
     return flip ? -y : y;
   };
   for (std::size_t i = 0; i < 3; ++i) a.y[i] = times(q[i + 1]);
@@ -328,7 +304,7 @@ AxisPlan plan_axis(const F& form) {
   const AxisAngle tiny = tiny_axis_angle(c);
   if (tiny.angle < tiny_angle) p.done = tiny;
   p.flip = flips(raw);
-  p.k = scale_of<3>({c.q1, c.q2, c.q3});
+  p.k = extended::scale_of<3>({c.q1, c.q2, c.q3});
   return p;
 }
 

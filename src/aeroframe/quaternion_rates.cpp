@@ -2,16 +2,28 @@
 // Copyright (c) 2026 the aeroframe authors
 #include "aeroframe/quaternion_rates.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
+#include "aeroframe/extended/rotation.hpp"
+#include "aeroframe/extended/rounding.hpp"
 #include "aeroframe/validate.hpp"
 
 namespace aeroframe {
 
+// Each result is the double nearest its exact value: q / |q| is taken in
+// the extended evaluation, not rounded first, and so is the quaternion of
+// psi theta phi (extended/rounding.hpp).
+
 namespace {
+
+template <class R>
+using B = extended::Bounded<R>;
+template <class R>
+using Q4 = std::array<B<R>, 4>;
 
 // q / |q| with its sign: normalised() checks it and scales it (without
 // overflow), and makes it canonical, which kinematics must not
@@ -21,23 +33,55 @@ Quaternion unit_attitude(const Quaternion& q, double tol) {
   return flipped ? Quaternion{-u.q0, -u.q1, -u.q2, -u.q3} : u;
 }
 
-}  // namespace
-
-QuaternionRates quaternion_rates(const Quaternion& attitude, const BodyRates& body, double tol) {
+void check(const BodyRates& body) {
   detail::check_finite(body.p, "p");
   detail::check_finite(body.q, "q");
   detail::check_finite(body.r, "r");
-  const Quaternion q = unit_attitude(attitude, tol);
-  const double w1 = to_radians(body.p), w2 = to_radians(body.q), w3 = to_radians(body.r);
-  // 1/2 (q0, v) (x) (0, w) = 1/2 (-v.w, q0 w + v x w)
-  return {-0.5 * (q.q1 * w1 + q.q2 * w2 + q.q3 * w3), 0.5 * (q.q0 * w1 + q.q2 * w3 - q.q3 * w2),
-          0.5 * (q.q0 * w2 + q.q3 * w1 - q.q1 * w3), 0.5 * (q.q0 * w3 + q.q1 * w2 - q.q2 * w1)};
 }
 
-BodyRates body_rates(const Quaternion& attitude, const QuaternionRates& d, double tol) {
+void check(const QuaternionRates& d) {
   for (double c : {d.q0dot, d.q1dot, d.q2dot, d.q3dot})
     if (!std::isfinite(c)) detail::throw_not_finite("quatdot");
-  const Quaternion q = unit_attitude(attitude, tol);
+}
+
+// The quaternion of T_b0 = Tx(phi) Ty(theta) Tz(psi) from the half angles,
+// negated where `flip` (the canonical sign, decided on its rounding).
+template <class R>
+Q4<R> zyx_quaternion(const Attitude& a, bool flip) {
+  B<R> sy, cy, st, ct, sr, cr;
+  extended::sincosd(B<R>(a.psi) * B<R>(0.5), sy, cy);
+  extended::sincosd(B<R>(a.theta) * B<R>(0.5), st, ct);
+  extended::sincosd(B<R>(a.phi) * B<R>(0.5), sr, cr);
+  const B<R> cc = cy * ct, ss = sy * st, cs = cy * st, sc = sy * ct;
+  Q4<R> q = {cc * cr + ss * sr, cc * sr - ss * cr, cs * cr + sc * sr, sc * cr - cs * sr};
+  if (flip)
+    for (B<R>& x : q) x = -x;
+  return q;
+}
+
+// 1/2 (q0, v) (x) (0, w) = 1/2 (-v.w, q0 w + v x w), w in rad/s.
+template <class R>
+Q4<R> derivative(const Q4<R>& q, const BodyRates& body) {
+  using extended::radians;
+  const B<R> w1 = radians(B<R>(body.p)), w2 = radians(B<R>(body.q)), w3 = radians(B<R>(body.r)), h(0.5);
+  return {-(h * ((q[1] * w1 + q[2] * w2) + q[3] * w3)), h * ((q[0] * w1 + q[2] * w3) - q[3] * w2),
+          h * ((q[0] * w2 + q[3] * w1) - q[1] * w3), h * ((q[0] * w3 + q[1] * w2) - q[2] * w1)};
+}
+
+// 2 (q0, -v) (x) (d0, d), vector part: 2 (q0 d - d0 v - v x d), in degrees/s.
+template <class R>
+std::array<B<R>, 3> omega(const Q4<R>& q, const QuaternionRates& qd) {
+  const B<R> d0(qd.q0dot), d1(qd.q1dot), d2(qd.q2dot), d3(qd.q3dot);
+  const B<R> x = (q[0] * d1 - d0 * q[1]) - (q[2] * d3 - q[3] * d2);
+  const B<R> y = (q[0] * d2 - d0 * q[2]) - (q[3] * d1 - q[1] * d3);
+  const B<R> z = (q[0] * d3 - d0 * q[3]) - (q[1] * d2 - q[2] * d1);
+  const B<R> deg(R(extended::tables::deg_per_rad.hi, extended::tables::deg_per_rad.lo), 0x1p-101);
+  const B<R> k = B<R>(2.0) * deg;
+  return {k * x, k * y, k * z};
+}
+
+// q . qdot = 0 within tol |qdot| (on the rounded unit quaternion: a check)
+void check_tangent(const Quaternion& q, const QuaternionRates& d, double tol) {
   const double along = q.q0 * d.q0dot + q.q1 * d.q1dot + q.q2 * d.q2dot + q.q3 * d.q3dot;
   const double size = std::sqrt(d.q0dot * d.q0dot + d.q1dot * d.q1dot + d.q2dot * d.q2dot + d.q3dot * d.q3dot);
   if (!(std::fabs(along) <= tol * size)) {
@@ -48,11 +92,62 @@ BodyRates body_rates(const Quaternion& attitude, const QuaternionRates& d, doubl
                   along, tol, size);
     throw Error(buf, Error::Parameter::tolerance);
   }
-  // 2 (q0, -v) (x) (d0, d), vector part: 2 (q0 d - d0 v - v x d)
-  const double x = q.q0 * d.q1dot - d.q0dot * q.q1 - (q.q2 * d.q3dot - q.q3 * d.q2dot);
-  const double y = q.q0 * d.q2dot - d.q0dot * q.q2 - (q.q3 * d.q1dot - q.q1 * d.q3dot);
-  const double z = q.q0 * d.q3dot - d.q0dot * q.q3 - (q.q1 * d.q2dot - q.q2 * d.q1dot);
-  return {to_degrees(2 * x), to_degrees(2 * y), to_degrees(2 * z)};
+}
+
+// Whether the quaternion of att is negated to be canonical (q0 >= 0), on
+// its rounding, as GivenRotation and canonical() decide it.
+bool flips(const Attitude& att) {
+  const auto q = extended::round_once<4>([&](auto zero) { return zyx_quaternion<decltype(zero.v)>(att, false); });
+  const Quaternion raw{q[0], q[1], q[2], q[3]}, c = canonical(raw);
+  return c.q0 != raw.q0 || c.q1 != raw.q1 || c.q2 != raw.q2 || c.q3 != raw.q3;
+}
+
+QuaternionRates rates_of(const std::array<double, 4>& d) { return {d[0] + 0.0, d[1] + 0.0, d[2] + 0.0, d[3] + 0.0}; }
+
+}  // namespace
+
+QuaternionRates quaternion_rates(const Quaternion& attitude, const BodyRates& body, double tol) {
+  check(body);
+  check_unit(attitude, tol);
+  return rates_of(extended::round_once<4>([&](auto zero) {
+    using R = decltype(zero.v);
+    return derivative<R>(extended::unit_quaternion<R>({attitude.q0, attitude.q1, attitude.q2, attitude.q3}), body);
+  }));
+}
+
+QuaternionRates quaternion_rates(const Attitude& att, const BodyRates& body) {
+  check(body);
+  for (double a : {att.psi, att.theta, att.phi})
+    if (!std::isfinite(a)) detail::throw_not_finite("attitude angle");
+  const bool flip = flips(att);
+  return rates_of(extended::round_once<4>([&](auto zero) {
+    using R = decltype(zero.v);
+    return derivative<R>(zyx_quaternion<R>(att, flip), body);
+  }));
+}
+
+BodyRates body_rates(const Quaternion& attitude, const QuaternionRates& d, double tol) {
+  check(d);
+  check_tangent(unit_attitude(attitude, tol), d, tol);
+  const auto w = extended::round_once<3>([&](auto zero) {
+    using R = decltype(zero.v);
+    return omega<R>(extended::unit_quaternion<R>({attitude.q0, attitude.q1, attitude.q2, attitude.q3}), d);
+  });
+  return {w[0] + 0.0, w[1] + 0.0, w[2] + 0.0};
+}
+
+BodyRates body_rates(const Attitude& att, const QuaternionRates& d, double tol) {
+  check(d);
+  for (double a : {att.psi, att.theta, att.phi})
+    if (!std::isfinite(a)) detail::throw_not_finite("attitude angle");
+  const bool flip = flips(att);
+  const auto q = extended::round_once<4>([&](auto zero) { return zyx_quaternion<decltype(zero.v)>(att, flip); });
+  check_tangent({q[0], q[1], q[2], q[3]}, d, tol);
+  const auto w = extended::round_once<3>([&](auto zero) {
+    using R = decltype(zero.v);
+    return omega<R>(zyx_quaternion<R>(att, flip), d);
+  });
+  return {w[0] + 0.0, w[1] + 0.0, w[2] + 0.0};
 }
 
 }  // namespace aeroframe

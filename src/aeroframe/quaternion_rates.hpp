@@ -12,6 +12,7 @@
 // simulation's q (q0 < 0 included) keeps its sign.
 #pragma once
 
+#include "aeroframe/angles.hpp"
 #include "aeroframe/rates.hpp"
 #include "aeroframe/representations.hpp"
 
@@ -30,9 +31,15 @@ struct QuaternionRates {
 /// @throws Error for a non-finite input, and (Parameter::tolerance) when
 ///   | |q| - 1 | > tol.
 QuaternionRates quaternion_rates(const Quaternion& q, const BodyRates& body, double tol = 1e-9);
+/// The same for the attitude psi theta phi (degrees, finite): q is the
+/// canonical quaternion of T_b0 (q0 >= 0), evaluated from the angles with
+/// q' rather than rounded first.
+/// @throws Error for a non-finite input.
+QuaternionRates quaternion_rates(const Attitude& att, const BodyRates& body);
 
 /// omega = 2 q* (x) q' (its vector part): the body rates of a quaternion
-/// and its derivative.
+/// and its derivative.  Every result of this file is the double nearest its
+/// exact value (README, Accuracy).
 /// @param q the attitude T_b0, | |q| - 1 | <= tol (taken as q / |q|).
 /// @param qdot q', per second, finite, tangent to the unit sphere:
 ///   |q . q'| <= tol |q'| (a q' with a part along q changes |q|, which no
@@ -42,5 +49,10 @@ QuaternionRates quaternion_rates(const Quaternion& q, const BodyRates& body, dou
 /// @throws Error for a non-finite input; Error (Parameter::tolerance) when
 ///   |q| is off 1 or q' not tangent, by more than tol.
 BodyRates body_rates(const Quaternion& q, const QuaternionRates& qdot, double tol = 1e-9);
+/// The same for the attitude psi theta phi (degrees, finite), whose
+/// canonical quaternion (q0 >= 0) qdot must go with.
+/// @throws Error for a non-finite input; Error (Parameter::tolerance) when
+///   q' is not tangent, by more than tol.
+BodyRates body_rates(const Attitude& att, const QuaternionRates& qdot, double tol = 1e-9);
 
 }  // namespace aeroframe

@@ -70,8 +70,10 @@ struct AttitudeQuat {
     for (const auto& n : given ? quat_names : Names{"psi", "theta", "phi"})
       in.push_back(s.input(given ? io::plain(n) : angle_in(n)));
   }
+  // psi theta phi, when the attitude is given so
+  Attitude angles(io::RowRef r) const { return {r[in[0]], r[in[1]], r[in[2]]}; }
   Quaternion operator()(io::RowRef r) const {
-    if (!given) return quaternion(T_b0({r[in[0]], r[in[1]], r[in[2]]}));
+    if (!given) return quaternion(T_b0(angles(r)));
     const Quaternion q{r[in[0]], r[in[1]], r[in[2]], r[in[3]]};
     if (!normalize) return q;
     const Quaternion u = unit(q);  // --normalize: any non-zero q, made unit with its sign
@@ -93,7 +95,8 @@ io::Spec quaternion_to_rates(const io::Known& known, double tol, bool normalize)
   std::vector<io::Out> out;
   for (const auto& n : quatdot_names) out.push_back(s.output(io::plain(n)));
   s.kernel = [=](io::RowRef r) {
-    const QuaternionRates d = quaternion_rates(att(r), {r[w.a], r[w.b], r[w.c]}, tol);
+    const BodyRates body{r[w.a], r[w.b], r[w.c]};
+    const QuaternionRates d = att.given ? quaternion_rates(att(r), body, tol) : quaternion_rates(att.angles(r), body);
     r[out[0]] = d.q0dot, r[out[1]] = d.q1dot, r[out[2]] = d.q2dot, r[out[3]] = d.q3dot;
   };
   return s;
@@ -106,6 +109,11 @@ io::Spec rates_from_quaternion(const io::Known& known, double tol, bool normaliz
   for (const auto& n : quatdot_names) d.push_back(s.input(io::plain(n)));
   const RatesOut o(s, {"p", "q", "r"});
   s.kernel = [=](io::RowRef r) {
+    if (!att.given) {
+      const BodyRates b = body_rates(att.angles(r), QuaternionRates{r[d[0]], r[d[1]], r[d[2]], r[d[3]]}, tol);
+      o(r, b.p, b.q, b.r);
+      return;
+    }
     const double k = att.scale(r);  // a q of any size with --normalize: qdot / |q| goes with q / |q|
     const BodyRates b = body_rates(att(r), QuaternionRates{r[d[0]] / k, r[d[1]] / k, r[d[2]] / k, r[d[3]] / k}, tol);
     o(r, b.p, b.q, b.r);

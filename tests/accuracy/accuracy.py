@@ -455,6 +455,59 @@ def rep_command(given, flag, columns, wants, make, to_q, to_T=lambda r: None):
             columns, outs, angular, make, lambda r: outputs_of(to_q(r), wants, to_T(r)))
 
 
+# ---- quaternion kinematics: q' = 1/2 q (x) (0, w), w = 2 q* (x) q' (vector part)
+
+
+def hamilton(a, b):
+    return [a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+            a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+            a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+            a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]]
+
+
+def make_att_rates(kind, rng):
+    return make_attitude(kind, rng) + [rate(kind, rng) for _ in range(3)]
+
+
+def ref_quatdot_angles(r):
+    q = quat(*r[:3])
+    return [x / 2 for x in hamilton(q, [0] + [rad(w) for w in r[3:]])]
+
+
+def unit_double_quaternion(rng, kind):
+    """A quaternion of doubles within 1e-15 of unit size (the tool's --tol
+    1e-9 accepts it); the tool takes it as q / |q|, its sign kept."""
+    a = make_attitude(kind, rng)
+    q = [float(x) for x in quat(*[mpf(v) for v in a])]
+    return [-x for x in q] if rng.random() < 0.3 else q
+
+
+def make_quat_rates(kind, rng):
+    return unit_double_quaternion(rng, kind) + [rate(kind, rng) for _ in range(3)]
+
+
+def ref_quatdot_quat(r):
+    q = [mpf(x) for x in r[:4]]
+    n = sqrt(sum(x * x for x in q))
+    return [x / 2 for x in hamilton([x / n for x in q], [0] + [rad(w) for w in r[4:]])]
+
+
+def make_quat_quatdot(kind, rng):
+    q = unit_double_quaternion(rng, kind)
+    w = [mpf(rate(kind, rng)) for _ in range(3)]
+    qm = [mpf(x) for x in q]
+    d = [float(x / 2) for x in hamilton(qm, [0] + [rad(v) for v in w])]
+    return q + d
+
+
+def ref_body_from_quatdot(r):
+    q = [mpf(x) for x in r[:4]]
+    n = sqrt(sum(x * x for x in q))
+    conj = [q[0] / n] + [-x / n for x in q[1:]]
+    w = hamilton(conj, [mpf(x) for x in r[4:]])
+    return [deg(2 * x) for x in w[1:]]
+
+
 def make_rates(kind, rng):
     theta = pitch(kind, rng)
     if kind == "hard" and abs(theta) > 90 - 1e-6:
@@ -492,6 +545,12 @@ COMMANDS = [
     rep_command("rotvec", "rotvec", ["rx", "ry", "rz"], ["matrix", "quat", "axis-angle", "euler"], make_rotvec,
                 lambda r: q_about(r, sqrt(sum(x * x for x in r))) if any(r) else [mpf(1), 0, 0, 0],
                 lambda r: rodrigues(r, sqrt(sum(x * x for x in r))) if any(r) else None),
+    ("rates --to quatdot (psi theta phi)", ["rates", "--to", "quatdot"], ["psi", "theta", "phi", "p", "q", "r"],
+     ["q0dot", "q1dot", "q2dot", "q3dot"], False, make_att_rates, ref_quatdot_angles),
+    ("rates --to quatdot (q)", ["rates", "--to", "quatdot"], ["q0", "q1", "q2", "q3", "p", "q", "r"],
+     ["q0dot", "q1dot", "q2dot", "q3dot"], False, make_quat_rates, ref_quatdot_quat),
+    ("rates --to body (q, qdot)", ["rates", "--to", "body"], ["q0", "q1", "q2", "q3", "q0dot", "q1dot", "q2dot", "q3dot"],
+     ["p", "q", "r"], False, make_quat_quatdot, ref_body_from_quatdot),
     ("fin", ["fin"], ["cy_beta", "cx0", "k", "beta"],
      ["cy_a", "cx", "cy", "discriminant", "fx_b", "fy_b", "cy_a_other"], False, make_fin, ref_fin),
     ("angles --to incidence (u v w)", ["angles", "--to", "incidence"], ["u", "v", "w"],

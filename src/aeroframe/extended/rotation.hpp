@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstddef>
 
 #include "aeroframe/extended/bounded.hpp"
 #include "aeroframe/extended/quick.hpp"
@@ -193,6 +195,32 @@ std::array<Bounded<R>, 4> quaternion(const M3<R>& T) {
   const B n = sqrt(((q[0] * q[0] + q[1] * q[1]) + q[2] * q[2]) + q[3] * q[3]);
   for (B& x : q) x = x / n;
   return q;
+}
+
+/// A k for which the components times 2^k have squares that neither
+/// overflow nor underflow in double-double: 0 where max |x_i| is in
+/// [2^-400, 2^400] (no scaling), else the k that brings it into [1, 2).
+template <std::size_t N>
+int scale_of(const std::array<double, N>& x) {
+  double m = 0;
+  for (double v : x) m = std::fmax(m, std::fabs(v));
+  return m == 0 || (m >= 0x1p-400 && m <= 0x1p400) ? 0 : -std::ilogb(m);
+}
+
+/// x 2^k, skipping the call where k = 0.
+inline double times_pow2(double x, int k) { return k == 0 ? x : std::ldexp(x, k); }
+
+/// q / |q| for a quaternion (q0, q1, q2, q3) of any non-zero size, its
+/// sign kept: the components scaled by a power of two (exact), then
+/// divided by their norm.
+template <class R>
+AEROFRAME_EXT_INLINE std::array<Bounded<R>, 4> unit_quaternion(const std::array<double, 4>& q) {
+  const int k = scale_of(q);
+  std::array<Bounded<R>, 4> x;
+  for (std::size_t i = 0; i < 4; ++i) x[i] = Bounded<R>(times_pow2(q[i], k));
+  const Bounded<R> n = sqrt(((x[0] * x[0] + x[1] * x[1]) + x[2] * x[2]) + x[3] * x[3]);
+  for (Bounded<R>& v : x) v = v / n;
+  return x;
 }
 
 }  // namespace aeroframe::extended
