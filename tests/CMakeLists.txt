@@ -116,6 +116,14 @@ add_test(NAME draw.readme
   COMMAND ${AEROFRAME_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/draw_test.py $<TARGET_FILE:aeroframe_cli> readme)
 set_tests_properties(draw.pixels PROPERTIES SKIP_RETURN_CODE 77)
 
+# Every printed digit: each command's outputs against mpmath at 50 digits,
+# 3000 rows a command (tests/accuracy/accuracy.py; skipped without
+# python3-mpmath).  Fails on any output that is not correctly rounded but
+# for the documented classes it counts apart.
+add_test(NAME accuracy.mpmath
+  COMMAND ${AEROFRAME_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/accuracy.py $<TARGET_FILE:aeroframe_cli> --rows 3000)
+set_tests_properties(accuracy.mpmath PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 # The LaTeX of matrix --symbolic compiles (skipped without pdflatex).
 add_test(NAME symbolic.latex COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/symbolic_latex.sh $<TARGET_FILE:aeroframe_cli>)
 set_tests_properties(symbolic.latex PROPERTIES SKIP_RETURN_CODE 77)

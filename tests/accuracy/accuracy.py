@@ -32,7 +32,11 @@ import struct
 import subprocess
 import sys
 
-from mpmath import mp, mpf, sin, cos, atan2, asin, sqrt, pi
+try:
+    from mpmath import mp, mpf, sin, cos, atan2, asin, sqrt, pi
+except ImportError:  # ctest takes 77 as skipped
+    print("tests/accuracy: needs python3-mpmath (Debian's /usr/bin/python3)", file=sys.stderr)
+    sys.exit(77)
 
 mp.dps = 50
 D = pi / 180
@@ -571,6 +575,12 @@ NO_SNAP = EXACT_ZEROS_ONLY | {"matrix --axis-angle --as matrix,quat,rotvec,euler
                               "matrix --rotvec --as matrix,quat,axis-angle,euler:zyx"}
 
 
+def singular(name, row):
+    """Whether a row is within 1e-6 degrees of a pitch singularity (theta,
+    gamma or beta at ±90), where results lie on a steep slope."""
+    return any(k in row and abs(abs(float(row[k])) - 90) <= 1e-6 for k in ("theta", "gamma", "beta"))
+
+
 def nearest_double(x):
     """The double nearest x; a reference within 1e-40 (relative) of a
     midpoint is one that 50 digits could not settle, an exact midpoint (90 +
@@ -611,14 +621,15 @@ def main():
     args = ap.parse_args()
     rng = random.Random(20261215)
     failures = 0
-    lines = ["| command | outputs | correctly rounded | largest error (ulp) | largest error (degrees) | deep cancellations (largest ulp) |",
-             "|---|---|---|---|---|---|"]
+    lines = ["| command | outputs | correctly rounded | deep cancellations (largest ulp) | near-midpoints at ±90 | "
+             "others | largest error apart from deep cancellations (ulp; degrees) |",
+             "|---|---|---|---|---|---|---|"]
     for name, argv, columns, outputs, angular, make, ref in COMMANDS:
         if args.only and args.only not in name:
             continue
         rows = rows_of(rng, args.rows, make)
         got = run(args.tool, argv, columns, rows, outputs)
-        n = right = errors = deep = 0
+        n = right = errors = deep = near = others = 0
         worst_ulp = worst_deg = worst_deep = 0.0
         for r, g in zip(rows, got):
             if all(g[c] == "" for c in outputs[:1]):  # an error record (the message is on stderr)
@@ -669,18 +680,29 @@ def main():
                         print(f"  deep: {name}: {dict(zip(columns, r))} {col} = {g[col]}, exact {mp.nstr(x, 25)}")
                     worst_deep = max(worst_deep, float(err / ulp(want)))
                     continue
+                if err <= mpf("0.5000001") * ulp(want) and singular(name, dict(zip(columns, r))):
+                    # the neighbour of a result within 1e-7 ulp of a midpoint, at the
+                    # pitch singularity: double-double cannot tell it from the midpoint
+                    # there (README, Accuracy: a third tier's case); counted apart
+                    near += 1
+                    print(f"  near-midpoint: {name}: {dict(zip(columns, r))} {col} = {g[col]}, correctly rounded {want!r}")
+                    worst_ulp = max(worst_ulp, float(err / ulp(want)))
+                    if is_angle:
+                        worst_deg = max(worst_deg, float(err))
+                    continue
                 if failures < 20:
                     print(f"  {name}: {dict(zip(columns, r))} {col} = {g[col]}, correctly rounded {want!r} ({mp.nstr(x, 25)})")
                 failures += 1
+                others += 1
                 worst_ulp = max(worst_ulp, float(err / ulp(want)))
                 if is_angle:
                     worst_deg = max(worst_deg, float(err))
         if errors > len(rows) // 100:
             sys.exit(f"{name}: {errors} of {len(rows)} rows were errors: the inputs are not in the domain")
-        frac = (right + deep) / n if n else 0
+        frac = right / n if n else 0
         deep_text = f"{deep} ({worst_deep:.2g})" if deep else "0"
-        lines.append(f"| `{name}` | {n} | {100 * frac:.3f} % | {worst_ulp:.2g} | {worst_deg:.2g} | {deep_text} |" if angular else
-                     f"| `{name}` | {n} | {100 * frac:.3f} % | {worst_ulp:.2g} | | {deep_text} |")
+        worst = f"{worst_ulp:.2g}; {worst_deg:.2g}" if angular else f"{worst_ulp:.2g}"
+        lines.append(f"| `{name}` | {n} | {100 * frac:.3f} % | {deep_text} | {near} | {others} | {worst} |")
     print("\n".join(lines))
     if failures:
         sys.exit(f"{failures} outputs are not correctly rounded")
