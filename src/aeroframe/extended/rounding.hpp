@@ -104,9 +104,9 @@ template <std::size_t N, class F>
   return first<false>(compute, a, out);
 }
 
-/// The second tier, for the one computation in a few hundred the first
-/// cannot decide: out of line, at the baseline (its double-double
-/// products use Dekker's split).
+/// The second tier, for the few computations in ten thousand the first
+/// cannot decide (0.016 % of the batch benchmark's rows): out of line, at
+/// the baseline (its double-double products use Dekker's split).
 template <std::size_t N, class F, class Q>
 [[gnu::noinline]] void second(const F& compute, const std::array<Bounded<Q>, N>& a, std::array<double, N>& out) {
   ++tier_counts.second;

@@ -21,8 +21,9 @@ Worker::Worker(const Plan& plan, Sink& sink)
   present_.assign(stage_.width() + 1, 0);
   stage_.init(rec_.data(), present_.data());
   if (plan.spec.batch && plan.kind != RowKind::sweeps) {
-    // 64 rows: enough for the batch form's lanes, few enough that a row's
-    // diagnostics come out as soon as they did one row at a time
+    // 64 rows: enough for the batch form's lanes, and few beside a chunk
+    // (whose output, diagnostics included, is written when the chunk is
+    // done either way): holding them changes nothing a reader sees
     waiting_.resize(64);
     for (Waiting& w : waiting_) {
       w.row = row_;
