@@ -111,3 +111,18 @@ TEST_CASE("GivenRotation: a half turn keeps the canonical sign, and the checks o
   bad(0, 1) = NAN;
   CHECK_THROWS_WITH(GivenRotation(bad), Contains("non-finite"));
 }
+
+TEST_CASE("GivenRotation: huge angles and large rotation vectors (the review's rows, mpmath at 4000 bits)") {
+  // 1e40 degrees is 112 mod 360: halving it is exact, and adds no bound
+  const Quaternion q = GivenRotation(AxisAngle{Vec3(0, 0, 1), 1e40}).quaternion();
+  CHECK(q.q0 == 0.5591929034707468);
+  CHECK(q.q3 == 0.8290375725550417);
+  const AxisAngle a = GivenRotation(AxisAngle{Vec3(0, 0, 1), 1e40}).axis_angle();
+  CHECK((a.angle == 112 && a.axis == Vec3(0, 0, 1)));
+  // |r| near 1e9 degrees: its double-double low part (1e-7) folded into the
+  // reduced angle before the first tier's kernel
+  const Mat3 T = GivenRotation(RotationVector{Vec3(-432305508.9864477, 248748625.62509406, -783829057.9412913)}).matrix();
+  CHECK(T(2, 2) == 0.494966097433452);
+  const Mat3 U = GivenRotation(RotationVector{Vec3(0, -524989898.01524556, 936646737.8840272)}).matrix();
+  CHECK(U(0, 0) == 0.4383711424869393);
+}

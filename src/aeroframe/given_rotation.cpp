@@ -60,7 +60,9 @@ AxisAngle tiny_axis_angle(const Quaternion& c) {
   return {axis, std::ldexp(2 * to_degrees(v.norm / c.q0), -v.k)};
 }
 
-constexpr double tiny_angle = 0x1p-900;
+// A turn below 2^-900 degrees (1e-271): its half angle's sine and the
+// products of it are too small for double-double's low halves.
+constexpr double tiny_turn = 0x1p-900;
 
 // ---- the extended evaluation: every form as a unit quaternion and as a
 // matrix, for any number type of extended/rounding.hpp
@@ -144,13 +146,13 @@ struct QuaternionOf {
   AEROFRAME_EXT_INLINE Q4<R> operator()(const Mat3& T) const { return extended::quaternion(extended::exact<R>(T)); }
   AEROFRAME_EXT_INLINE Q4<R> operator()(const Quaternion& q) const { return extended::unit_quaternion<R>({q.q0, q.q1, q.q2, q.q3}); }
   AEROFRAME_EXT_INLINE Q4<R> operator()(const AxisAngle& aa) const {
-    return turn_about<R>(unit_axis<R>({aa.axis.x(), aa.axis.y(), aa.axis.z()}), B<R>(aa.angle) * B<R>(0.5));
+    return turn_about<R>(unit_axis<R>({aa.axis.x(), aa.axis.y(), aa.axis.z()}), extended::halved(B<R>(aa.angle)));
   }
   AEROFRAME_EXT_INLINE Q4<R> operator()(const RotationVector& rv) const {
     B<R> angle;
     std::array<B<R>, 3> n;
     angle_and_axis<R>(rv, angle, n);
-    return turn_about<R>(n, angle * B<R>(0.5));
+    return turn_about<R>(n, extended::halved(angle));
   }
 };
 
@@ -162,13 +164,13 @@ struct MatrixOf {
   AEROFRAME_EXT_INLINE extended::M3<R> operator()(const Quaternion& q) const { return matrix_of<R>(extended::unit_quaternion<R>({q.q0, q.q1, q.q2, q.q3})); }
   AEROFRAME_EXT_INLINE extended::M3<R> operator()(const AxisAngle& aa) const {
     const B<R> angle(aa.angle);
-    return rodrigues<R>(unit_axis<R>({aa.axis.x(), aa.axis.y(), aa.axis.z()}), angle, angle * B<R>(0.5));
+    return rodrigues<R>(unit_axis<R>({aa.axis.x(), aa.axis.y(), aa.axis.z()}), angle, extended::halved(angle));
   }
   AEROFRAME_EXT_INLINE extended::M3<R> operator()(const RotationVector& rv) const {
     B<R> angle;
     std::array<B<R>, 3> n;
     angle_and_axis<R>(rv, angle, n);
-    return rodrigues<R>(n, angle, angle * B<R>(0.5));
+    return rodrigues<R>(n, angle, extended::halved(angle));
   }
 };
 
@@ -218,7 +220,7 @@ GivenRotation::GivenRotation(const AxisAngle& aa) : given_(aa) {
     throw Error("axis-angle: the axis (0, 0, 0) has no direction");
   // a tiny angle (whose half and its sine double-double cannot hold): the
   // double quaternion, from which the rest is evaluated
-  if (aa.angle != 0 && std::fabs(aa.angle) < tiny_angle) given_ = double_quaternion(aa);
+  if (aa.angle != 0 && std::fabs(aa.angle) < tiny_turn) given_ = double_quaternion(aa);
 }
 
 GivenRotation::GivenRotation(const RotationVector& rv) : given_(rv) {
@@ -230,10 +232,12 @@ GivenRotation::GivenRotation(const RotationVector& rv) : given_(rv) {
   }
   const double a = std::ldexp(s.norm, -s.k);
   if (!std::isfinite(a)) throw Error("rotation vector: the angle |r| is more than the largest double");
-  // a tiny angle, or one beyond 2^30 degrees (where the low part of its
-  // double-double half would no longer be small beside the reduction's
-  // steps): the double quaternion
-  if (a < tiny_angle || a > 0x1p30) given_ = double_quaternion(rv);
+  // a tiny angle, or one beyond 2^50 degrees (1e15), whose double-double
+  // low part would no longer be small beside the reduction by 90 degrees:
+  // the double quaternion, whose angle |r| as a double is off by up to
+  // half its ulp (1/8 degree at 2^50), so that its components are that far
+  // from the exact ones (README, Accuracy)
+  if (a < tiny_turn || a > 0x1p50) given_ = double_quaternion(rv);
 }
 
 // Each method dispatches on the form first and then rounds: one small
@@ -302,7 +306,7 @@ AxisPlan plan_axis(const F& form) {
     return p;
   }
   const AxisAngle tiny = tiny_axis_angle(c);
-  if (tiny.angle < tiny_angle) p.done = tiny;
+  if (tiny.angle < tiny_turn) p.done = tiny;
   p.flip = flips(raw);
   p.k = extended::scale_of<3>({c.q1, c.q2, c.q3});
   return p;

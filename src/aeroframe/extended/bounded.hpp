@@ -86,6 +86,13 @@ AEROFRAME_EXT_INLINE Bounded<R> sqrt(const Bounded<R>& a) {
   const double e = mv * mv >= 4 * a.e && mv > 0 ? a.e / mv : std::sqrt(a.e);
   return {v, e + Bounded<R>::U * mv};
 }
+/// x / 2, exactly: a power of two adds no rounding, so no bound of its own
+/// (U |x| there would be, for an angle of 1e40 degrees, 1e9 degrees of
+/// uncertainty).  Exact unless a part is subnormal.
+template <class R>
+AEROFRAME_EXT_INLINE Bounded<R> halved(const Bounded<R>& x) {
+  return {x.v * R(0.5), x.e * 0.5};
+}
 template <class R>
 AEROFRAME_EXT_INLINE Bounded<R> abs(const Bounded<R>& a) {
   return a.v < R(0) ? -a : a;

@@ -378,8 +378,11 @@ constexpr double rad_per_deg_up = 0x1.1df46a2529d3ap-6;  // pi / 180 rounded up
 template <bool Fma>
 AEROFRAME_EXT_INLINE void sincosd(const Bounded<Quick<Fma>>& x, Bounded<Quick<Fma>>& s, Bounded<Quick<Fma>>& c) {
   std::uint64_t q = 0;
-  const double d = quick::reduce90(x.v.hi, q);
-  const quick::SinCos<double> r = quick::sincos_lanes<Fma>(d, x.v.lo, q);
+  // the kernel takes a low part below half an ulp of the reduced angle: a
+  // large angle's low part (a rotation vector's |r| of 1e9 degrees has one
+  // of 1e-7) is folded into it first, exactly
+  const lanes::Pair<double> d = lanes::two_sum(quick::reduce90(x.v.hi, q), x.v.lo);
+  const quick::SinCos<double> r = quick::sincos_lanes<Fma>(d.hi, d.lo, q);
   const double prop = x.e * quick::rad_per_deg_up;  // |d sin / dx| <= pi / 180 per degree
   s = {Quick<Fma>{r.s.hi, r.s.lo}, r.es + prop};
   c = {Quick<Fma>{r.c.hi, r.c.lo}, r.ec + prop};
@@ -397,8 +400,8 @@ AEROFRAME_EXT_INLINE void sincosd4(const Bounded<Quick<Fma>>* x, Bounded<Quick<F
     return;
   }
   lanes::U4 q;
-  const V4 d = quick::reduce90_near(hi, q);
-  const quick::SinCos<V4> r = quick::sincos_lanes<Fma>(d, lo, q);
+  const lanes::Pair<V4> d = lanes::two_sum(quick::reduce90_near(hi, q), lo);  // as sincosd
+  const quick::SinCos<V4> r = quick::sincos_lanes<Fma>(d.hi, d.lo, q);
   for (int i = 0; i < 4; ++i) {
     const double prop = x[i].e * quick::rad_per_deg_up;
     s[i] = {Quick<Fma>{r.s.hi[i], r.s.lo[i]}, r.es[i] + prop};
