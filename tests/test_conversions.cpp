@@ -407,3 +407,15 @@ TEST_CASE("the small-angle forms are correctly rounded evaluations of their form
   // exactly 1 is in the domain: mu = 90
   CHECK(path_from_approx({0, 0, 90}, {0, 0}).mu == 90);
 }
+
+TEST_CASE("the review's rows: a subnormal alpha, and the approximate chi wrapped before it is rounded") {
+  // w = 5e-324 beside u = 33: the scaled w underflows to 0, and the angle
+  // is taken again as a tiny one (mpmath: 1e-323)
+  CHECK(air_data({33.36239714516716, 0, 5e-324}).incidence.alpha == 1e-323);
+  CHECK(air_data({-8.971882410989377e+159, -8.040992238532691e-165, -4.432698877797187e-164}).incidence.beta == -5e-323);
+  // 179 + 67.32673898246314 - 360, rounded once (wrapped after rounding:
+  // -113.67326101753684)
+  CHECK(path_from_approx({179, 0, 0}, {0, 67.32673898246314}).chi == -113.67326101753686);
+  // psi of 1e20 degrees: wrapped first, exactly (mpmath)
+  CHECK(path_from_approx({1e20, 3, 10}, {2, 1}).chi == -79.36248860232165);
+}

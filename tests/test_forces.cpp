@@ -278,3 +278,13 @@ TEST_CASE("fin: every result is correctly rounded, where double arithmetic was 1
   CHECK(e.fy_b == e.cy);
   CHECK(e.cy_a == -2.0943951023931956e-92);
 }
+
+TEST_CASE("fin near a double root: whether there is a root is the exact discriminant's sign") {
+  // the review's rows, mpmath at 4000 bits: the exact discriminant is
+  // -2.37e-17 (the double one was +2.78e-17), then +2.7e-17 (the double one
+  // was negative)
+  CHECK_THROWS_WITH(fin(0, 0.058892315598951986, 1.175850484873642, 62.24205950401003), Contains("no real root"));
+  const FinResult r = fin(0, 4.403185193045603, 0.6402759052535942, 16.582746777250108);
+  CHECK(r.discriminant > 0);
+  CHECK(r.discriminant < 3e-17);
+}

@@ -464,7 +464,10 @@ AirData air_data(const Vec3& uvw) {
   const double V = magnitude_of(s, k, r[0]);
   if (!std::isfinite(V))
     throw Error("V = |(u, v, w)| is more than the largest double (1.8e308): the air velocity is not representable");
-  double alpha = r[1], beta = r[2];
+  // a 0 from a non-zero numerator is an angle whose scaled components
+  // underflowed (w = 5e-324 beside u = 33): tiny too
+  double alpha = r[1] == 0 && uvw.z() != 0 && uvw.x() > 0 ? 0x1p-1074 : r[1];
+  double beta = r[2] == 0 && uvw.y() != 0 ? 0x1p-1074 : r[2];
   if (is_tiny(alpha) || is_tiny(beta)) {
     int kw, kv, ku = 0;
     const extended::DoubleDouble w = unit_scaled(uvw.z(), kw), v = unit_scaled(uvw.y(), kv);
@@ -514,7 +517,9 @@ PathVelocity path_from_velocity(const Vec3& ground_ned, const Vec3& wind_ned) {
   const double V = magnitude_of(air, k, r[0]);
   if (!std::isfinite(V))
     throw Error("V = |ground - wind| is more than the largest double (1.8e308): the air velocity is not representable");
-  double chi = r[1], gamma = r[2];
+  // a 0 from a non-zero numerator: an underflowed tiny angle (as air_data)
+  double chi = r[1] == 0 && air.hi[1] != 0 && air.hi[0] > 0 ? 0x1p-1074 : r[1];
+  double gamma = r[2] == 0 && air.hi[2] != 0 ? 0x1p-1074 : r[2];
   if (is_tiny(chi)) {
     const int ke = air.scale({1}), kn = air.scale({0});
     chi = tiny_atan2d(air.at<extended::DoubleDouble>(1, ke).v, ke, air.at<extended::DoubleDouble>(0, kn).v, kn);
@@ -590,15 +595,25 @@ B<R> approx_sin_mu(const B<R>& sp, const B<R>& cp, const B<R>& theta, const B<R>
 Path path_from_approx(const Attitude& att, const Incidence& inc) {
   check(att);
   check(inc);
+  // chi wrapped into (-180, 180] before it is rounded, by the multiple of
+  // 360 its double value takes (wrapping the rounded value would round
+  // twice where the wrap changes its binade: 179 + 67.3 - 360)
+  // (psi itself wrapped first, exactly, so that a psi of 1e20 does not
+  // cancel against its turns in double-double)
+  const double psi = wrap180(att.psi);
+  double sp_d, cp_d;
+  sincosd(att.phi, sp_d, cp_d);
+  const double chi_d = psi + inc.beta * cp_d - inc.alpha * sp_d, turns = chi_d - wrap180(chi_d);
   const auto r = extended::round_once<3>([&](auto zero) {
     using R = decltype(zero.v);
     B<R> sp, cp;
     extended::sincosd(B<R>(att.phi), sp, cp);
     const B<R> alpha(inc.alpha), beta(inc.beta);
-    return std::array<B<R>, 3>{(B<R>(att.psi) + beta * cp) - alpha * sp, (B<R>(att.theta) - alpha * cp) - beta * sp,
+    return std::array<B<R>, 3>{((B<R>(psi) + beta * cp) - alpha * sp) - B<R>(turns),
+                               (B<R>(att.theta) - alpha * cp) - beta * sp,
                                approx_mu(approx_sin_mu(sp, cp, B<R>(att.theta), alpha, beta), att.phi)};
   });
-  return {r[0] + 0.0, r[1] + 0.0, wrap180(r[2])};
+  return {wrap180(r[0]), r[1] + 0.0, wrap180(r[2])};
 }
 
 IncidenceBank incidence_from_approx(const Attitude& att, double chi, double gamma) {

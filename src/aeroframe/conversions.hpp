@@ -120,7 +120,8 @@ AirState all_from_ground_velocity(const Attitude& att, const Vec3& ground_ned, c
 /// mu is taken on the side of phi (|mu| > 90° when |phi| > 90°).  Exact for
 /// longitudinal flight (beta = phi = 0: theta = alpha + gamma).
 /// @param att, inc degrees.
-/// @return the approximate path angles (chi, gamma not wrapped).
+/// @return the approximate path angles: chi and mu in (-180, 180] (chi
+///   wrapped before it is rounded), gamma not wrapped.
 /// @throws Error when the approximate sin mu falls outside [-1, 1], for a
 ///   non-finite angle or |theta|, |beta| > 90.
 Path path_from_approx(const Attitude& att, const Incidence& inc);

@@ -102,24 +102,48 @@ bool moderate_result(double x) { return x == 0 || (std::fabs(x) >= 0x1p-850 && s
 /// fin's results, each the double nearest its exact value, for the root
 /// the double evaluation took (its branches and its checks stand; only
 /// the values are replaced).
+// The terms of fin's quadratic: cy = Cy_beta beta (radians unless per
+// degree), c = cy + Cx0 sin beta, p = k sin beta, disc = cos^2 beta - 4 p c.
+template <class B>
+struct FinTerms {
+  B sb, cb, cy, c, p, disc;
+};
+
+template <class B>
+FinTerms<B> fin_terms(double cy_beta, double cx0, double k, double beta, bool per_degree) {
+  FinTerms<B> t;
+  extended::sincosd(B(beta), t.sb, t.cb);
+  t.cy = per_degree ? B(cy_beta) * B(beta) : extended::radians(B(cy_beta) * B(beta));
+  t.c = t.cy + B(cx0) * t.sb;
+  t.p = B(k) * t.sb;
+  t.disc = t.cb * t.cb - B(4.0) * (t.p * t.c);
+  return t;
+}
+
+/// The discriminant, the double nearest the exact one (its sign decides
+/// whether there is a root); 0 where double-double cannot tell it from 0.
+double rounded_discriminant(double cy_beta, double cx0, double k, double beta, bool per_degree) {
+  return extended::round_once<1>([&](auto zero) {
+    return std::array{fin_terms<decltype(zero)>(cy_beta, cx0, k, beta, per_degree).disc};
+  })[0] + 0.0;
+}
+
 void correctly_rounded(FinResult& r, FinRoot root, double cy_beta, double cx0, double k, double beta, bool per_degree) {
   const auto v = extended::round_once<7>([&](auto zero) {
     using R = decltype(zero.v);
     using B = extended::Bounded<R>;
-    B sb, cb;
-    extended::sincosd(B(beta), sb, cb);
-    const B cy = per_degree ? B(cy_beta) * B(beta) : extended::radians(B(cy_beta) * B(beta));
-    const B c = cy + B(cx0) * sb, p = B(k) * sb;
-    const B disc = cb * cb - B(4.0) * (p * c), sq = sqrt(disc);
+    const FinTerms<B> t = fin_terms<B>(cy_beta, cx0, k, beta, per_degree);
+    const B &sb = t.sb, &cb = t.cb, &cy = t.cy, &c = t.c, &p = t.p, &disc = t.disc;
+    const B sq = sqrt(disc);  // a disc within its bound of 0 rounds to 0 (rounded_discriminant): sqrt 0
     B cy_a, other(0.0);
     if (root == FinRoot::linear) {
       cy_a = c / cb;
     } else if (root == FinRoot::plus) {
-      const B h = (cb + sq) * B(0.5);
+      const B h = extended::halved(cb + sq);
       cy_a = c / h;
       other = h / p;
     } else {
-      const B h = (cb - sq) * B(0.5);
+      const B h = extended::halved(cb - sq);
       cy_a = h / p;
       other = c / h;
     }
@@ -156,6 +180,12 @@ FinResult fin(double cy_beta, double cx0, double k, double beta, bool per_degree
   const double p = k * sb;
   const double t = std::fabs(p) <= 0x1p1020 ? 4 * p * c : 4 * (p * c);
   r.discriminant = cb * cb - t;
+  // whether there is a real root is the exact discriminant's sign: near a
+  // double root the double one can have the other sign (2.8e-17 for an
+  // exact -2.4e-17), so in the extended range it is the rounded exact one
+  const double in[4] = {cy_beta, cx0, k, beta};
+  const bool extended_range = std::all_of(in, in + 4, moderate_input);
+  if (extended_range) r.discriminant = rounded_discriminant(cy_beta, cx0, k, beta, per_degree);
   if (r.discriminant < 0) throw_no_real_root(r.discriminant);  // -inf too: 4 p c beyond the largest double
   check_representable(r.discriminant, "the discriminant cos^2 beta - 4 k sin beta c");
   const double sq = std::sqrt(r.discriminant);
@@ -203,10 +233,9 @@ FinResult fin(double cy_beta, double cx0, double k, double beta, bool per_degree
   r.fy_b = -r.cx * sb + r.cy_a * cb + 0.0;
   check_representable(r.fx_b, "fx_b = -cx cos beta - cy_a sin beta");
   check_representable(r.fy_b, "fy_b = -cx sin beta + cy_a cos beta");
-  const double in[4] = {cy_beta, cx0, k, beta};
   const double out[6] = {r.cy, r.discriminant, r.cy_a, other.value_or(1.0), r.cx, r.fx_b};
-  if (root != FinRoot::at_90 && std::all_of(in, in + 4, moderate_input) &&
-      std::all_of(out, out + 6, moderate_result) && moderate_result(r.fy_b))
+  if (root != FinRoot::at_90 && extended_range && std::all_of(out, out + 6, moderate_result) &&
+      moderate_result(r.fy_b))
     correctly_rounded(r, root, cy_beta, cx0, k, beta, per_degree);
   return r;
 }
