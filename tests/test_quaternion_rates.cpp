@@ -5,6 +5,7 @@
 // given Euler rates, its body rates come from the Euler-rate relation
 // (rates.hpp, tested on its own), and its quaternion from T_b0.
 #include "aeroframe/quaternion_rates.hpp"
+#include "aeroframe/given_rotation.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -105,8 +106,42 @@ TEST_CASE("quaternion kinematics are correctly rounded, from psi theta phi and f
   // before its sign is made canonical
   const QuaternionRates c = quaternion_rates(Attitude{180, -90, 180}, BodyRates{0, 0, 0});
   CHECK((c.q0dot == 0 && c.q1dot == 0 && c.q2dot == 0 && c.q3dot == 0));
-  const BodyRates back = body_rates(Attitude{30, 10, 20}, quaternion_rates(Attitude{30, 10, 20}, BodyRates{1, 2, 3}));
+  // the angles' quaternion is the one GivenRotation rounds (the same sign)
+  const Quaternion q = GivenRotation(euler_turns(Sequence::parse("zyx"), 30, 10, 20)).quaternion();
+  const BodyRates back = body_rates(q, quaternion_rates(Attitude{30, 10, 20}, BodyRates{1, 2, 3}));
   CHECK_THAT(back.p, Catch::Matchers::WithinULP(1.0, 2));
   CHECK_THAT(back.r, Catch::Matchers::WithinULP(3.0, 2));
   CHECK_THROWS_WITH(quaternion_rates(Attitude{NAN, 0, 0}, BodyRates{0, 0, 0}), Catch::Matchers::Contains("not a finite"));
+}
+
+TEST_CASE("quaternion kinematics of any size (QuaternionSize::any): the exact function of the direction") {
+  // mpmath at 40 digits (the review's row; the CLI rounded q / |q| first,
+  // and printed 0.014677763664785485)
+  const Quaternion q{0.0039135002839396655, -0.00048558129585484145, 0.005977510722749527, -0.0019539728130700063};
+  const BodyRates w{-50.31468302849014, -64.04665008337136, 55.96592611684875};
+  CHECK(quaternion_rates(q, w, 1e-9, QuaternionSize::any).q1dot == 0.01467776366478551);
+  // omega = 2 q* (x) qdot / |q|^2 and the qdot of q / |q| do not change when
+  // q and qdot are scaled together: by 3 (exact for these short components,
+  // and not a power of two), the correctly rounded results are the same
+  const Quaternion p{0.375, -0.125, 0.5, 0.25}, p3{1.125, -0.375, 1.5, 0.75};
+  const QuaternionRates a = quaternion_rates(p, w, 1e-9, QuaternionSize::any);
+  const QuaternionRates b = quaternion_rates(p3, w, 1e-9, QuaternionSize::any);
+  CHECK((a.q0dot == b.q0dot && a.q1dot == b.q1dot && a.q2dot == b.q2dot && a.q3dot == b.q3dot));
+  // d = (-q1, q0, -q3, q2) / 3 is tangent to p
+  const QuaternionRates d{0.125, 0.375, -0.25, 0.5}, d3{0.375, 1.125, -0.75, 1.5};
+  const BodyRates x = body_rates(p, d, 1e-9, QuaternionSize::any), y = body_rates(p3, d3, 1e-9, QuaternionSize::any);
+  CHECK((x.p == y.p && x.q == y.q && x.r == y.r));
+  // qdot / |q| goes with q / |q|: twice qdot is twice the rates
+  const BodyRates z = body_rates(p3, {2 * d3.q0dot, 2 * d3.q1dot, 2 * d3.q2dot, 2 * d3.q3dot}, 1e-9, QuaternionSize::any);
+  CHECK((z.p == 2 * x.p && z.q == 2 * x.q && z.r == 2 * x.r));
+  CHECK_THROWS_WITH(quaternion_rates({0, 0, 0, 0}, w, 1e-9, QuaternionSize::any), Catch::Matchers::Contains("no direction"));
+  // without ::any, the size is checked
+  CHECK_THROWS_WITH(quaternion_rates(q, w), Catch::Matchers::Contains("not a unit quaternion"));
+}
+
+TEST_CASE("quaternion_rates of a huge yaw: 1e40 degrees, halved exactly") {
+  // mpmath at 4000 bits (1e40 mod 360 = 112): the review's row printed 0
+  const QuaternionRates d = quaternion_rates(Attitude{1e40, 0, 0}, BodyRates{1, 2, 3});
+  CHECK(d.q0dot == -0.021704152895740285);
+  CHECK(d.q3dot == 0.014639635979027038);
 }

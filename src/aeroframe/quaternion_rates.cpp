@@ -25,12 +25,33 @@ using B = extended::Bounded<R>;
 template <class R>
 using Q4 = std::array<B<R>, 4>;
 
-// q / |q| with its sign: normalised() checks it and scales it (without
-// overflow), and makes it canonical, which kinematics must not
-Quaternion unit_attitude(const Quaternion& q, double tol) {
-  const Quaternion u = normalised(q, tol);
+// q / |q| rounded, with its sign (unit() makes it canonical, which
+// kinematics must not): for the tangent check only.
+Quaternion unit_attitude(const Quaternion& q) {
+  const Quaternion u = unit(q);
   const bool flipped = u.q0 * q.q0 + u.q1 * q.q1 + u.q2 * q.q2 + u.q3 * q.q3 < 0;
   return flipped ? Quaternion{-u.q0, -u.q1, -u.q2, -u.q3} : u;
+}
+
+// The check of q's size (QuaternionSize::unit), or that it has one.
+void check_size(const Quaternion& q, double tol, QuaternionSize size) {
+  if (size == QuaternionSize::unit) check_unit(q, tol);
+  if (q.q0 == 0 && q.q1 == 0 && q.q2 == 0 && q.q3 == 0) throw Error("quaternion (0, 0, 0, 0) has no direction");
+}
+
+// q / |q| and qdot / |q|, from q and qdot scaled by the same power of two
+// (exact; a qdot that overflows there is one whose qdot / |q| is beyond the
+// largest double, and the result is not finite).
+template <class R>
+void unit_with_rates(const Quaternion& q, const QuaternionRates& d, Q4<R>& u, Q4<R>& du) {
+  const std::array<double, 4> c = {q.q0, q.q1, q.q2, q.q3}, dc = {d.q0dot, d.q1dot, d.q2dot, d.q3dot};
+  const int k = extended::scale_of(c);
+  for (std::size_t i = 0; i < 4; ++i) u[i] = B<R>(extended::times_pow2(c[i], k));
+  const B<R> n = sqrt(((u[0] * u[0] + u[1] * u[1]) + u[2] * u[2]) + u[3] * u[3]);
+  for (std::size_t i = 0; i < 4; ++i) {
+    u[i] = u[i] / n;
+    du[i] = B<R>(extended::times_pow2(dc[i], k)) / n;
+  }
 }
 
 void check(const BodyRates& body) {
@@ -49,9 +70,9 @@ void check(const QuaternionRates& d) {
 template <class R>
 Q4<R> zyx_quaternion(const Attitude& a, bool flip) {
   B<R> sy, cy, st, ct, sr, cr;
-  extended::sincosd(B<R>(a.psi) * B<R>(0.5), sy, cy);
-  extended::sincosd(B<R>(a.theta) * B<R>(0.5), st, ct);
-  extended::sincosd(B<R>(a.phi) * B<R>(0.5), sr, cr);
+  extended::sincosd(extended::halved(B<R>(a.psi)), sy, cy);
+  extended::sincosd(extended::halved(B<R>(a.theta)), st, ct);
+  extended::sincosd(extended::halved(B<R>(a.phi)), sr, cr);
   const B<R> cc = cy * ct, ss = sy * st, cs = cy * st, sc = sy * ct;
   Q4<R> q = {cc * cr + ss * sr, cc * sr - ss * cr, cs * cr + sc * sr, sc * cr - cs * sr};
   if (flip)
@@ -70,14 +91,18 @@ Q4<R> derivative(const Q4<R>& q, const BodyRates& body) {
 
 // 2 (q0, -v) (x) (d0, d), vector part: 2 (q0 d - d0 v - v x d), in degrees/s.
 template <class R>
-std::array<B<R>, 3> omega(const Q4<R>& q, const QuaternionRates& qd) {
-  const B<R> d0(qd.q0dot), d1(qd.q1dot), d2(qd.q2dot), d3(qd.q3dot);
+std::array<B<R>, 3> omega(const Q4<R>& q, const Q4<R>& qd) {
+  const B<R> &d0 = qd[0], &d1 = qd[1], &d2 = qd[2], &d3 = qd[3];
   const B<R> x = (q[0] * d1 - d0 * q[1]) - (q[2] * d3 - q[3] * d2);
   const B<R> y = (q[0] * d2 - d0 * q[2]) - (q[3] * d1 - q[1] * d3);
   const B<R> z = (q[0] * d3 - d0 * q[3]) - (q[1] * d2 - q[2] * d1);
   const B<R> deg(R(extended::tables::deg_per_rad.hi, extended::tables::deg_per_rad.lo), 0x1p-101);
   const B<R> k = B<R>(2.0) * deg;
   return {k * x, k * y, k * z};
+}
+template <class R>
+std::array<B<R>, 3> omega(const Q4<R>& q, const QuaternionRates& d) {
+  return omega<R>(q, Q4<R>{B<R>(d.q0dot), B<R>(d.q1dot), B<R>(d.q2dot), B<R>(d.q3dot)});
 }
 
 // q . qdot = 0 within tol |qdot| (on the rounded unit quaternion: a check)
@@ -106,9 +131,9 @@ QuaternionRates rates_of(const std::array<double, 4>& d) { return {d[0] + 0.0, d
 
 }  // namespace
 
-QuaternionRates quaternion_rates(const Quaternion& attitude, const BodyRates& body, double tol) {
+QuaternionRates quaternion_rates(const Quaternion& attitude, const BodyRates& body, double tol, QuaternionSize size) {
   check(body);
-  check_unit(attitude, tol);
+  check_size(attitude, tol, size);
   return rates_of(extended::round_once<4>([&](auto zero) {
     using R = decltype(zero.v);
     return derivative<R>(extended::unit_quaternion<R>({attitude.q0, attitude.q1, attitude.q2, attitude.q3}), body);
@@ -126,27 +151,20 @@ QuaternionRates quaternion_rates(const Attitude& att, const BodyRates& body) {
   }));
 }
 
-BodyRates body_rates(const Quaternion& attitude, const QuaternionRates& d, double tol) {
+BodyRates body_rates(const Quaternion& attitude, const QuaternionRates& d, double tol, QuaternionSize size) {
   check(d);
-  check_tangent(unit_attitude(attitude, tol), d, tol);
+  check_size(attitude, tol, size);
+  check_tangent(unit_attitude(attitude), d, tol);
   const auto w = extended::round_once<3>([&](auto zero) {
     using R = decltype(zero.v);
-    return omega<R>(extended::unit_quaternion<R>({attitude.q0, attitude.q1, attitude.q2, attitude.q3}), d);
+    if (size == QuaternionSize::unit)
+      return omega<R>(extended::unit_quaternion<R>({attitude.q0, attitude.q1, attitude.q2, attitude.q3}), d);
+    Q4<R> u, du;
+    unit_with_rates<R>(attitude, d, u, du);
+    return omega<R>(u, du);
   });
-  return {w[0] + 0.0, w[1] + 0.0, w[2] + 0.0};
-}
-
-BodyRates body_rates(const Attitude& att, const QuaternionRates& d, double tol) {
-  check(d);
-  for (double a : {att.psi, att.theta, att.phi})
-    if (!std::isfinite(a)) detail::throw_not_finite("attitude angle");
-  const bool flip = flips(att);
-  const auto q = extended::round_once<4>([&](auto zero) { return zyx_quaternion<decltype(zero.v)>(att, flip); });
-  check_tangent({q[0], q[1], q[2], q[3]}, d, tol);
-  const auto w = extended::round_once<3>([&](auto zero) {
-    using R = decltype(zero.v);
-    return omega<R>(zyx_quaternion<R>(att, flip), d);
-  });
+  for (double v : w)
+    if (!std::isfinite(v)) throw Error("qdot / |q| is beyond the largest double: the body rates are not representable");
   return {w[0] + 0.0, w[1] + 0.0, w[2] + 0.0};
 }
 

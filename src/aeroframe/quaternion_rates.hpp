@@ -18,19 +18,26 @@
 
 namespace aeroframe {
 
+/// How a quaternion's size is taken: a unit quaternion, | |q| - 1 | <= tol
+/// (checked), or any non-zero size, as the direction q / |q| with its sign
+/// (the CLI's --normalize), its derivative then being qdot / |q|.
+enum class QuaternionSize { unit, any };
+
 /// The derivative of the attitude quaternion, per second.
 struct QuaternionRates {
   double q0dot, q1dot, q2dot, q3dot;
 };
 
 /// q' = 1/2 q (x) (0, omega).
-/// @param q the attitude T_b0, | |q| - 1 | <= tol (taken as q / |q|, sign kept).
+/// @param q the attitude T_b0, | |q| - 1 | <= tol (taken as q / |q|, sign
+///   kept), or of any non-zero size with QuaternionSize::any.
 /// @param body (p, q, r) in Rb, degrees/s, finite.
 /// @param tol the accepted distance of |q| from 1 (1e-9 as a rule).
-/// @return q', per second; q . q' = 0.
-/// @throws Error for a non-finite input, and (Parameter::tolerance) when
-///   | |q| - 1 | > tol.
-QuaternionRates quaternion_rates(const Quaternion& q, const BodyRates& body, double tol = 1e-9);
+/// @return q' of q / |q|, per second; q . q' = 0.
+/// @throws Error for a non-finite input, for q = 0, and (Parameter::tolerance)
+///   when | |q| - 1 | > tol for QuaternionSize::unit.
+QuaternionRates quaternion_rates(const Quaternion& q, const BodyRates& body, double tol = 1e-9,
+                                 QuaternionSize size = QuaternionSize::unit);
 /// The same for the attitude psi theta phi (degrees, finite): q is the
 /// canonical quaternion of T_b0 (q0 >= 0), evaluated from the angles with
 /// q' rather than rounded first.
@@ -40,19 +47,19 @@ QuaternionRates quaternion_rates(const Attitude& att, const BodyRates& body);
 /// omega = 2 q* (x) q' (its vector part): the body rates of a quaternion
 /// and its derivative.  Every result of this file is the double nearest its
 /// exact value (README, Accuracy).
-/// @param q the attitude T_b0, | |q| - 1 | <= tol (taken as q / |q|).
+/// @param q the attitude T_b0, | |q| - 1 | <= tol (taken as q / |q|), or
+///   of any non-zero size with QuaternionSize::any (then qdot / |q| goes
+///   with q / |q|: omega = 2 q* (x) q' / |q|^2).
 /// @param qdot q', per second, finite, tangent to the unit sphere:
 ///   |q . q'| <= tol |q'| (a q' with a part along q changes |q|, which no
 ///   rotation does).
 /// @param tol as above.
 /// @return (p, q, r) in Rb, degrees/s.
-/// @throws Error for a non-finite input; Error (Parameter::tolerance) when
-///   |q| is off 1 or q' not tangent, by more than tol.
-BodyRates body_rates(const Quaternion& q, const QuaternionRates& qdot, double tol = 1e-9);
-/// The same for the attitude psi theta phi (degrees, finite), whose
-/// canonical quaternion (q0 >= 0) qdot must go with.
-/// @throws Error for a non-finite input; Error (Parameter::tolerance) when
-///   q' is not tangent, by more than tol.
-BodyRates body_rates(const Attitude& att, const QuaternionRates& qdot, double tol = 1e-9);
+/// @throws Error for a non-finite input, for q = 0; Error
+///   (Parameter::tolerance) when |q| is off 1 (QuaternionSize::unit) or q'
+///   not tangent, by more than tol.
+BodyRates body_rates(const Quaternion& q, const QuaternionRates& qdot, double tol = 1e-9,
+                     QuaternionSize size = QuaternionSize::unit);
+
 
 }  // namespace aeroframe

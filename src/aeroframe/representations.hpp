@@ -17,6 +17,9 @@
 // - an axis-angle has angle in [0, 180] and a unit axis; at 0 the axis is
 //   undefined and given as (1, 0, 0); at 180 it follows the quaternion rule;
 // - a rotation vector has |r| in [0, 180], (0, 0, 0) for the identity.
+//
+// Every conversion below returns the doubles nearest the exact values of
+// its input taken as given (given_rotation.hpp; README, Accuracy).
 #pragma once
 
 #include "aeroframe/rotation.hpp"
@@ -52,10 +55,11 @@ Quaternion quaternion(const Mat3& T);
 /// component the double nearest its exact value (yaw 90 gives q0 = q3 =
 /// 0.7071067811865476, sqrt 0.5 rounded).
 Quaternion quaternion(const Turns& t);
-/// The transfer matrix of a quaternion, divided by |q|² (which for a unit
-/// quaternion removes the rounding of its components).  A quaternion far
-/// from unit size (a component beyond 2^±500) is scaled by a power of two
-/// first, so that |q|² neither overflows nor underflows.
+/// The transfer matrix of a quaternion, quat2dcm(q / |q|), each element the
+/// double nearest the exact one (GivenRotation: q / |q| is not rounded
+/// first, so (sqrt 0.5, sqrt 0.5, 0, 0) -- each rounded up -- still gives 1
+/// and 0).  A quaternion far from unit size (a component beyond 2^±400) is
+/// scaled by a power of two first, exactly.
 /// @param q a non-zero finite quaternion of any size, unit norm as a rule
 ///   (see normalised).
 /// @return the passive transfer matrix T = quat2dcm(q / |q|).

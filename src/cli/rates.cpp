@@ -60,32 +60,21 @@ io::Spec body_to_euler(const Names& angles, const Names& in, const Names& out, c
 
 const Names quat_names = {"q0", "q1", "q2", "q3"}, quatdot_names = {"q0dot", "q1dot", "q2dot", "q3dot"};
 
-// The attitude quaternion of a row: --quat as given (its sign kept: q and
-// qdot go together), or that of psi theta phi (the canonical one, q0 >= 0).
+// The attitude of a row: --quat as given (its sign kept: q and qdot go
+// together; any non-zero size with --normalize, as the direction q / |q|),
+// or psi theta phi, whose quaternion the library takes canonical (q0 >= 0).
 struct AttitudeQuat {
   std::vector<io::In> in;
-  bool given = false, normalize = false;
-  AttitudeQuat(io::Spec& s, const io::Known& known, bool norm) : normalize(norm) {
+  bool given = false;
+  QuaternionSize size = QuaternionSize::unit;
+  AttitudeQuat(io::Spec& s, const io::Known& known, bool normalize)
+      : size(normalize ? QuaternionSize::any : QuaternionSize::unit) {
     given = io::all_known(quat_names, known);
     for (const auto& n : given ? quat_names : Names{"psi", "theta", "phi"})
       in.push_back(s.input(given ? io::plain(n) : angle_in(n)));
   }
-  // psi theta phi, when the attitude is given so
   Attitude angles(io::RowRef r) const { return {r[in[0]], r[in[1]], r[in[2]]}; }
-  Quaternion operator()(io::RowRef r) const {
-    if (!given) return quaternion(T_b0(angles(r)));
-    const Quaternion q{r[in[0]], r[in[1]], r[in[2]], r[in[3]]};
-    if (!normalize) return q;
-    const Quaternion u = unit(q);  // --normalize: any non-zero q, made unit with its sign
-    return u.q0 * q.q0 + u.q1 * q.q1 + u.q2 * q.q2 + u.q3 * q.q3 < 0 ? Quaternion{-u.q0, -u.q1, -u.q2, -u.q3} : u;
-  }
-  // |q| as given, by which --normalize divides q and so its derivative (1 otherwise)
-  double scale(io::RowRef r) const {
-    if (!given || !normalize) return 1;
-    const Quaternion q{r[in[0]], r[in[1]], r[in[2]], r[in[3]]}, u = (*this)(r);
-    const double dot = u.q0 * q.q0 + u.q1 * q.q1 + u.q2 * q.q2 + u.q3 * q.q3;  // |q|, u being q / |q|
-    return dot;
-  }
+  Quaternion quaternion(io::RowRef r) const { return {r[in[0]], r[in[1]], r[in[2]], r[in[3]]}; }
 };
 
 io::Spec quaternion_to_rates(const io::Known& known, double tol, bool normalize) {
@@ -96,7 +85,8 @@ io::Spec quaternion_to_rates(const io::Known& known, double tol, bool normalize)
   for (const auto& n : quatdot_names) out.push_back(s.output(io::plain(n)));
   s.kernel = [=](io::RowRef r) {
     const BodyRates body{r[w.a], r[w.b], r[w.c]};
-    const QuaternionRates d = att.given ? quaternion_rates(att(r), body, tol) : quaternion_rates(att.angles(r), body);
+    const QuaternionRates d =
+        att.given ? quaternion_rates(att.quaternion(r), body, tol, att.size) : quaternion_rates(att.angles(r), body);
     r[out[0]] = d.q0dot, r[out[1]] = d.q1dot, r[out[2]] = d.q2dot, r[out[3]] = d.q3dot;
   };
   return s;
@@ -109,13 +99,8 @@ io::Spec rates_from_quaternion(const io::Known& known, double tol, bool normaliz
   for (const auto& n : quatdot_names) d.push_back(s.input(io::plain(n)));
   const RatesOut o(s, {"p", "q", "r"});
   s.kernel = [=](io::RowRef r) {
-    if (!att.given) {
-      const BodyRates b = body_rates(att.angles(r), QuaternionRates{r[d[0]], r[d[1]], r[d[2]], r[d[3]]}, tol);
-      o(r, b.p, b.q, b.r);
-      return;
-    }
-    const double k = att.scale(r);  // a q of any size with --normalize: qdot / |q| goes with q / |q|
-    const BodyRates b = body_rates(att(r), QuaternionRates{r[d[0]] / k, r[d[1]] / k, r[d[2]] / k, r[d[3]] / k}, tol);
+    const QuaternionRates qdot{r[d[0]], r[d[1]], r[d[2]], r[d[3]]};
+    const BodyRates b = body_rates(att.quaternion(r), qdot, tol, att.size);
     o(r, b.p, b.q, b.r);
   };
   return s;

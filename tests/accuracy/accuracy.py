@@ -496,6 +496,11 @@ def ref_quatdot_quat(r):
     return [x / 2 for x in hamilton([x / n for x in q], [0] + [rad(w) for w in r[4:]])]
 
 
+def make_any_quat_rates(kind, rng):
+    """A quaternion of any size (--normalize takes q / |q|, its sign kept)."""
+    return make_quat(kind, rng) + [rate(kind, rng) for _ in range(3)]
+
+
 def make_quat_quatdot(kind, rng):
     q = unit_double_quaternion(rng, kind)
     w = [mpf(rate(kind, rng)) for _ in range(3)]
@@ -553,6 +558,9 @@ COMMANDS = [
      ["q0dot", "q1dot", "q2dot", "q3dot"], False, make_att_rates, ref_quatdot_angles),
     ("rates --to quatdot (q)", ["rates", "--to", "quatdot"], ["q0", "q1", "q2", "q3", "p", "q", "r"],
      ["q0dot", "q1dot", "q2dot", "q3dot"], False, make_quat_rates, ref_quatdot_quat),
+    ("rates --to quatdot --normalize (q of any size)", ["rates", "--to", "quatdot", "--normalize"],
+     ["q0", "q1", "q2", "q3", "p", "q", "r"], ["q0dot", "q1dot", "q2dot", "q3dot"], False, make_any_quat_rates,
+     ref_quatdot_quat),
     ("rates --to body (q, qdot)", ["rates", "--to", "body"], ["q0", "q1", "q2", "q3", "q0dot", "q1dot", "q2dot", "q3dot"],
      ["p", "q", "r"], False, make_quat_quatdot, ref_body_from_quatdot),
     ("fin", ["fin"], ["cy_beta", "cx0", "k", "beta"],
