@@ -25,8 +25,9 @@ using Q4 = std::array<B<R>, 4>;
 constexpr const char* no_direction = "quaternion (0, 0, 0, 0) has no direction";
 
 // ---- the double formulas, for the ends of the range where double-double's
-// bounds do not hold (angles below 2^-900 degrees, rotation vectors beyond
-// 2^40 degrees): each within an ulp or two
+// bounds do not hold: turns below 2^-900 degrees (within an ulp or two of
+// the exact values), rotation vectors beyond 2^50 degrees (see the
+// constructor)
 
 // (cos(a/2), sin(a/2) n) for a unit axis n, in exact degree trigonometry.
 Quaternion about(const Vec3& n, double angle) {
