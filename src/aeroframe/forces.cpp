@@ -99,9 +99,6 @@ enum class FinRoot { linear, plus, minus, at_90 };
 bool moderate_input(double x) { return x == 0 || (std::fabs(x) >= 0x1p-400 && std::fabs(x) <= 0x1p100); }
 bool moderate_result(double x) { return x == 0 || (std::fabs(x) >= 0x1p-850 && std::fabs(x) <= 0x1p900); }
 
-/// fin's results, each the double nearest its exact value, for the root
-/// the double evaluation took (its branches and its checks stand; only
-/// the values are replaced).
 // The terms of fin's quadratic: cy = Cy_beta beta (radians unless per
 // degree), c = cy + Cx0 sin beta, p = k sin beta, disc = cos^2 beta - 4 p c.
 template <class B>
@@ -128,6 +125,9 @@ double rounded_discriminant(double cy_beta, double cx0, double k, double beta, b
   })[0] + 0.0;
 }
 
+/// fin's results, each the double nearest its exact value, for the root
+/// the double evaluation took (its branches and its checks stand; only
+/// the values are replaced).
 void correctly_rounded(FinResult& r, FinRoot root, double cy_beta, double cx0, double k, double beta, bool per_degree) {
   const auto v = extended::round_once<7>([&](auto zero) {
     using R = decltype(zero.v);
