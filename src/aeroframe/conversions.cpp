@@ -356,11 +356,11 @@ struct ExactVelocity {
     return B<R>(R(std::ldexp(hi[i], k), std::ldexp(lo[i], k)), 0.0);
   }
   /// The k for which the largest of the components in `which` times 2^k is
-  /// in [1, 2); they must not all be 0.
+  /// in [1, 2); 0 when they are all 0.
   int scale(std::initializer_list<std::size_t> which) const {
     double m = 0;
     for (const std::size_t i : which) m = std::fmax(m, std::fabs(hi[i]));
-    return -std::ilogb(m);
+    return m == 0 ? 0 : -std::ilogb(m);
   }
 };
 
@@ -423,9 +423,10 @@ double tiny_atan2d(extended::DoubleDouble Y, int ky, extended::DoubleDouble X, i
   return std::ldexp(n, -1074) + 0.0;
 }
 
-/// One double component scaled into [1, 2), as tiny_atan2d takes it.
+/// One double component scaled into [1, 2), as tiny_atan2d takes it (0
+/// stays 0, with k = 0: ilogb(0) is INT_MIN, whose negation overflows).
 extended::DoubleDouble unit_scaled(double x, int& k) {
-  k = -std::ilogb(x);
+  k = x == 0 ? 0 : -std::ilogb(x);
   return std::ldexp(x, k);
 }
 
