@@ -353,7 +353,7 @@ struct ExactVelocity {
   /// cannot hold at that scale.
   template <class R>
   B<R> at(std::size_t i, int k) const {
-    return B<R>(R(std::ldexp(hi[i], k), std::ldexp(lo[i], k)), 0.0);
+    return extended::times_pow2(B<R>(R(hi[i], lo[i]), 0.0), k);
   }
   /// The k for which the largest of the components in `which` times 2^k is
   /// in [1, 2); 0 when they are all 0.
@@ -375,12 +375,6 @@ ExactVelocity exact_difference(const Vec3& a, const Vec3& b) {
   return v;
 }
 
-/// x 2^k: exact, but for parts that fall below 2^-1022.
-template <class R>
-B<R> scaled(const B<R>& x, int k) {
-  return {R(std::ldexp(x.v.hi, k), std::ldexp(x.v.lo, k)), std::ldexp(x.e, k)};
-}
-
 /// The elevation atan2(z, h) of the component z of v above a horizontal
 /// magnitude h 2^-kh (h of a few units, from components scaled by 2^kh):
 /// both are brought to the scale of the larger, so that only an argument
@@ -391,7 +385,7 @@ B<R> elevation(const ExactVelocity& v, std::size_t z, bool negate, const B<R>& h
   if (v.hi[z] == 0) return B<R>(0.0);
   const int ez = std::ilogb(v.hi[z]) + kh;  // z 2^kh is about 2^ez
   const B<R> y = ez > 0 ? v.at<R>(z, kh - ez) : v.at<R>(z, kh);
-  return atan2d(negate ? -y : y, ez > 0 ? scaled(h, -ez) : h);
+  return atan2d(negate ? -y : y, ez > 0 ? extended::times_pow2(h, -ez) : h);
 }
 
 /// Angles below 2^-1000 degrees (1e-301): there double-double's low halves
@@ -506,8 +500,10 @@ B<R> norm3(const ExactVelocity& v, int k) {
 
 }  // namespace
 
-PathVelocity path_from_velocity(const Vec3& ground_ned, const Vec3& wind_ned) {
-  const ExactVelocity air = air_velocity(ground_ned, wind_ned);
+namespace {
+
+/// V, chi and gamma of an air velocity that air_velocity has checked.
+PathVelocity path_of(const ExactVelocity& air) {
   const int k = air.scale({0, 1, 2}), kh = air.scale({0, 1});
   // gamma = -asin(vd / V) = atan2(-vd, |(vn, ve)|)
   const auto r = extended::round_once<3>([&](auto zero) {
@@ -532,10 +528,16 @@ PathVelocity path_from_velocity(const Vec3& ground_ned, const Vec3& wind_ned) {
   return {V, chi, gamma + 0.0};
 }
 
+}  // namespace
+
+PathVelocity path_from_velocity(const Vec3& ground_ned, const Vec3& wind_ned) {
+  return path_of(air_velocity(ground_ned, wind_ned));
+}
+
 AirState all_from_ground_velocity(const Attitude& att, const Vec3& ground_ned, const Vec3& wind_ned, double tol) {
   check(att);
-  const PathVelocity pv = path_from_velocity(ground_ned, wind_ned);
   const ExactVelocity air = air_velocity(ground_ned, wind_ned);
+  const PathVelocity pv = path_of(air);
   const int k = air.scale({0, 1, 2}), kh = air.scale({0, 1});
   // alpha, beta and mu from the air velocity itself, not from the rounded
   // chi and gamma: d = air / V, cos chi = vn / h, sin chi = ve / h,

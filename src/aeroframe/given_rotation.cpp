@@ -19,8 +19,7 @@ namespace {
 
 template <class R>
 using B = extended::Bounded<R>;
-template <class R>
-using Q4 = std::array<B<R>, 4>;
+using extended::Q4;
 
 constexpr const char* no_direction = "quaternion (0, 0, 0, 0) has no direction";
 
@@ -118,7 +117,7 @@ AEROFRAME_EXT_INLINE void angle_and_axis(const RotationVector& rv, B<R>& angle, 
   const int k = extended::scale_of(r);
   for (std::size_t i = 0; i < 3; ++i) n[i] = B<R>(extended::times_pow2(r[i], k));
   const B<R> norm = sqrt((n[0] * n[0] + n[1] * n[1]) + n[2] * n[2]);
-  angle = B<R>(R(extended::times_pow2(norm.v.hi, -k), extended::times_pow2(norm.v.lo, -k)), extended::times_pow2(norm.e, -k));
+  angle = extended::times_pow2(norm, -k);
   for (B<R>& v : n) v = v / norm;
 }
 
@@ -280,7 +279,7 @@ AEROFRAME_EXT_INLINE ScaledAxis<R> scaled_axis(const F& form, bool flip, int k) 
   const Q4<R> q = QuaternionOf<R>{}(form);
   ScaledAxis<R> a;
   auto times = [&](const B<R>& x) {  // x 2^k, negated where canonical() negates
-    const B<R> y(R(extended::times_pow2(x.v.hi, k), extended::times_pow2(x.v.lo, k)), extended::times_pow2(x.e, k));
+    const B<R> y = extended::times_pow2(x, k);
     return flip ? -y : y;
   };
   for (std::size_t i = 0; i < 3; ++i) a.y[i] = times(q[i + 1]);

@@ -10,6 +10,7 @@
 #include "aeroframe/error.hpp"
 #include "aeroframe/extended/rotation.hpp"
 #include "aeroframe/extended/rounding.hpp"
+#include "aeroframe/given_rotation.hpp"
 #include "aeroframe/validate.hpp"
 
 namespace aeroframe {
@@ -22,8 +23,7 @@ namespace {
 
 template <class R>
 using B = extended::Bounded<R>;
-template <class R>
-using Q4 = std::array<B<R>, 4>;
+using extended::Q4;
 
 // q / |q| rounded, with its sign (unit() makes it canonical, which
 // kinematics must not): for the tangent check only.
@@ -33,10 +33,11 @@ Quaternion unit_attitude(const Quaternion& q) {
   return flipped ? Quaternion{-u.q0, -u.q1, -u.q2, -u.q3} : u;
 }
 
-// The check of q's size (QuaternionSize::unit), or that it has one.
+// The check of q's size (QuaternionSize::unit), and GivenRotation's of a
+// quaternion (finite, not 0).
 void check_size(const Quaternion& q, double tol, QuaternionSize size) {
   if (size == QuaternionSize::unit) check_unit(q, tol);
-  if (q.q0 == 0 && q.q1 == 0 && q.q2 == 0 && q.q3 == 0) throw Error("quaternion (0, 0, 0, 0) has no direction");
+  (void)GivenRotation(q);
 }
 
 // q / |q| and qdot / |q|, from q and qdot scaled by the same power of two

@@ -86,6 +86,14 @@ AEROFRAME_EXT_INLINE Bounded<R> sqrt(const Bounded<R>& a) {
   const double e = mv * mv >= 4 * a.e && mv > 0 ? a.e / mv : std::sqrt(a.e);
   return {v, e + Bounded<R>::U * mv};
 }
+/// x 2^k, skipping the call where k = 0: exact, but for parts that fall
+/// below 2^-1022 (whose bits a double cannot hold at that scale).
+inline double times_pow2(double x, int k) { return k == 0 ? x : std::ldexp(x, k); }
+template <class R>
+AEROFRAME_EXT_INLINE Bounded<R> times_pow2(const Bounded<R>& x, int k) {
+  return {R(times_pow2(x.v.hi, k), times_pow2(x.v.lo, k)), times_pow2(x.e, k)};
+}
+
 /// x / 2, exactly: a power of two adds no rounding, so no bound of its own
 /// (U |x| there would be, for an angle of 1e40 degrees, 1e9 degrees of
 /// uncertainty).  Exact unless a part is subnormal.

@@ -207,16 +207,17 @@ int scale_of(const std::array<double, N>& x) {
   return m == 0 || (m >= 0x1p-400 && m <= 0x1p400) ? 0 : -std::ilogb(m);
 }
 
-/// x 2^k, skipping the call where k = 0.
-inline double times_pow2(double x, int k) { return k == 0 ? x : std::ldexp(x, k); }
+/// A quaternion's four components, each with its bound.
+template <class R>
+using Q4 = std::array<Bounded<R>, 4>;
 
 /// q / |q| for a quaternion (q0, q1, q2, q3) of any non-zero size, its
 /// sign kept: the components scaled by a power of two (exact), then
 /// divided by their norm.
 template <class R>
-AEROFRAME_EXT_INLINE std::array<Bounded<R>, 4> unit_quaternion(const std::array<double, 4>& q) {
+AEROFRAME_EXT_INLINE Q4<R> unit_quaternion(const std::array<double, 4>& q) {
   const int k = scale_of(q);
-  std::array<Bounded<R>, 4> x;
+  Q4<R> x;
   for (std::size_t i = 0; i < 4; ++i) x[i] = Bounded<R>(times_pow2(q[i], k));
   const Bounded<R> n = sqrt(((x[0] * x[0] + x[1] * x[1]) + x[2] * x[2]) + x[3] * x[3]);
   for (Bounded<R>& v : x) v = v / n;
