@@ -162,6 +162,7 @@ install(FILES
   src/aeroframe/representations.hpp
   src/aeroframe/given_rotation.hpp
   src/aeroframe/symbolic.hpp
+  src/aeroframe/units.hpp
   ${CMAKE_CURRENT_BINARY_DIR}/include/aeroframe/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aeroframe)
 set(AEROFRAME_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/aeroframe)

@@ -29,6 +29,7 @@ add_executable(unit_tests
   test_rates.cpp
   test_quaternion_rates.cpp
   test_forces.cpp
+  test_units.cpp
   test_umbrella.cpp)
 target_link_libraries(unit_tests PRIVATE aeroframe_io Catch2::Catch2)
 aeroframe_warnings(unit_tests)

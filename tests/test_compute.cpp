@@ -60,7 +60,7 @@ struct Run {
   RowData row;
   std::vector<double> rec;
   std::vector<char> present;
-  Run(Spec s, std::vector<SlotSource> src, Units u = {}, DescribeError d = {})
+  Run(Spec s, std::vector<SlotSource> src, UnitOptions u = {}, DescribeError d = {})
       : stage(std::move(s), std::move(src), u, std::move(d)) {
     row.value.assign(stage.inputs(), 0);
     row.present.assign(stage.inputs(), 1);
@@ -91,7 +91,7 @@ Spec shifted(Wrap wrap, double shift, bool optional = false) {
 }
 
 // The value of y for x = 0 with y = shift, wrapped as asked.
-double wrapped(Wrap wrap, double value, Units u = {}) {
+double wrapped(Wrap wrap, double value, UnitOptions u = {}) {
   Run r(shifted(wrap, value), rows(1), u);
   REQUIRE(r.apply({0}).empty());
   return r.out(0);
@@ -120,7 +120,7 @@ TEST_CASE("compute: degrees in and out by default, the record holds inputs then 
 
 TEST_CASE("compute: radians in: the kernel sees degrees, the record keeps the input", "[compute]") {
   auto seen = std::make_shared<Seen>();
-  Units u;
+  UnitOptions u;
   u.input_radians = true;
   Run r(pass_through(seen), rows(3), u);
   REQUIRE(r.apply({pi / 2, 1, 3}).empty());
@@ -138,7 +138,7 @@ TEST_CASE("compute: radians in: the kernel sees degrees, the record keeps the in
 
 TEST_CASE("compute: radians out, flags and plain values unconverted", "[compute]") {
   auto seen = std::make_shared<Seen>();
-  Units u;
+  UnitOptions u;
   u.output_radians = true;
   Run r(pass_through(seen), rows(3), u);
   REQUIRE(r.apply({90, 180, 3}).empty());
@@ -150,7 +150,7 @@ TEST_CASE("compute: radians out, flags and plain values unconverted", "[compute]
   CHECK(r.out(2) == 3);
   CHECK(r.out(3) == 1);
   // both sides: a round trip
-  Units both;
+  UnitOptions both;
   both.input_radians = both.output_radians = true;
   Run b(pass_through(seen), rows(3), both);
   REQUIRE(b.apply({0.25, -2, 3}).empty());
@@ -176,7 +176,7 @@ TEST_CASE("compute: limits with a slack of 1e-9 degrees", "[compute]") {
   CHECK(r.apply({45}).empty());  // and the next row is fine again
   CHECK(r.out_present(0));
 
-  Units u;
+  UnitOptions u;
   u.input_radians = true;
   Run rad(shifted(Wrap::none, 0), rows(1), u);
   CHECK(rad.apply({pi / 2}).empty());  // 90.00000000000001 degrees
@@ -201,7 +201,7 @@ TEST_CASE("compute: the range message names the field's own limit in radians", "
   const In x = s.input(limited_angle("x", 45));
   const Out y = s.output(angle("y"));
   s.kernel = [=](RowRef r) { r[y] = r[x]; };
-  Units u;
+  UnitOptions u;
   u.input_radians = true;
   Run r(s, rows(1), u);
   const std::string e = r.apply({1});
@@ -223,7 +223,7 @@ TEST_CASE("compute: wrapping to -180 < x <= 180 and headings", "[compute]") {
   // a heading is (-180, 180] unless --heading 360
   CHECK(wrapped(Wrap::heading, 190) == -170);
   CHECK(wrapped(Wrap::heading, -10) == -10);
-  Units h;
+  UnitOptions h;
   h.heading360 = true;
   CHECK(wrapped(Wrap::heading, -10, h) == 350);
   CHECK(wrapped(Wrap::heading, 190, h) == 190);
@@ -236,7 +236,7 @@ TEST_CASE("compute: wrapping to -180 < x <= 180 and headings", "[compute]") {
   CHECK(wrapped(Wrap::pm180, 190, h) == -170);
   CHECK(wrapped(Wrap::none, -10, h) == -10);
   // wrapped in degrees, then converted
-  Units rad;
+  UnitOptions rad;
   rad.output_radians = true;
   CHECK_THAT(wrapped(Wrap::pm180, 190, rad), WithinULP(-170 * pi / 180, 1));
   rad.heading360 = true;
@@ -258,7 +258,7 @@ TEST_CASE("compute: results that are not finite are errors, but an optional NaN"
     Run r(shifted(Wrap::none, bad, true), rows(1));
     CHECK(r.apply({0}) == "y: the result is not finite");
   }
-  Units h;
+  UnitOptions h;
   h.heading360 = true;
   Run heading(shifted(Wrap::heading, qnan, true), rows(1), h);
   CHECK(heading.apply({0}).empty());
@@ -286,7 +286,7 @@ TEST_CASE("compute: constants are written once by init, rows fill the rest", "[c
   CHECK(seen->a == 20);
   CHECK(seen->w == 7.5);
   // a constant is in the user's unit
-  Units u;
+  UnitOptions u;
   u.input_radians = true;
   std::vector<SlotSource> rad(3);
   rad[0] = {SlotSource::Kind::constant, 0.5};
@@ -358,4 +358,38 @@ TEST_CASE("compute: warnings are the flag outputs that have one", "[compute]") {
   CHECK(w[1].second == "the result was clipped");
   CHECK(Run(shifted(Wrap::none, 0), rows(1)).stage.warnings().empty());
   CHECK(r.stage.spec().outputs().size() == 4);
+}
+
+TEST_CASE("compute: a kernel that converts units itself sees the values as given, and its results stay", "[compute]") {
+  // x in, y = x out, and the units the kernel was given
+  auto seen_units = std::make_shared<aeroframe::Units>();
+  Spec s;
+  const In x = s.input(limited_angle("x", 90));
+  const Out y = s.output(angle("y", Wrap::heading));
+  s.kernel = [=](RowRef r) {
+    *seen_units = r.units();
+    r[y] = r[x];
+  };
+  s.units_inside = true;
+  UnitOptions u;
+  u.input_radians = true;
+  u.output_radians = true;
+  u.heading360 = true;
+  Run r(s, rows(1), u);
+  REQUIRE(r.apply({-1.5}).empty());
+  CHECK(r.out(0) == -1.5);  // not converted, not wrapped: the kernel returns it in range
+  CHECK(r.rec[0] == -1.5);
+  CHECK(seen_units->in == aeroframe::AngleUnit::radians);
+  CHECK(seen_units->out == aeroframe::AngleUnit::radians);
+  CHECK(seen_units->heading360);
+  // the range is checked in degrees all the same, and said in radians
+  CHECK(r.apply({1.6}) == "x: 1.6 is out of range: |x| must be at most pi/2 rad");
+  // without units_inside the kernel sees degrees and its units() are degrees
+  s.units_inside = false;
+  Run edge(s, rows(1), u);
+  REQUIRE(edge.apply({0.5}).empty());
+  CHECK(seen_units->in == aeroframe::AngleUnit::degrees);
+  CHECK(seen_units->out == aeroframe::AngleUnit::degrees);
+  CHECK_FALSE(seen_units->heading360);
+  CHECK_THAT(edge.out(0), WithinULP(0.5, 1));  // to degrees and back
 }

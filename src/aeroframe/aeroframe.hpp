@@ -14,6 +14,7 @@
 //   quaternion_rates.hpp the derivative of the attitude quaternion, and back
 //   forces.hpp           coefficient sets, the fin problem
 //   symbolic.hpp         transfer matrices as formulas
+//   units.hpp            degrees or radians, in and out
 //   version.hpp          the version string
 #pragma once
 
@@ -29,4 +30,5 @@
 #include "aeroframe/representations.hpp"
 #include "aeroframe/rotation.hpp"
 #include "aeroframe/symbolic.hpp"
+#include "aeroframe/units.hpp"
 #include "aeroframe/version.hpp"

@@ -7,12 +7,14 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
+#include <numbers>
 #include <string>
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
 #include "aeroframe/extended/rotation.hpp"
 #include "aeroframe/extended/rounding.hpp"
+#include "aeroframe/extended/units.hpp"
 #include "aeroframe/frames.hpp"
 #include "aeroframe/norm.hpp"
 #include "aeroframe/validate.hpp"
@@ -24,26 +26,27 @@ namespace {
 const Sequence zyx = Sequence::parse("zyx");
 
 
-void check(const Attitude& a) {
+// Each angle in the unit u (the message too).
+void check(const Attitude& a, AngleUnit u = AngleUnit::degrees) {
   detail::check_finite(a.psi, "psi");
-  detail::check_pitch(a.theta, "theta");
+  detail::check_pitch(a.theta, "theta", u);
   detail::check_finite(a.phi, "phi");
 }
 
-void check(const Incidence& i) {
+void check(const Incidence& i, AngleUnit u = AngleUnit::degrees) {
   detail::check_finite(i.alpha, "alpha");
-  detail::check_pitch(i.beta, "beta");
+  detail::check_pitch(i.beta, "beta", u);
 }
 
-void check(const Path& p) {
+void check(const Path& p, AngleUnit u) {
   detail::check_finite(p.chi, "chi");
-  detail::check_pitch(p.gamma, "gamma");
+  detail::check_pitch(p.gamma, "gamma", u);
   detail::check_finite(p.mu, "mu");
 }
 
-void check_direction(double chi, double gamma) {
+void check_direction(double chi, double gamma, AngleUnit u = AngleUnit::degrees) {
   detail::check_finite(chi, "chi");
-  detail::check_pitch(gamma, "gamma");
+  detail::check_pitch(gamma, "gamma", u);
 }
 
 void check(const Vec3& v, const char* x, const char* y, const char* z) {
@@ -60,10 +63,10 @@ template <class R>
 using B = extended::Bounded<R>;
 
 template <class R>
-extended::M3<R> incidence_T(const Incidence& i) {  // T_ba = Ty(alpha) Tz(-beta), written out
+extended::M3<R> incidence_T(const Incidence& i, AngleUnit u) {  // T_ba = Ty(alpha) Tz(-beta), written out
   B<R> sa, ca, sb, cb;
-  extended::sincosd(B<R>(i.alpha), sa, ca);
-  extended::sincosd(B<R>(i.beta), sb, cb);
+  extended::sincosd(extended::given<R>(i.alpha, u), sa, ca);
+  extended::sincosd(extended::given<R>(i.beta, u), sb, cb);
   extended::M3<R> M;
   M(0, 0) = ca * cb;
   M(0, 1) = -(ca * sb);
@@ -77,10 +80,25 @@ extended::M3<R> incidence_T(const Incidence& i) {  // T_ba = Ty(alpha) Tz(-beta)
   return M;
 }
 
+/// The zyx angles of M in units.out, the first a heading.
 template <class R>
-std::array<B<R>, 3> zyx_of(const extended::M3<R>& M, double tol) {
+std::array<B<R>, 3> zyx_of(const extended::M3<R>& M, double tol, const Units& units) {
   const auto e = extended::euler_angles<R>(M, zyx, GimbalPolicy::zero_last, tol);
-  return {e[0], e[1], e[2]};
+  return {extended::returned_heading(e[0], units), extended::returned(e[1], units.out),
+          extended::returned(e[2], units.out)};
+}
+
+/// The zyx matrix of three angles given in u.
+template <class R>
+extended::M3<R> zyx_matrix(double a1, double a2, double a3, AngleUnit u) {
+  using extended::given;
+  return extended::zyx_matrix<R>(given<R>(a1, u), given<R>(a2, u), given<R>(a3, u));
+}
+
+/// Three rounded angles, the first a heading, the others on the circle
+/// (or a pitch, which on_circle leaves as it is).
+std::array<double, 3> on_circles(const std::array<double, 3>& r, const Units& units) {
+  return {extended::on_heading(r[0], units), extended::on_circle(r[1], units.out), extended::on_circle(r[2], units.out)};
 }
 
 }  // namespace
@@ -130,16 +148,19 @@ std::array<double, 6> path_elements_bound(double eps) {
 
 }  // namespace
 
-Path path_from(const Attitude& att, const Incidence& inc, double tol) {
+Path path_from(const Attitude& att, const Incidence& inc, double tol, const Units& units) {
   // T_a0 = T_ab T_b0, and the path angles are its zyx sequence.  The batch
   // conversion's hot path forms only what those angles read
   // (path_elements); at gimbal lock the general extraction runs, which
   // needs the others.
-  check(att);
-  check(inc);
+  check(att, units.in);
+  check(inc, units.in);
   const auto r = extended::round_once<3>([&](auto zero) {
     using R = decltype(zero.v);
-    const std::array<B<R>, 5> angles{att.psi, att.theta, att.phi, inc.alpha, inc.beta};
+    using extended::given;
+    const AngleUnit u = units.in;
+    const std::array<B<R>, 5> angles{given<R>(att.psi, u), given<R>(att.theta, u), given<R>(att.phi, u),
+                                     given<R>(inc.alpha, u), given<R>(inc.beta, u)};
     std::array<B<R>, 5> s, c;
     extended::sincosd_n(angles, s, c);
     std::array<B<R>, 6> e;  // a00, a01, a02, a12, a22, lock
@@ -163,23 +184,28 @@ Path path_from(const Attitude& att, const Incidence& inc, double tol) {
     // one angle at a time: four lanes for three (atan2d_n) measured slower
     // here, the packing costing more than the lanes save
     if (extended::to_long_double(e[5].v) > tol)
-      return std::array<B<R>, 3>{atan2d(e[1], e[0]), atan2d(-e[2], e[5]), atan2d(e[3], e[4])};
-    return zyx_of<R>(extended::transpose(incidence_T<R>(inc)) * extended::zyx_matrix<R>(att.psi, att.theta, att.phi),
-                     tol);
+      return std::array<B<R>, 3>{extended::returned_heading(atan2d(e[1], e[0]), units),
+                                 extended::returned(atan2d(-e[2], e[5]), units.out),
+                                 extended::returned(atan2d(e[3], e[4]), units.out)};
+    return zyx_of<R>(
+        extended::transpose(incidence_T<R>(inc, u)) * zyx_matrix<R>(att.psi, att.theta, att.phi, u), tol, units);
   });
-  return {wrap180(r[0]), r[1] + 0.0, wrap180(r[2])};
+  const auto [chi, gamma, mu] = on_circles(r, units);
+  return {chi, gamma, mu};
 }
 
 namespace {
 
 #if AEROFRAME_EXT_LANES
 /// Four rows of path_from's first tier, one a lane (the FMA tier's
-/// kernels, extended/quick.hpp, and path_elements on Quick4).  decided[l]
-/// is false for a row whose results the bounds do not decide, or at
-/// gimbal lock: path_from takes those one by one.
+/// kernels, extended/quick.hpp, and path_elements on Quick4), the angles
+/// given in degrees and returned in units.out.  decided[l] is false for a
+/// row whose results the bounds do not decide, or at gimbal lock:
+/// path_from takes those one by one.
 [[gnu::flatten]] __attribute__((target("avx2,fma"))) void path_lanes(const Attitude* const att[4],
                                                                      const Incidence* const inc[4], double tol,
-                                                                     Path out[4], bool decided[4]) {
+                                                                     const Units& units, Path out[4],
+                                                                     bool decided[4]) {
   using extended::Quick4;
   using V4 = extended::lanes::V4;
   namespace ext = extended;
@@ -213,16 +239,25 @@ namespace {
     decided[l] = false;
     if (!(e[5].hi[l] + e[5].lo[l] > tol)) continue;  // gimbal lock
     const std::array<double, 6> bound = path_elements_bound(eps[l]);
+    // at atan2's branch cut (extended::on_branch_cut): one by one
+    if ((e[0].hi[l] < 0 && std::fabs(e[1].hi[l]) <= bound[1]) || (e[4].hi[l] < 0 && std::fabs(e[3].hi[l]) <= bound[3]))
+      continue;
     Q el[6];
     for (int k = 0; k < 6; ++k) el[k] = Q{ext::Quick<true>{e[k].hi[l], e[k].lo[l]}, bound[k]};
     const Q a[3] = {
-        Q{ext::Quick<true>{chi.a.hi[l], chi.a.lo[l]}, chi.e[l] + ext::quick::atan2_propagated(el[1], el[0])},
-        Q{ext::Quick<true>{gamma.a.hi[l], gamma.a.lo[l]}, gamma.e[l] + ext::quick::atan2_propagated(-el[2], el[5])},
-        Q{ext::Quick<true>{mu.a.hi[l], mu.a.lo[l]}, mu.e[l] + ext::quick::atan2_propagated(el[3], el[4])}};
-    double r[3];
+        ext::returned_heading(
+            Q{ext::Quick<true>{chi.a.hi[l], chi.a.lo[l]}, chi.e[l] + ext::quick::atan2_propagated(el[1], el[0])}, units),
+        ext::returned(
+            Q{ext::Quick<true>{gamma.a.hi[l], gamma.a.lo[l]}, gamma.e[l] + ext::quick::atan2_propagated(-el[2], el[5])},
+            units.out),
+        ext::returned(
+            Q{ext::Quick<true>{mu.a.hi[l], mu.a.lo[l]}, mu.e[l] + ext::quick::atan2_propagated(el[3], el[4])},
+            units.out)};
+    std::array<double, 3> r;
     if (!(ext::round_decided(a[0], r[0]) && ext::round_decided(a[1], r[1]) && ext::round_decided(a[2], r[2])))
       continue;
-    out[l] = {wrap180(r[0]), r[1] + 0.0, wrap180(r[2])};
+    const auto [chi_r, gamma_r, mu_r] = on_circles(r, units);
+    out[l] = {chi_r, gamma_r, mu_r};
     decided[l] = true;
   }
 }
@@ -232,7 +267,7 @@ namespace {
 }  // namespace
 
 void path_from(std::span<const Attitude> att, std::span<const Incidence> inc, std::span<Path> out,
-               std::span<std::optional<Error>> error, double tol) {
+               std::span<std::optional<Error>> error, double tol, const Units& units) {
   if (inc.size() != att.size() || out.size() != att.size() || error.size() != att.size())
     throw Error("path_from: the attitudes, incidences, paths and errors differ in number");
   std::size_t pending[4];
@@ -240,7 +275,7 @@ void path_from(std::span<const Attitude> att, std::span<const Incidence> inc, st
   // one row alone: the message, or the path
   auto one = [&](std::size_t i) {
     try {
-      out[i] = path_from(att[i], inc[i], tol);
+      out[i] = path_from(att[i], inc[i], tol, units);
     } catch (const Error& e) {
       error[i] = e;
     }
@@ -255,7 +290,8 @@ void path_from(std::span<const Attitude> att, std::span<const Incidence> inc, st
     Path p[4];
     bool decided[4] = {false, false, false, false};
 #if AEROFRAME_EXT_LANES
-    if (extended::tier::use_fma) path_lanes(a, b, tol, p, decided);
+    // the lanes reduce angles in degrees: radians go one by one
+    if (extended::tier::use_fma && units.in == AngleUnit::degrees) path_lanes(a, b, tol, units, p, decided);
 #endif
     for (int l = 0; l < n; ++l) {
       if (decided[l]) {
@@ -269,8 +305,8 @@ void path_from(std::span<const Attitude> att, std::span<const Incidence> inc, st
   for (std::size_t i = 0; i < att.size(); ++i) {
     error[i].reset();
     try {
-      check(att[i]);
-      check(inc[i]);
+      check(att[i], units.in);
+      check(inc[i], units.in);
     } catch (const Error& e) {
       error[i] = e;
       continue;
@@ -281,26 +317,28 @@ void path_from(std::span<const Attitude> att, std::span<const Incidence> inc, st
   if (n > 0) four();
 }
 
-Attitude attitude_from(const Path& path, const Incidence& inc, double tol) {
+Attitude attitude_from(const Path& path, const Incidence& inc, double tol, const Units& units) {
   // T_b0 = T_ba T_a0, with T_a0 of the same form as T_b0
-  check(path);
-  check(inc);
+  check(path, units.in);
+  check(inc, units.in);
   const auto r = extended::round_once<3>([&](auto zero) {
     using R = decltype(zero.v);
-    return zyx_of<R>(incidence_T<R>(inc) * extended::zyx_matrix<R>(path.chi, path.gamma, path.mu), tol);
+    const AngleUnit u = units.in;
+    return zyx_of<R>(incidence_T<R>(inc, u) * zyx_matrix<R>(path.chi, path.gamma, path.mu, u), tol, units);
   });
-  return {wrap180(r[0]), r[1] + 0.0, wrap180(r[2])};
+  const auto [psi, theta, phi] = on_circles(r, units);
+  return {psi, theta, phi};
 }
 
 namespace {
 
 /// alpha, beta and mu of an air velocity along the unit vector d (R0
 /// components) whose direction angles chi and gamma have the sines and
-/// cosines sc, cc, sg, cg, at the attitude att.
+/// cosines sc, cc, sg, cg, at the attitude att (in units.in), in units.out.
 template <class R>
 std::array<B<R>, 3> incidence_bank(const Attitude& att, const std::array<B<R>, 3>& d, const B<R>& sc, const B<R>& cc,
-                                   const B<R>& sg, const B<R>& cg, double tol) {
-  const extended::M3<R> T = extended::zyx_matrix<R>(att.psi, att.theta, att.phi);  // T_b0
+                                   const B<R>& sg, const B<R>& cg, double tol, const Units& units) {
+  const extended::M3<R> T = zyx_matrix<R>(att.psi, att.theta, att.phi, units.in);  // T_b0
   // x_a in Rb is T_b0 d, and (ca cb, sb, sa cb)
   B<R> xa[3];
   for (int i = 0; i < 3; ++i) xa[i] = (T(i, 0) * d[0] + T(i, 1) * d[1]) + T(i, 2) * d[2];
@@ -317,24 +355,26 @@ std::array<B<R>, 3> incidence_bank(const Attitude& att, const std::array<B<R>, 3
   for (int j = 0; j < 3; ++j) ya[j] = (col[0] * T(0, j) + col[1] * T(1, j)) + col[2] * T(2, j);
   const B<R> m11 = ya[1] * cc - ya[0] * sc;
   const B<R> m12 = (ya[0] * (sg * cc) + ya[1] * (sg * sc)) + ya[2] * cg;
-  return {atan2d(xa[2], xa[0]), atan2d(xa[1], cb), atan2d(m12, m11)};
+  using extended::returned;
+  return {returned(atan2d(xa[2], xa[0]), units.out), returned(atan2d(xa[1], cb), units.out),
+          returned(atan2d(m12, m11), units.out)};
 }
 
 }  // namespace
 
-IncidenceBank incidence_from(const Attitude& att, double chi, double gamma, double tol) {
-  check(att);
-  check_direction(chi, gamma);
+IncidenceBank incidence_from(const Attitude& att, double chi, double gamma, double tol, const Units& units) {
+  check(att, units.in);
+  check_direction(chi, gamma, units.in);
   const auto r = extended::round_once<3>([&](auto zero) {
     using R = decltype(zero.v);
     B<R> sc, cc, sg, cg;
-    extended::sincosd(B<R>(chi), sc, cc);
-    extended::sincosd(B<R>(gamma), sg, cg);
-    return incidence_bank<R>(att, {cg * cc, cg * sc, -sg}, sc, cc, sg, cg, tol);  // x_a in R0
+    extended::sincosd(extended::given<R>(chi, units.in), sc, cc);
+    extended::sincosd(extended::given<R>(gamma, units.in), sg, cg);
+    return incidence_bank<R>(att, {cg * cc, cg * sc, -sg}, sc, cc, sg, cg, tol, units);  // x_a in R0
   });
   IncidenceBank b{};
-  b.incidence = {r[0], r[1] + 0.0};
-  b.mu = r[2];
+  b.incidence = {extended::on_circle(r[0], units.out), r[1] + 0.0};
+  b.mu = extended::on_circle(r[2], units.out);
   return b;
 }
 
@@ -396,16 +436,17 @@ bool is_tiny(double angle) { return angle != 0 && std::fabs(angle) < tiny_angle;
 
 /// atan2d(y, x) where |y / x| is below 2^-990 (a tiny angle, or ±180 beside
 /// it), y = Y 2^-ky and x = X 2^-kx with Y, X double-double numbers of a few
-/// units (scaled components).  atan t = t to 2^-1900 here, so the angle is
-/// (Y / X) 180 / pi times 2^(kx - ky), formed in double-double and rounded
-/// once: to 53 bits, or to the subnormal grid of 2^-1074 where it falls
-/// there.  A result within 2^-100 of an ulp of a midpoint could round the
-/// wrong way; nothing checks it (README, Accuracy).
-double tiny_atan2d(extended::DoubleDouble Y, int ky, extended::DoubleDouble X, int kx) {
+/// units (scaled components), in the unit u.  atan t = t to 2^-1900 here,
+/// so the angle is (Y / X) 180 / pi times 2^(kx - ky) (no factor in
+/// radians), formed in double-double and rounded once: to 53 bits, or to
+/// the subnormal grid of 2^-1074 where it falls there.  A result within
+/// 2^-100 of an ulp of a midpoint could round the wrong way; nothing checks
+/// it (README, Accuracy).
+double tiny_atan2d(extended::DoubleDouble Y, int ky, extended::DoubleDouble X, int kx, AngleUnit u) {
   using extended::DoubleDouble;
-  if (X.hi < 0) return std::copysign(180.0, Y.hi);
+  if (X.hi < 0) return std::copysign(u == AngleUnit::radians ? std::numbers::pi : 180.0, Y.hi);
   const DoubleDouble deg(extended::tables::deg_per_rad.hi, extended::tables::deg_per_rad.lo);
-  const DoubleDouble A = (Y / X) * deg;
+  const DoubleDouble A = u == AngleUnit::radians ? Y / X : (Y / X) * deg;
   const int e = kx - ky;  // the angle is A 2^e
   if (std::ilogb(A.hi) + e >= -1022) return std::ldexp(A.hi + A.lo, e);
   // in units of 2^-1074 (exact: A is scaled up), rounded to an integer
@@ -440,7 +481,7 @@ double magnitude_of(const ExactVelocity& v, int k, double scaled_norm) {
 
 }  // namespace
 
-AirData air_data(const Vec3& uvw) {
+AirData air_data(const Vec3& uvw, const Units& units) {
   check(uvw, "u", "v", "w");
   if (uvw.x() == 0 && uvw.y() == 0 && uvw.z() == 0)
     throw Error("V = 0: alpha and beta are undefined without an air velocity");
@@ -453,8 +494,8 @@ AirData air_data(const Vec3& uvw) {
     using R = decltype(zero.v);
     const B<R> u = s.at<R>(0, k), v = s.at<R>(1, k), w = s.at<R>(2, k);
     const B<R> u1 = s.at<R>(0, kuw), w1 = s.at<R>(2, kuw);
-    return std::array<B<R>, 3>{sqrt((u * u + w * w) + v * v), atan2d(w1, u1),
-                               elevation(s, 1, false, sqrt(u1 * u1 + w1 * w1), kuw)};
+    return std::array<B<R>, 3>{sqrt((u * u + w * w) + v * v), extended::returned(atan2d(w1, u1), units.out),
+                               extended::returned(elevation(s, 1, false, sqrt(u1 * u1 + w1 * w1), kuw), units.out)};
   });
   const double V = magnitude_of(s, k, r[0]);
   if (!std::isfinite(V))
@@ -467,10 +508,10 @@ AirData air_data(const Vec3& uvw) {
     int kw, kv, ku = 0;
     const extended::DoubleDouble w = unit_scaled(uvw.z(), kw), v = unit_scaled(uvw.y(), kv);
     const extended::DoubleDouble u = uvw.x() != 0 ? unit_scaled(uvw.x(), ku) : extended::DoubleDouble(0.0);
-    if (is_tiny(alpha)) alpha = tiny_atan2d(w, kw, u, ku);
-    if (is_tiny(beta)) beta = tiny_atan2d(v, kv, horizontal(s, 0, 2, kuw), kuw);
+    if (is_tiny(alpha)) alpha = tiny_atan2d(w, kw, u, ku, units.out);
+    if (is_tiny(beta)) beta = tiny_atan2d(v, kv, horizontal(s, 0, 2, kuw), kuw, units.out);
   }
-  return {V, {alpha, beta + 0.0}};
+  return {V, {extended::on_circle(alpha, units.out), beta + 0.0}};
 }
 
 namespace {
@@ -502,14 +543,24 @@ B<R> norm3(const ExactVelocity& v, int k) {
 
 namespace {
 
-/// V, chi and gamma of an air velocity that air_velocity has checked.
-PathVelocity path_of(const ExactVelocity& air) {
+/// A tiny angle (tiny_atan2d) as a heading: with heading360 a negative one
+/// is 360 - tiny, whose nearest double is 360, the direction of 0; ±180 is
+/// 180 (±pi, pi).
+double tiny_heading(double a, const Units& units) {
+  if (!units.heading360 || !(a < 0)) return a;
+  return std::fabs(a) >= 1 ? -a : 0.0;
+}
+
+/// V, chi and gamma of an air velocity that air_velocity has checked, the
+/// angles in units.out.
+PathVelocity path_of(const ExactVelocity& air, const Units& units) {
   const int k = air.scale({0, 1, 2}), kh = air.scale({0, 1});
   // gamma = -asin(vd / V) = atan2(-vd, |(vn, ve)|)
   const auto r = extended::round_once<3>([&](auto zero) {
     using R = decltype(zero.v);
     const B<R> n = air.at<R>(0, kh), e = air.at<R>(1, kh);
-    return std::array<B<R>, 3>{norm3<R>(air, k), atan2d(e, n), elevation(air, 2, true, sqrt(n * n + e * e), kh)};
+    return std::array<B<R>, 3>{norm3<R>(air, k), extended::returned_heading(atan2d(e, n), units),
+                               extended::returned(elevation(air, 2, true, sqrt(n * n + e * e), kh), units.out)};
   });
   const double V = magnitude_of(air, k, r[0]);
   if (!std::isfinite(V))
@@ -519,25 +570,28 @@ PathVelocity path_of(const ExactVelocity& air) {
   double gamma = r[2] == 0 && air.hi[2] != 0 ? 0x1p-1074 : r[2];
   if (is_tiny(chi)) {
     const int ke = air.scale({1}), kn = air.scale({0});
-    chi = tiny_atan2d(air.at<extended::DoubleDouble>(1, ke).v, ke, air.at<extended::DoubleDouble>(0, kn).v, kn);
+    chi = tiny_heading(tiny_atan2d(air.at<extended::DoubleDouble>(1, ke).v, ke, air.at<extended::DoubleDouble>(0, kn).v,
+                                   kn, units.out),
+                       units);
   }
   if (is_tiny(gamma)) {
     const int kd = air.scale({2});
-    gamma = tiny_atan2d(-air.at<extended::DoubleDouble>(2, kd).v, kd, horizontal(air, 0, 1, kh), kh);
+    gamma = tiny_atan2d(-air.at<extended::DoubleDouble>(2, kd).v, kd, horizontal(air, 0, 1, kh), kh, units.out);
   }
-  return {V, chi, gamma + 0.0};
+  return {V, extended::on_heading(chi, units), gamma + 0.0};
 }
 
 }  // namespace
 
-PathVelocity path_from_velocity(const Vec3& ground_ned, const Vec3& wind_ned) {
-  return path_of(air_velocity(ground_ned, wind_ned));
+PathVelocity path_from_velocity(const Vec3& ground_ned, const Vec3& wind_ned, const Units& units) {
+  return path_of(air_velocity(ground_ned, wind_ned), units);
 }
 
-AirState all_from_ground_velocity(const Attitude& att, const Vec3& ground_ned, const Vec3& wind_ned, double tol) {
-  check(att);
+AirState all_from_ground_velocity(const Attitude& att, const Vec3& ground_ned, const Vec3& wind_ned, double tol,
+                                  const Units& units) {
+  check(att, units.in);
   const ExactVelocity air = air_velocity(ground_ned, wind_ned);
-  const PathVelocity pv = path_of(air);
+  const PathVelocity pv = path_of(air, units);
   const int k = air.scale({0, 1, 2}), kh = air.scale({0, 1});
   // alpha, beta and mu from the air velocity itself, not from the rounded
   // chi and gamma: d = air / V, cos chi = vn / h, sin chi = ve / h,
@@ -547,9 +601,10 @@ AirState all_from_ground_velocity(const Attitude& att, const Vec3& ground_ned, c
     const B<R> n = air.at<R>(0, k), e = air.at<R>(1, k), d = air.at<R>(2, k);
     const B<R> V = sqrt((n * n + e * e) + d * d), h = sqrt(n * n + e * e);
     const B<R> n1 = air.at<R>(0, kh), e1 = air.at<R>(1, kh), h1 = sqrt(n1 * n1 + e1 * e1);
-    return incidence_bank<R>(att, {n / V, e / V, d / V}, e1 / h1, n1 / h1, -d / V, h / V, tol);
+    return incidence_bank<R>(att, {n / V, e / V, d / V}, e1 / h1, n1 / h1, -d / V, h / V, tol, units);
   });
-  return {pv.V, {r[0], r[1] + 0.0}, {pv.chi, pv.gamma, r[2]}};
+  using extended::on_circle;
+  return {pv.V, {on_circle(r[0], units.out), r[1] + 0.0}, {pv.chi, pv.gamma, on_circle(r[2], units.out)}};
 }
 
 namespace {

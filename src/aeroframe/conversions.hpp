@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the aeroframe authors
 // Conversions between the attitude, incidence and path angle sets, and
-// from velocities (doc/conventions.md §3 and §4).  Angles in degrees.
+// from velocities (doc/conventions.md §3 and §4).  Angles in degrees, or
+// for the exact conversions in the units of their Units argument
+// (units.hpp): given in units.in, returned in units.out, each result the
+// double nearest the exact value in that unit.
 //
 // The exact conversions come from the matrices, T_a0 = T_ab T_b0 and its
 // siblings, so they hold at any attitude; the small-angle forms are the
@@ -9,7 +12,8 @@
 //
 // Every function checks its inputs: angles and velocities must be finite,
 // and |theta|, |gamma|, |beta| at most 90 degrees, with a slack of 1e-9
-// (pi/2 rad in degrees is 90.00000000000001).  An Error names the quantity.
+// (pi/2 rad in degrees is 90.00000000000001).  An Error names the quantity
+// (and, for a range, says the limit in units.in: "pi/2 rad").
 #pragma once
 
 #include <optional>
@@ -18,33 +22,39 @@
 #include "aeroframe/angles.hpp"
 #include "aeroframe/error.hpp"
 #include "aeroframe/rotation.hpp"
+#include "aeroframe/units.hpp"
 
 namespace aeroframe {
 
 /// Path angles from attitude and incidence: T_a0 = T_ab T_b0, read as the
 /// zyx sequence, correctly rounded (README, Accuracy).  At gamma = ±90°
 /// only chi ± mu is defined: mu is set to 0.
-/// @param att the attitude, degrees.  @param inc the incidence, degrees.
+/// @param att the attitude, units.in.  @param inc the incidence, units.in.
 /// @param tol gimbal lock is declared when cos gamma <= tol.
-/// @return chi, mu in (-180, 180], gamma in [-90, 90].
-/// @throws Error for a non-finite angle or |theta|, |beta| > 90.
-Path path_from(const Attitude& att, const Incidence& inc, double tol = 1e-9);
+/// @param units of att and inc, and of the result; with units.heading360
+///   chi is in [0, 360) degrees ([0, 2 pi) rad).
+/// @return chi, mu in (-180, 180], gamma in [-90, 90] (degrees; in radians
+///   (-pi, pi] and [-pi/2, pi/2]).
+/// @throws Error for a non-finite angle or |theta|, |beta| > 90 degrees.
+Path path_from(const Attitude& att, const Incidence& inc, double tol = 1e-9, const Units& units = {});
 
 /// path_from for many rows: out[i] = path_from(att[i], inc[i], tol), the
 /// same doubles, where error[i] is left empty; where path_from would throw,
 /// error[i] holds what it would throw and out[i] is untouched.  Four rows
 /// at a time go through the evaluation together (one a vector lane), which
-/// is what makes it faster than a loop of path_from.
+/// is what makes it faster than a loop of path_from (angles given in
+/// radians go one by one).
 /// @throws Error when the four spans differ in length.
 void path_from(std::span<const Attitude> att, std::span<const Incidence> inc, std::span<Path> out,
-               std::span<std::optional<Error>> error, double tol = 1e-9);
+               std::span<std::optional<Error>> error, double tol = 1e-9, const Units& units = {});
 
 /// Attitude from path and incidence: T_b0 = T_ba T_a0.  At theta = ±90°,
 /// phi is set to 0.
-/// @param path, inc degrees.  @param tol gimbal lock when cos theta <= tol.
-/// @return psi, phi in (-180, 180], theta in [-90, 90].
-/// @throws Error for a non-finite angle or |gamma|, |beta| > 90.
-Attitude attitude_from(const Path& path, const Incidence& inc, double tol = 1e-9);
+/// @param path, inc units.in.  @param tol gimbal lock when cos theta <= tol.
+/// @param units as for path_from (heading360: psi in [0, 360)).
+/// @return psi, phi in (-180, 180], theta in [-90, 90] (or in radians).
+/// @throws Error for a non-finite angle or |gamma|, |beta| > 90 degrees.
+Attitude attitude_from(const Path& path, const Incidence& inc, double tol = 1e-9, const Units& units = {});
 
 /// Incidence and bank from attitude and the direction of the air velocity
 /// (chi, gamma): x_a is known in R0, so x_a(Rb) = T_b0 x_a(R0) =
@@ -54,13 +64,15 @@ struct IncidenceBank {
   Incidence incidence;
   double mu;
 };
-/// @param att the attitude, degrees.  @param chi, gamma the direction of
-///   the air velocity, degrees, |gamma| <= 90.
+/// @param att the attitude, units.in.  @param chi, gamma the direction of
+///   the air velocity, units.in, |gamma| <= 90 degrees.
 /// @param tol alpha is undefined when cos beta <= tol.
-/// @return alpha, mu in [-180, 180], beta in [-90, 90].
+/// @param units as for path_from.
+/// @return alpha, mu in (-180, 180], beta in [-90, 90] (or in radians).
 /// @throws Error where alpha is undefined (x_a along y_b), for a non-finite
-///   angle or |theta|, |gamma| > 90.
-IncidenceBank incidence_from(const Attitude& att, double chi, double gamma, double tol = 1e-9);
+///   angle or |theta|, |gamma| > 90 degrees.
+IncidenceBank incidence_from(const Attitude& att, double chi, double gamma, double tol = 1e-9,
+                             const Units& units = {});
 
 /// Airspeed, alpha and beta from the air velocity in body axes (u, v, w):
 /// V = |(u, v, w)|, alpha = atan2(w, u), beta = asin(v / V).
@@ -72,12 +84,15 @@ struct AirData {
 /// (README, Accuracy), formed without overflow or underflow, so any finite
 /// components work: 1e-200, 1e155, 1e300 or subnormal alike.
 /// @param uvw (u, v, w), any unit of speed, finite, of any size.
-/// @return V in that unit; alpha in [-180, 180], beta in [-90, 90].
+/// @param units units.out is the unit of alpha and beta (units.in is not
+///   read: there is no angle to give).
+/// @return V in that unit; alpha in (-180, 180], beta in [-90, 90] (or in
+///   radians).
 /// @throws Error for V = 0, for u = w = 0 (the air velocity along y_b:
 ///   alpha undefined), for a non-finite component, and when V exceeds the
 ///   largest double (components near 1e308: "the air velocity is not
 ///   representable").
-AirData air_data(const Vec3& uvw);
+AirData air_data(const Vec3& uvw, const Units& units = {});
 
 /// Airspeed and path angles from the NED velocity of the air relative to
 /// the aircraft's ground velocity: air = ground - wind; chi = atan2(vE, vN),
@@ -90,12 +105,15 @@ struct PathVelocity {
 /// without overflow or underflow, as in air_data.
 /// @param ground_ned (vn, ve, vd), the ground velocity; @param wind_ned
 ///   (wn, we, wd), the wind; one unit of speed, finite, of any size.
-/// @return V in that unit; chi in [-180, 180], gamma in [-90, 90].
+/// @param units units.out is the unit of chi and gamma; with
+///   units.heading360 chi is in [0, 360) ([0, 2 pi)).
+/// @return V in that unit; chi in (-180, 180], gamma in [-90, 90] (or in
+///   radians).
 /// @throws Error for V = 0, for vertical flight (vN = vE = 0 relative to
 ///   the air: chi undefined), for a non-finite component, and when the air
 ///   velocity is not representable: a component of ground - wind (1e308 -
 ///   (-1e308)) or V exceeds the largest double.
-PathVelocity path_from_velocity(const Vec3& ground_ned, const Vec3& wind_ned = Vec3::Zero());
+PathVelocity path_from_velocity(const Vec3& ground_ned, const Vec3& wind_ned = Vec3::Zero(), const Units& units = {});
 
 /// Everything a ground velocity, a wind and an attitude fix: V, chi and
 /// gamma by path_from_velocity, then alpha, beta and mu as incidence_from
@@ -106,12 +124,13 @@ struct AirState {
   Incidence incidence;  ///< alpha, beta
   Path path;            ///< chi, gamma (of the air velocity), mu
 };
-/// @param att the attitude, degrees.  @param ground_ned, wind_ned as for
+/// @param att the attitude, units.in.  @param ground_ned, wind_ned as for
 ///   path_from_velocity.  @param tol as for incidence_from.
-/// @return V, alpha, beta, chi, gamma, mu.
+/// @param units as for path_from.
+/// @return V, alpha, beta, chi, gamma, mu (the angles in units.out).
 /// @throws Error as path_from_velocity and incidence_from do.
 AirState all_from_ground_velocity(const Attitude& att, const Vec3& ground_ned, const Vec3& wind_ned = Vec3::Zero(),
-                                  double tol = 1e-9);
+                                  double tol = 1e-9, const Units& units = {});
 
 /// The slides' small-angle forms (alpha, beta, theta small; degrees):
 ///   chi   ~ psi + beta cos phi - alpha sin phi

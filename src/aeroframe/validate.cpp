@@ -26,10 +26,11 @@ std::string shortest(double x) {
 
 void throw_not_finite(const char* name) { throw Error(std::string(name) + " is not a finite number"); }
 
-void throw_out_of_range(const char* name, double value) {
+void throw_out_of_range(const char* name, double value, AngleUnit unit) {
   if (!std::isfinite(value)) throw_not_finite(name);
   const std::string n(name);
-  throw Error(n + " = " + shortest(value) + " is out of range: |" + n + "| must be at most 90 degrees");
+  throw Error(n + " = " + shortest(value) + " is out of range: |" + n + "| must be at most " +
+              (unit == AngleUnit::radians ? "pi/2 rad" : "90 degrees"));
 }
 
 }  // namespace aeroframe::detail

@@ -9,6 +9,8 @@
 
 #include <cmath>
 
+#include "aeroframe/units.hpp"
+
 namespace aeroframe::detail {
 
 /// The largest |theta|, |gamma|, |beta| accepted, in degrees: 90 and a slack
@@ -16,7 +18,7 @@ namespace aeroframe::detail {
 inline constexpr double max_pitch = 90 + 1e-9;
 
 [[noreturn]] void throw_not_finite(const char* name);
-[[noreturn]] void throw_out_of_range(const char* name, double value);
+[[noreturn]] void throw_out_of_range(const char* name, double value, AngleUnit unit = AngleUnit::degrees);
 
 /// Throws Error "NAME is not a finite number" for NaN and ±inf.
 inline void check_finite(double x, const char* name) {
@@ -24,11 +26,11 @@ inline void check_finite(double x, const char* name) {
 }
 
 /// Throws Error for a non-finite x, and for |x| > 90 degrees (+1e-9): the
-/// limit of theta, gamma and beta.
-inline void check_pitch(double x, const char* name) {
-  if (!(std::fabs(x) <= max_pitch)) {
+/// limit of theta, gamma and beta.  x is in `unit`, and so is the message.
+inline void check_pitch(double x, const char* name, AngleUnit unit = AngleUnit::degrees) {
+  if (!(std::fabs(degrees_of(x, unit)) <= max_pitch)) {
     if (std::isnan(x)) throw_not_finite(name);
-    throw_out_of_range(name, x);
+    throw_out_of_range(name, x, unit);
   }
 }
 

@@ -35,9 +35,10 @@ io::Spec to_path(const io::Known& known, Approximation mode, double tol) {
     }
     const PathOut out(s);
     io::Spec spec = approximated(
-        s, [=](io::RowRef r) { out(r, path_from(att(r), inc(r), tol)); },
+        s, [=](io::RowRef r) { out(r, path_from(att(r), inc(r), tol, r.units())); },
         [=](io::RowRef r) { out(r, path_from_approx(att(r), inc(r))); }, mode);
     if (mode == Approximation::exact) {
+      spec.units_inside = true;  // the small-angle forms take degrees: --approx and --compare do not
       // the library's batch form: the same doubles, four rows a time
       spec.batch = [=](std::span<const io::RowRef> rows, std::span<std::optional<Error>> errors) {
         thread_local std::vector<Attitude> a;
@@ -50,7 +51,7 @@ io::Spec to_path(const io::Known& known, Approximation mode, double tol) {
           b.push_back(inc(r));
         }
         p.resize(rows.size());
-        path_from(a, b, p, errors, tol);
+        path_from(a, b, p, errors, tol, rows.empty() ? Units{} : rows[0].units());
         for (std::size_t i = 0; i < rows.size(); ++i)
           if (!errors[i]) out(rows[i], p[i]);
       };
@@ -66,9 +67,10 @@ io::Spec to_path(const io::Known& known, Approximation mode, double tol) {
     const VectorIn air_wind(s, wind, &known);
     const io::Out V = s.output(io::plain("V")), chi = s.output(angle_out("chi")), gamma = s.output(angle_out("gamma"));
     s.kernel = [=](io::RowRef r) {
-      const PathVelocity pv = path_from_velocity(ground(r), w ? air_wind(r) : Vec3::Zero());
+      const PathVelocity pv = path_from_velocity(ground(r), w ? air_wind(r) : Vec3::Zero(), r.units());
       r[V] = pv.V, r[chi] = pv.chi, r[gamma] = pv.gamma;
     };
+    s.units_inside = true;
     return s;
   }
   io::throw_missing("angles --to path", {{"psi", "theta", "phi", "alpha", "beta"}, ned_velocity}, known,
@@ -89,7 +91,8 @@ io::Spec to_attitude(const io::Known& known, Approximation mode, double tol) {
     return s;
   }
   const AttitudeOut out(s);
-  s.kernel = [=](io::RowRef r) { out(r, attitude_from(path(r), inc(r), tol)); };
+  s.kernel = [=](io::RowRef r) { out(r, attitude_from(path(r), inc(r), tol, r.units())); };
+  s.units_inside = true;
   return s;
 }
 
@@ -106,10 +109,12 @@ io::Spec to_incidence(const io::Known& known, Approximation mode, double tol) {
       r[alpha] = ib.incidence.alpha, r[beta] = ib.incidence.beta;
       if (mu_out) r[*mu_out] = ib.mu;
     };
+    // the small-angle forms, and transfer() for a given mu, take degrees
+    s.units_inside = mode == Approximation::exact && !mu;
     return approximated(
         s,
         [=](io::RowRef r) {
-          const IncidenceBank ib = incidence_from(att(r), r[chi], r[gamma], tol);
+          const IncidenceBank ib = incidence_from(att(r), r[chi], r[gamma], tol, r.units());
           if (mu) check_loop(att(r), {r[chi], r[gamma], r[*mu]}, ib.incidence, tol);
           write(r, ib);
         },
@@ -122,9 +127,10 @@ io::Spec to_incidence(const io::Known& known, Approximation mode, double tol) {
     const VectorIn uvw(s, body_velocity);
     const io::Out V = s.output(io::plain("V")), alpha = s.output(angle_out("alpha")), beta = s.output(angle_out("beta"));
     s.kernel = [=](io::RowRef r) {
-      const AirData d = air_data(uvw(r));
+      const AirData d = air_data(uvw(r), r.units());
       r[V] = d.V, r[alpha] = d.incidence.alpha, r[beta] = d.incidence.beta;
     };
+    s.units_inside = true;
     return s;
   }
   io::throw_missing("angles --to incidence", {{"psi", "theta", "phi", "chi", "gamma"}, body_velocity}, known);
@@ -143,10 +149,11 @@ io::Spec to_all(const io::Known& known, Approximation mode, double tol) {
   const io::Out V = s.output(io::plain("V")), alpha = s.output(angle_out("alpha")), beta = s.output(angle_out("beta"));
   const PathOut path(s);
   s.kernel = [=](io::RowRef r) {
-    const AirState a = all_from_ground_velocity(att(r), ground(r), w ? air_wind(r) : Vec3::Zero(), tol);
+    const AirState a = all_from_ground_velocity(att(r), ground(r), w ? air_wind(r) : Vec3::Zero(), tol, r.units());
     r[V] = a.V, r[alpha] = a.incidence.alpha, r[beta] = a.incidence.beta;
     path(r, a.path);
   };
+  s.units_inside = true;
   return s;
 }
 

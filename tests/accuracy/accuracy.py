@@ -573,6 +573,58 @@ COMMANDS = [
      ["V", "alpha", "beta", "chi", "gamma", "mu"], {"alpha", "beta", "chi", "gamma", "mu"}, make_att_velocities, ref_all),
 ]
 
+# ---- the same commands with angles in radians, and headings in [0, 360)
+
+ANGLE_COLUMNS = {"psi", "theta", "phi", "chi", "gamma", "mu", "alpha", "beta"}
+HEADINGS = {"psi", "chi"}
+
+
+def in_units(entry, flags):
+    """The command of `entry` run with `flags` (--units rad, --input-units
+    rad, --output-units rad, --heading 360): its angle inputs are the
+    doubles nearest the radian values of the degree rows it makes, and the
+    reference takes those doubles exactly (x 180 / pi) and returns its
+    angles in the output unit."""
+    name, argv, columns, outputs, angular, make, ref = entry[:7]
+    rad_in = "--units rad" in flags or "--input-units rad" in flags
+    rad_out = "--units rad" in flags or "--output-units rad" in flags
+    units = {"in": "rad" if rad_in else "deg", "out": "rad" if rad_out else "deg", "h360": "--heading 360" in flags,
+             "base": name}
+    idx = [i for i, c in enumerate(columns) if c in ANGLE_COLUMNS]
+
+    def make_u(kind, rng):
+        r = make(kind, rng)
+        return [float(rad(v)) if rad_in and i in idx else v for i, v in enumerate(r)]
+
+    def ref_u(r):
+        return ref([deg(v) if rad_in and i in idx else v for i, v in enumerate(r)])
+
+    return (f"{name} {flags}", argv + flags.split(), columns, outputs, angular, make_u, ref_u, units)
+
+
+def wrapped_reference(x, col, units):
+    """The reference angle x (degrees) in the tool's range and unit: (-180,
+    180], or [0, 360) for a heading with --heading 360; radians with
+    --units rad (-pi, pi], [0, 2 pi)."""
+    if col in HEADINGS and units["h360"]:
+        x = x - 360 * mp.floor(x / 360)
+    elif not -180 < x <= 180:
+        x = x - 360 * mp.floor((x + 180) / 360)
+        if x == -180:
+            x = mpf(180)
+    return rad(x) if units["out"] == "rad" else x
+
+
+DEGREES = {"in": "deg", "out": "deg", "h360": False}
+COMMANDS = [c + (dict(DEGREES, base=c[0]),) for c in COMMANDS]
+COMMANDS += [in_units(c, flags) for c in COMMANDS
+             if c[0] in ("angles --to path", "angles --to attitude", "angles --to incidence")
+             for flags in ("--units rad", "--input-units rad", "--heading 360", "--units rad --heading 360")]
+COMMANDS += [in_units(c, flags) for c in COMMANDS
+             if c[0] in ("angles --to incidence (u v w)", "angles --to path (velocities)", "angles --to all")
+             for flags in ("--units rad", "--heading 360")]
+
+
 # commands whose tiny results are true values (a velocity's small component),
 # not cancellations: their references are not taken as 0 below 1e-40
 EXACT_ZEROS_ONLY = {"angles --to incidence (u v w)", "angles --to path (velocities)", "fin",
@@ -583,10 +635,12 @@ NO_SNAP = EXACT_ZEROS_ONLY | {"matrix --axis-angle --as matrix,quat,rotvec,euler
                               "matrix --rotvec --as matrix,quat,axis-angle,euler:zyx"}
 
 
-def singular(name, row):
+def singular(name, row, units=DEGREES):
     """Whether a row is within 1e-6 degrees of a pitch singularity (theta,
     gamma or beta at ±90), where results lie on a steep slope."""
-    return any(k in row and abs(abs(float(row[k])) - 90) <= 1e-6 for k in ("theta", "gamma", "beta"))
+    def degrees(v):
+        return float(deg(mpf(v))) if units["in"] == "rad" else float(v)
+    return any(k in row and row[k] != "" and abs(abs(degrees(row[k])) - 90) <= 1e-6 for k in ("theta", "gamma", "beta"))
 
 
 def nearest_double(x):
@@ -601,6 +655,17 @@ def nearest_double(x):
     if abs(x - m) <= mpf("1e-40") * abs(x):
         return d if (struct.unpack("<q", struct.pack("<d", d))[0] & 1) == 0 else n
     return d
+
+
+def near_midpoint(x):
+    """Whether x is within 1e-28 (relative) of a midpoint between two doubles."""
+    d = float(x)
+    n = math.nextafter(d, math.inf if x > d else -math.inf)
+    return abs(x - (mpf(d) + mpf(n)) / 2) <= mpf("1e-28") * abs(x)
+
+
+def period(units):
+    return 2 * pi if units["out"] == "rad" else mpf(360)
 
 
 def ulp(x):
@@ -629,14 +694,15 @@ def main():
     args = ap.parse_args()
     rng = random.Random(20261215)
     failures = 0
-    lines = ["| command | outputs | correctly rounded | deep cancellations (largest ulp) | near-midpoints at ±90 | "
+    lines = ["| command | outputs | correctly rounded | deep cancellations (largest ulp) | near a midpoint or ±90 | "
              "others | largest error apart from deep cancellations (ulp; degrees) |",
              "|---|---|---|---|---|---|---|"]
-    for name, argv, columns, outputs, angular, make, ref in COMMANDS:
+    for name, argv, columns, outputs, angular, make, ref, units in COMMANDS:
         if args.only and args.only not in name:
             continue
         rows = rows_of(rng, args.rows, make)
         got = run(args.tool, argv, columns, rows, outputs)
+        base = units["base"]  # the command without its unit flags, for the sets above
         n = right = errors = deep = near = others = 0
         worst_ulp = worst_deg = worst_deep = 0.0
         for r, g in zip(rows, got):
@@ -664,22 +730,20 @@ def main():
                     failures += 1
                     continue
                 is_angle = angular is True or (angular and col in angular)
-                if abs(x) < mpf("1e-40") and name not in NO_SNAP:
+                if abs(x) < mpf("1e-40") and base not in NO_SNAP:
                     x = mpf(0)
-                if is_angle and not -180 < x <= 180:  # the tool wraps its angles into (-180, 180]
-                    x = x - 360 * mp.floor((x + 180) / 360)
-                    if x == -180:
-                        x = mpf(180)
+                if is_angle:  # the tool wraps its angles into (-180, 180] (units, --heading)
+                    x = wrapped_reference(x, col, units)
                 want = nearest_double(x)
-                if is_angle and want == -180.0:
-                    want = 180.0
+                if is_angle and units["out"] == "deg" and want == (360.0 if col in HEADINGS and units["h360"] else -180.0):
+                    want = 0.0 if want == 360.0 else 180.0  # rounded to the range's open end: the same direction
                 have = float(g[col])
                 n += 1
                 if have == want:
                     right += 1
                     continue
                 err = abs(mpf(have) - x)
-                if abs(x) < mpf("1e-6") and err <= mpf("1e-28") and name not in EXACT_ZEROS_ONLY:
+                if abs(x) < mpf("1e-6") and err <= mpf("1e-28") and base not in EXACT_ZEROS_ONLY:
                     # a cancellation far below its terms (T_b0 m21 of 1e-18 at theta =
                     # 89.9999999 from terms of 0.5): double-double's 106 bits are the
                     # last tier; within 2^-100 of the terms, counted apart
@@ -688,15 +752,33 @@ def main():
                         print(f"  deep: {name}: {dict(zip(columns, r))} {col} = {g[col]}, exact {mp.nstr(x, 25)}")
                     worst_deep = max(worst_deep, float(err / ulp(want)))
                     continue
-                if err <= mpf("0.5000001") * ulp(want) and singular(name, dict(zip(columns, r))):
+                half = (period(units) / 2) if is_angle else None
+                if half is not None and abs(abs(have) - float(half)) < 1e-15 and abs(abs(x) - half) <= mpf("1e-28") \
+                        and (have > 0) != (x > 0):
+                    # -180 printed as 180 (-pi as pi): an atan2 whose y cancelled beside a
+                    # negative x, y below double-double's reach (1e-62 of terms near 1),
+                    # taken as 0 (extended::on_branch_cut): a deep cancellation too
+                    deep += 1
+                    if args.show_deep and deep <= 10:
+                        print(f"  deep (branch cut): {name}: {dict(zip(columns, r))} {col} = {g[col]}, exact {mp.nstr(x, 25)}")
+                    continue
+                at_90 = singular(name, dict(zip(columns, r)), units) or \
+                    singular(name, {c: g[c] for c in outputs}, {"in": units["out"]})
+                if (err <= mpf("0.5000001") * ulp(want) and (at_90 or near_midpoint(x))) or \
+                        (err <= ulp(want) and at_90 and units["in"] == "rad"):
                     # the neighbour of a result within 1e-7 ulp of a midpoint, at the
-                    # pitch singularity: double-double cannot tell it from the midpoint
-                    # there (README, Accuracy: a third tier's case); counted apart
+                    # pitch singularity, or within 1e-28 of one anywhere (a difference
+                    # of two doubles that is a midpoint, moved by a term of 1e-32):
+                    # double-double cannot tell it from the midpoint (README,
+                    # Accuracy: a third tier's case); and with angles given in
+                    # radians (irrational in degrees, so every element carries a
+                    # bound of 1e-30) a result 1 ulp off within 1e-6 degrees of ±90,
+                    # where 1 / cos amplifies that bound past an ulp; counted apart
                     near += 1
                     print(f"  near-midpoint: {name}: {dict(zip(columns, r))} {col} = {g[col]}, correctly rounded {want!r}")
                     worst_ulp = max(worst_ulp, float(err / ulp(want)))
                     if is_angle:
-                        worst_deg = max(worst_deg, float(err))
+                        worst_deg = max(worst_deg, float(deg(err) if units["out"] == "rad" else err))
                     continue
                 if failures < 20:
                     print(f"  {name}: {dict(zip(columns, r))} {col} = {g[col]}, correctly rounded {want!r} ({mp.nstr(x, 25)})")
@@ -704,7 +786,7 @@ def main():
                 others += 1
                 worst_ulp = max(worst_ulp, float(err / ulp(want)))
                 if is_angle:
-                    worst_deg = max(worst_deg, float(err))
+                    worst_deg = max(worst_deg, float(deg(err) if units["out"] == "rad" else err))
         if errors > len(rows) // 100:
             sys.exit(f"{name}: {errors} of {len(rows)} rows were errors: the inputs are not in the domain")
         frac = right / n if n else 0

@@ -155,3 +155,21 @@ $ aeroframe angles --to path --input flight.ndjson --precision 6
 2> aeroframe: line 2: missing key beta
 2> aeroframe: line 3: alpha: expected a number, got a string
 [1]
+
+# Radians are converted inside the evaluation, not at the edge: with no
+# incidence the path is the attitude, to the last bit, and chi is the
+# double nearest the exact value (the edge's conversion gave
+# 0.17655253801915835 and mu 1.3906933141552247).
+$ aeroframe angles --to path --psi 0.73741 --theta 0.725361 --phi 1.771161 --alpha 0 --beta 0 --units rad -f csv
+psi,theta,phi,alpha,beta,chi,gamma,mu
+0.73741,0.725361,1.771161,0,0,0.73741,0.725361,1.771161
+
+$ aeroframe angles --to path --psi 0.73741 --theta 0.725361 --phi 1.771161 --alpha 0.44245 --beta 0.143939 --units rad -f csv --fields chi,gamma,mu
+chi,gamma,mu
+0.17655253801915832,0.5838513681777527,1.3906933141552245
+
+# --heading 360 wraps chi before it is rounded (wrapping the rounded
+# -98.02419426076403 gave 261.97580573923597).
+$ aeroframe angles --to path --psi -90.972965 --theta -23.469777 --phi 164.552782 --alpha -0.520907 --beta 6.73896 --heading 360 -f csv --fields chi
+chi
+261.9758057392359

@@ -21,6 +21,7 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "aeroframe/extended/double_double.hpp"
 
@@ -100,6 +101,20 @@ AEROFRAME_EXT_INLINE Bounded<R> times_pow2(const Bounded<R>& x, int k) {
 template <class R>
 AEROFRAME_EXT_INLINE Bounded<R> halved(const Bounded<R>& x) {
   return {x.v * R(0.5), x.e * 0.5};
+}
+/// atan2 at its branch cut, x < 0 and y within its bound of 0, where the
+/// bound of `angle` does not cover the jump between -180 and 180 (in
+/// degrees the two are one double once wrapped, but in radians -pi and pi
+/// are two).  A y of ±0, and in the last tier (DoubleDouble) a y within
+/// its bound of 0 (a cancellation, 0 as far as the evaluation can tell),
+/// gives +180 degrees, the end of (-180, 180] that y = +0 gives.  In the
+/// first tier the angle is left undecided (an infinite bound): the second,
+/// whose bounds are tighter, may know the sign of y.
+template <class R>
+AEROFRAME_EXT_INLINE Bounded<R> on_branch_cut(const Bounded<R>& y, const Bounded<R>& x, const Bounded<R>& angle) {
+  if (!(x.v < R(0) && magnitude(y.v) <= y.e)) return angle;
+  if (y.e == 0 || std::is_same_v<R, DoubleDouble>) return {R(180.0), angle.e};
+  return {angle.v, std::numeric_limits<double>::infinity()};
 }
 template <class R>
 AEROFRAME_EXT_INLINE Bounded<R> abs(const Bounded<R>& a) {

@@ -415,7 +415,7 @@ AEROFRAME_EXT_INLINE void sincosd4(const Bounded<Quick<Fma>>* x, Bounded<Quick<F
 template <bool Fma>
 AEROFRAME_EXT_INLINE Bounded<Quick<Fma>> atan2d(const Bounded<Quick<Fma>>& y, const Bounded<Quick<Fma>>& x) {
   const quick::Angle<double> r = quick::atan2_lanes<Fma>(y.v.hi, y.v.lo, x.v.hi, x.v.lo);
-  return {Quick<Fma>{r.a.hi, r.a.lo}, r.e + quick::atan2_propagated(y, x)};
+  return on_branch_cut(y, x, {Quick<Fma>{r.a.hi, r.a.lo}, r.e + quick::atan2_propagated(y, x)});
 }
 
 #if AEROFRAME_EXT_LANES
@@ -432,7 +432,8 @@ AEROFRAME_EXT_INLINE void atan2d4(const Bounded<Quick<Fma>>* y, const Bounded<Qu
     xl[i] = x[i].v.lo;
   }
   const quick::Angle<V4> r = quick::atan2_lanes<Fma>(yh, yl, xh, xl);
-  for (int i = 0; i < count; ++i) out[i] = {Quick<Fma>{r.a.hi[i], r.a.lo[i]}, r.e[i] + quick::atan2_propagated(y[i], x[i])};
+  for (int i = 0; i < count; ++i)
+    out[i] = on_branch_cut(y[i], x[i], {Quick<Fma>{r.a.hi[i], r.a.lo[i]}, r.e[i] + quick::atan2_propagated(y[i], x[i])});
 }
 
 #endif  // AEROFRAME_EXT_LANES

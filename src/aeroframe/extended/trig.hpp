@@ -159,7 +159,7 @@ Bounded<R> atan2d(const Bounded<R>& y, const Bounded<R>& x) {
     e += D > 0 ? (mx * y.e + my * x.e) / D * 57.295779513082321 * (1 + 8 * U)
                : std::numeric_limits<double>::infinity();
   }
-  return {kernel::no_minus_zero(ang), e};
+  return on_branch_cut(y, x, {kernel::no_minus_zero(ang), e});
 }
 
 /// asin in degrees, through atan2d (accurate near ±1).
@@ -176,6 +176,14 @@ template <class R>
 Bounded<R> radians(const Bounded<R>& x) {
   const Bounded<R> per_degree(R(tables::rad_per_deg.hi, tables::rad_per_deg.lo), 0x1p-114);
   return x * per_degree;
+}
+
+/// x radians in degrees: x times 180 / pi, whose pair is within 2^-101
+/// of it (tables::deg_per_rad).
+template <class R>
+Bounded<R> degrees(const Bounded<R>& x) {
+  const Bounded<R> per_radian(R(tables::deg_per_rad.hi, tables::deg_per_rad.lo), 0x1p-101);
+  return x * per_radian;
 }
 
 /// N sines and cosines (quick.hpp takes the first tier's four at a time).

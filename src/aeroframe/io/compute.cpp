@@ -15,10 +15,15 @@ namespace {
 bool angular(Unit u) { return u == Unit::angle || u == Unit::rate; }
 }  // namespace
 
-ComputeStage::ComputeStage(Spec spec, std::vector<SlotSource> sources, const Units& units, DescribeError describe)
+ComputeStage::ComputeStage(Spec spec, std::vector<SlotSource> sources, const UnitOptions& units, DescribeError describe)
     : spec_(std::move(spec)), sources_(std::move(sources)), nin_(spec_.inputs().size()),
       nout_(spec_.outputs().size()), input_radians_(units.input_radians), heading360_(units.heading360),
       precision_(units.precision), describe_(std::move(describe)) {
+  if (spec_.units_inside) {
+    kernel_units_.in = units.input_radians ? AngleUnit::radians : AngleUnit::degrees;
+    kernel_units_.out = units.output_radians ? AngleUnit::radians : AngleUnit::degrees;
+    kernel_units_.heading360 = units.heading360;
+  }
   in_.assign(nin_, 0.0);
   for (std::size_t k = 0; k < nin_; ++k)
     if (sources_[k].kind == SlotSource::Kind::row) row_slots_.push_back(k);
@@ -32,7 +37,9 @@ ComputeStage::ComputeStage(Spec spec, std::vector<SlotSource> sources, const Uni
   for (std::size_t k = 0; k < nout_; ++k) {
     const Field& f = spec_.outputs()[k];
     out_wrap_.push_back(f.wrap == Wrap::heading && !heading360_ ? Wrap::pm180 : f.wrap);
-    out_scale_.push_back(units.output_radians && angular(f.unit) ? degree : 1.0);
+    const bool radians = units.output_radians && angular(f.unit);
+    out_scale_.push_back(radians && !spec_.units_inside ? degree : 1.0);
+    out_degrees_.push_back(!radians);
     if (f.unit == Unit::flag && !f.warning.empty()) warnings_.emplace_back(k, f.warning);
   }
 }
@@ -55,8 +62,9 @@ void ComputeStage::init(double* rec, char* present) const {
   }
 }
 
-// The row's values into its record, checked against their limits, and
-// into `in` in degrees.  False (row.error set) when it cannot be computed.
+// The row's values into its record, checked against their limits (in
+// degrees), and into `in`: in degrees, or as given for a kernel that
+// converts (units_inside).  False (row.error set) when it cannot be computed.
 bool ComputeStage::begin(RowData& row, double* rec, char* present, double* in) {
   for (const std::size_t s : row_slots_) {
     rec[s] = row.value[s];
@@ -64,8 +72,9 @@ bool ComputeStage::begin(RowData& row, double* rec, char* present, double* in) {
   }
   if (!row.error.empty()) return false;
   for (std::size_t s = 0; s < nin_; ++s) {
-    in[s] = in_rad_[s] ? to_degrees(rec[s]) : rec[s];
-    if (!(std::fabs(in[s]) <= in_limit_[s])) {
+    const double deg = in_rad_[s] ? to_degrees(rec[s]) : rec[s];
+    in[s] = spec_.units_inside ? rec[s] : deg;
+    if (!(std::fabs(deg) <= in_limit_[s])) {
       const Field& f = spec_.inputs()[s];
       row.error = fmt::format("{}: {} is out of range: |{}| must be at most {}", f.name, rec[s], f.name,
                               !input_radians_   ? fmt::format("{} degrees", f.limit)
@@ -77,16 +86,19 @@ bool ComputeStage::begin(RowData& row, double* rec, char* present, double* in) {
   return true;
 }
 
-// A computed row's outputs into its record: wrapped, rounded in range,
-// scaled to the output unit.  Throws Error for a result that is not finite.
+// A computed row's outputs into its record: wrapped (a kernel that converts
+// units returns them in range already), rounded in range (degrees), scaled
+// to the output unit.  Throws Error for a result that is not finite.
 void ComputeStage::end(double* rec, const double* out) {
   for (std::size_t k = 0; k < nout_; ++k) {
     double v = out[k];
     if (!std::isfinite(v) && !(spec_.outputs()[k].optional && std::isnan(v)))
       throw Error(spec_.outputs()[k].name + ": the result is not finite");
-    if (out_wrap_[k] == Wrap::pm180) v = wrap180(v);
-    else if (out_wrap_[k] == Wrap::heading) v = wrap360(v);
-    if (out_scale_[k] == 1) v = rounded_in_range(v, out_wrap_[k], precision_);
+    if (!spec_.units_inside) {
+      if (out_wrap_[k] == Wrap::pm180) v = wrap180(v);
+      else if (out_wrap_[k] == Wrap::heading) v = wrap360(v);
+    }
+    if (out_degrees_[k]) v = rounded_in_range(v, out_wrap_[k], precision_);
     rec[nin_ + k] = v * out_scale_[k];
   }
 }
@@ -100,7 +112,7 @@ void ComputeStage::apply(RowData& row, double* rec, char* present) {
   if (begin(row, rec, present, in_.data())) {
     try {
       notes_.clear();
-      spec_.kernel(RowRef(in_.data(), out_.data(), &notes_));
+      spec_.kernel(RowRef(in_.data(), out_.data(), &notes_, &kernel_units_));
       end(rec, out_.data());
     } catch (const Error& e) {
       row.error = describe(e);
@@ -119,7 +131,7 @@ void ComputeStage::apply_batch(std::span<RowData* const> rows, std::span<double*
   notes_.clear();  // a batch kernel has none
   for (std::size_t i = 0; i < n; ++i) {
     if (!begin(*rows[i], recs[i], presents[i], &batch_in_[i * nin_])) continue;
-    refs_.emplace_back(&batch_in_[i * nin_], &batch_out_[i * nout_]);
+    refs_.emplace_back(&batch_in_[i * nin_], &batch_out_[i * nout_], nullptr, &kernel_units_);
     computed_.push_back(i);
   }
   errors_.assign(refs_.size(), std::nullopt);

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the aeroframe authors
 // A row's inputs through the command's kernel: the values of the columns and
-// the command-line constants, converted from the user's unit to degrees,
-// checked against their ranges, the kernel, then each result checked
-// (finite), wrapped to its documented range and converted to the user's
-// unit.  One ComputeStage per thread.
+// the command-line constants, checked against their ranges, the kernel,
+// then each result checked (finite).  A kernel that takes the user's units
+// (Spec::units_inside) gets the values as given and returns its results in
+// range; for any other, the inputs are converted from the user's unit to
+// degrees and the results wrapped to their documented range and converted
+// back.  One ComputeStage per thread.
 #pragma once
 
 #include <functional>
@@ -19,7 +21,7 @@
 namespace aeroframe::io {
 
 /// The angle unit of each side (--input-units, --output-units).
-struct Units {
+struct UnitOptions {
   bool input_radians = false;
   bool output_radians = false;
   bool heading360 = false;  ///< --heading 360: psi and chi in [0, 360)
@@ -45,7 +47,7 @@ double rounded_in_range(double v, Wrap wrap, int precision);
 
 class ComputeStage {
  public:
-  ComputeStage(Spec spec, std::vector<SlotSource> sources, const Units& units, DescribeError describe = {});
+  ComputeStage(Spec spec, std::vector<SlotSource> sources, const UnitOptions& units, DescribeError describe = {});
 
   /// Writes the constants into a record buffer, once: apply() then fills
   /// only what the rows give.
@@ -78,7 +80,8 @@ class ComputeStage {
   std::size_t nin_, nout_;
   bool input_radians_;
   std::vector<double> in_, out_, in_limit_, out_scale_;
-  std::vector<char> in_rad_;
+  std::vector<char> in_rad_, out_degrees_;
+  Units kernel_units_;  // the run's for a spec with units_inside, else degrees
   std::vector<Wrap> out_wrap_;  // none, pm180, or heading as pm180 / wrap360
   bool heading360_;
   int precision_;

@@ -31,7 +31,7 @@ struct RunOptions {
   SinkOptions sink;
   std::vector<std::string> fields;  ///< --fields, empty: all
   OnError on_error = OnError::record;
-  Units units;
+  UnitOptions units;
   /// How a library error of a row reads (the CLI names its option for the
   /// parameter the error is about); empty: its message as it is.
   DescribeError describe_error;

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "aeroframe/error.hpp"
+#include "aeroframe/units.hpp"
 
 namespace aeroframe::io {
 
@@ -70,8 +71,8 @@ struct Out {
 /// One row as a kernel sees it: the inputs (degrees), the outputs to write.
 class RowRef {
  public:
-  RowRef(const double* in, double* out, std::vector<std::string>* notes = nullptr)
-      : in_(in), out_(out), notes_(notes) {}
+  RowRef(const double* in, double* out, std::vector<std::string>* notes = nullptr, const Units* units = nullptr)
+      : in_(in), out_(out), notes_(notes), units_(units) {}
   double operator[](In i) const { return in_[i.slot]; }
   double& operator[](Out o) const { return out_[o.slot]; }
   const double* inputs() const { return in_; }
@@ -83,12 +84,18 @@ class RowRef {
     if (notes_) notes_->emplace_back(text);
   }
   /// The same row with the outputs from `out` on (the second half of --compare).
-  RowRef shifted(std::size_t by) const { return RowRef(in_, out_ + by, notes_); }
+  RowRef shifted(std::size_t by) const { return RowRef(in_, out_ + by, notes_, units_); }
+  /// The units of the row's angles and rates, for the library's functions
+  /// that take Units: the run's for a spec with `units_inside`, else
+  /// degrees (the engine converts).
+  const Units& units() const { return units_ ? *units_ : degrees_; }
 
  private:
+  static constexpr Units degrees_{};
   const double* in_;
   double* out_;
   std::vector<std::string>* notes_;
+  const Units* units_;
 };
 
 /// Throws Error for a row that has no result; the message is shown as it is.
@@ -114,6 +121,12 @@ class Spec {
   Kernel kernel;
   /// Optional: the same results as `kernel`, for many rows at once.
   BatchKernel batch;
+  /// The kernel converts units itself: it reads its angles and rates in
+  /// RowRef::units().in and writes them in units().out, in range (the
+  /// library's functions that take Units, which round once in the user's
+  /// unit).  Else (false) the engine converts at the edge: the kernel sees
+  /// degrees and writes degrees, which rounds twice more in radians.
+  bool units_inside = false;
 
  private:
   std::vector<Field> inputs_, outputs_;

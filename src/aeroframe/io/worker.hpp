@@ -41,7 +41,7 @@ struct Plan {
   // the computing
   Spec spec;
   std::vector<SlotSource> sources;
-  Units units;
+  UnitOptions units;
   DescribeError describe_error;
   std::size_t kept = 0;  ///< kept columns
   // the record

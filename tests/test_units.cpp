@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the aeroframe authors
+// units.hpp, and the exact conversions taking their angles in radians and
+// returning headings in [0, 360).  The expected doubles are the nearest to
+// values computed with mpmath at 50 digits (tests/accuracy's formulas),
+// for rows where converting at the edge (to_degrees before the call,
+// to_radians or wrap360 after it) gives another double.
+#include "aeroframe/units.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "aeroframe/conversions.hpp"
+#include "aeroframe/degrees.hpp"
+#include "aeroframe/error.hpp"
+
+using namespace aeroframe;
+using Catch::Matchers::Equals;
+
+namespace {
+constexpr Units radians{AngleUnit::radians, AngleUnit::radians, false};
+constexpr Units heading360{AngleUnit::degrees, AngleUnit::degrees, true};
+}  // namespace
+
+TEST_CASE("degrees_of: radians times 180 / pi, degrees as they are") {
+  CHECK(degrees_of(30, AngleUnit::degrees) == 30);
+  CHECK(degrees_of(std::numbers::pi, AngleUnit::radians) == 180);
+  CHECK(degrees_of(-std::numbers::pi / 2, AngleUnit::radians) == -90);
+  CHECK(Units{}.in == AngleUnit::degrees);
+  CHECK(Units{}.out == AngleUnit::degrees);
+  CHECK_FALSE(Units{}.heading360);
+}
+
+TEST_CASE("path_from in radians: each angle the double nearest the exact one, not the edge's conversion") {
+  // mpmath: chi 0.1765525380191583128213814, gamma 0.5838513681777527371803623, mu 1.390693314155224528675526
+  const Path p = path_from({0.73741, 0.725361, 1.771161}, {0.44245, 0.143939}, 1e-9, radians);
+  CHECK(p.chi == 0.17655253801915832);
+  CHECK(p.gamma == 0.5838513681777527);
+  CHECK(p.mu == 1.3906933141552245);
+  // the edge's conversion is 1 ulp off on chi and mu here
+  const Path edge = path_from({to_degrees(0.73741), to_degrees(0.725361), to_degrees(1.771161)},
+                              {to_degrees(0.44245), to_degrees(0.143939)});
+  CHECK(to_radians(edge.chi) != p.chi);
+  // mpmath: -1.211425177703725064681947, -1.257689878979722224273012, -2.749913554450334369700024
+  const Path q = path_from({2.53395, -1.412984, -0.206264}, {0.443357, 0.089385}, 1e-9, radians);
+  CHECK(q.chi == -1.211425177703725);
+  CHECK(q.gamma == -1.2576898789797222);
+  CHECK(q.mu == -2.7499135544503344);
+}
+
+TEST_CASE("with no incidence the path is the attitude, exactly, in radians too") {
+  // x 180 / pi then times pi / 180 is x in exact arithmetic: a correctly
+  // rounded conversion gives x back, which a rounded to_degrees does not
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> circle(-3.14, 3.14), pitch(-1.5, 1.5);
+  int edge_differs = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Attitude att{circle(rng), pitch(rng), circle(rng)};
+    const Path p = path_from(att, {0, 0}, 1e-9, radians);
+    REQUIRE(p.chi == att.psi);
+    REQUIRE(p.gamma == att.theta);
+    REQUIRE(p.mu == att.phi);
+    const Attitude back = attitude_from({att.psi, att.theta, att.phi}, {0, 0}, 1e-9, radians);
+    REQUIRE(back.psi == att.psi);
+    REQUIRE(back.theta == att.theta);
+    REQUIRE(back.phi == att.phi);
+    edge_differs += to_radians(to_degrees(att.theta)) != att.theta;
+  }
+  CHECK(edge_differs > 100);  // what the edge's two roundings would lose
+}
+
+TEST_CASE("radians out: pi, not -pi, and never a value beyond the range") {
+  const Path p = path_from({180, 0, -180}, {0, 0}, 1e-9, {AngleUnit::degrees, AngleUnit::radians, false});
+  CHECK(p.chi == std::numbers::pi);
+  CHECK(p.mu == std::numbers::pi);
+  const Path q = path_from({std::numbers::pi, 0, -std::numbers::pi}, {0, 0}, 1e-9, radians);
+  CHECK(q.chi == std::numbers::pi);
+  CHECK(q.mu == -std::numbers::pi);  // -pi_double is above -pi: in range, and the exact value
+}
+
+TEST_CASE("heading360: psi and chi wrapped to 0 ... 360 before they are rounded") {
+  // mpmath: 261.9758057392359352545303, 254.2112674857067060081522, 297.2598367505056845105184
+  struct Case {
+    Attitude att;
+    Incidence inc;
+    double chi;
+  };
+  const Case cases[] = {{{-90.972965, -23.469777, 164.552782}, {-0.520907, 6.73896}, 261.9758057392359},
+                        {{-97.768902, -52.460696, 59.179269}, {3.373923, -4.365545}, 254.2112674857067},
+                        {{-58.58709, -47.426436, -67.087801}, {-0.287028, -5.80845}, 297.2598367505057}};
+  for (const Case& c : cases) {
+    CHECK(path_from(c.att, c.inc, 1e-9, heading360).chi == c.chi);
+    CHECK(wrap360(path_from(c.att, c.inc).chi) != c.chi);  // wrapping the rounded value is 1 ulp off
+  }
+  // mu stays in (-180, 180]
+  CHECK(path_from({-90, 0, -30}, {0, 0}, 1e-9, heading360).mu == -30);
+  CHECK(path_from({-90, 0, -30}, {0, 0}, 1e-9, heading360).chi == 270);
+  // a heading of -1e-20 is 360 - 1e-20, whose nearest double is 360: 0, the same direction
+  CHECK(attitude_from({-1e-20, 0, 0}, {0, 0}, 1e-9, heading360).psi == 0);
+  CHECK(attitude_from({-1e-20, 0, 0}, {0, 0}).psi == -1e-20);
+  // in radians, [0, 2 pi)
+  const Units both{AngleUnit::radians, AngleUnit::radians, true};
+  CHECK(path_from({-1, 0.2, 0.1}, {0, 0}, 1e-9, both).chi == 2 * std::numbers::pi - 1);
+  CHECK(path_from_velocity({-1, -1, 0}, {0, 0, 0}, both).chi == 1.25 * std::numbers::pi);
+  CHECK(path_from_velocity({-1, -1, 0}, {0, 0, 0}, heading360).chi == 225);
+}
+
+TEST_CASE("velocities: the angles in radians are the doubles nearest atan2") {
+  // alpha = atan2(w, u) = atan2(1, 1) = pi / 4 exactly: the double nearest it
+  CHECK(air_data({1, 0, 1}, radians).incidence.alpha == std::numbers::pi / 4);
+  CHECK(air_data({1, 1, 0}, radians).incidence.beta == std::numbers::pi / 4);
+  CHECK(air_data({-1, 0, 0}, radians).incidence.alpha == std::numbers::pi);
+  // a tiny angle (the subnormal path) in radians: w / u itself
+  CHECK(air_data({1, 0, 1e-310}, radians).incidence.alpha == 1e-310);
+  // the air velocity (1, -1, 0) at a zero attitude: chi = beta = -45 degrees, alpha = mu = 0
+  const AirState s = all_from_ground_velocity({0, 0, 0}, {1, -1, 0}, {0, 0, 0}, 1e-9, radians);
+  CHECK(s.path.chi == -std::numbers::pi / 4);
+  CHECK(s.incidence.beta == -std::numbers::pi / 4);
+  CHECK(s.incidence.alpha == 0);
+  CHECK(s.path.mu == 0);
+}
+
+TEST_CASE("a range is checked in the unit given, and said in it") {
+  CHECK_THROWS_WITH(path_from({0, 1.6, 0}, {0, 0}, 1e-9, radians),
+                    Equals("theta = 1.6 is out of range: |theta| must be at most pi/2 rad"));
+  CHECK_THROWS_WITH(path_from({0, 100, 0}, {0, 0}), Equals("theta = 100 is out of range: |theta| must be at most 90 degrees"));
+  // pi/2 as a double is 90.0000000000000035 degrees: within the slack
+  CHECK_NOTHROW(path_from({0, std::numbers::pi / 2, 0}, {0, 0}, 1e-9, radians));
+  CHECK_THROWS_WITH(attitude_from({0, 0, 0}, {0, -1.6}, 1e-9, radians),
+                    Equals("beta = -1.6 is out of range: |beta| must be at most pi/2 rad"));
+  CHECK_THROWS_WITH(incidence_from({0, 0, 0}, 0, 2, 1e-9, radians),
+                    Equals("gamma = 2 is out of range: |gamma| must be at most pi/2 rad"));
+}
+
+TEST_CASE("path_from on many rows in any units gives path_from's doubles, row by row") {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> circle(-180, 180), pitch(-89, 89), small(-20, 20);
+  std::vector<Attitude> att;
+  std::vector<Incidence> inc;
+  for (int i = 0; i < 403; ++i) {
+    att.push_back({circle(rng), pitch(rng), circle(rng)});
+    inc.push_back({small(rng), small(rng)});
+  }
+  att[7].theta = 91;  // an error in the middle
+  for (const Units u : {Units{}, heading360, Units{AngleUnit::degrees, AngleUnit::radians, true}}) {
+    std::vector<Path> out(att.size());
+    std::vector<std::optional<Error>> err(att.size());
+    path_from(att, inc, out, err, 1e-9, u);
+    for (std::size_t i = 0; i < att.size(); ++i) {
+      if (i == 7) {
+        REQUIRE(err[i]);
+        continue;
+      }
+      REQUIRE_FALSE(err[i]);
+      const Path one = path_from(att[i], inc[i], 1e-9, u);
+      REQUIRE(out[i].chi == one.chi);
+      REQUIRE(out[i].gamma == one.gamma);
+      REQUIRE(out[i].mu == one.mu);
+    }
+  }
+  // radians in: one by one inside, the same doubles
+  std::vector<Attitude> ra;
+  std::vector<Incidence> ri;
+  for (std::size_t i = 0; i < 40; ++i) {
+    ra.push_back({to_radians(att[i].psi), to_radians(att[i].theta), to_radians(att[i].phi)});
+    ri.push_back({to_radians(inc[i].alpha), to_radians(inc[i].beta)});
+  }
+  std::vector<Path> out(ra.size());
+  std::vector<std::optional<Error>> err(ra.size());
+  path_from(ra, ri, out, err, 1e-9, radians);
+  for (std::size_t i = 0; i < ra.size(); ++i) {
+    if (i == 7) continue;
+    REQUIRE(out[i].chi == path_from(ra[i], ri[i], 1e-9, radians).chi);
+  }
+}
