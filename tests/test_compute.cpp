@@ -393,3 +393,15 @@ TEST_CASE("compute: a kernel that converts units itself sees the values as given
   CHECK_FALSE(seen_units->heading360);
   CHECK_THAT(edge.out(0), WithinULP(0.5, 1));  // to degrees and back
 }
+
+TEST_CASE("compute: a printed heading in radians stays in [0, 2 pi), and -pi's double prints as pi", "[compute]") {
+  CHECK(rounded_in_range(6.2831853, Wrap::heading, 2, true) == 0);  // 6.3 at 2 digits
+  CHECK(rounded_in_range(6.2831853, Wrap::heading, 0, true) == 6.2831853);
+  CHECK(rounded_in_range(1.5, Wrap::heading, 2, true) == 1.5);
+  CHECK(rounded_in_range(-3.141592653589793, Wrap::pm180, 5, true) == 3.141592653589793);  // -3.1416 < -pi
+  CHECK(rounded_in_range(3.141592653589793, Wrap::pm180, 5, true) == 3.141592653589793);
+  CHECK(rounded_in_range(-3.1, Wrap::pm180, 5, true) == -3.1);
+  // degrees as before
+  CHECK(rounded_in_range(359.96, Wrap::heading, 3, false) == 0);
+  CHECK(rounded_in_range(-179.96, Wrap::pm180, 3, false) == 180);
+}

@@ -18,6 +18,9 @@
 #include "aeroframe/conversions.hpp"
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
+#include "aeroframe/quaternion_rates.hpp"
+#include "aeroframe/rates.hpp"
+#include "aeroframe/rotation.hpp"
 
 using namespace aeroframe;
 using Catch::Matchers::Equals;
@@ -177,4 +180,76 @@ TEST_CASE("path_from on many rows in any units gives path_from's doubles, row by
     if (i == 7) continue;
     REQUIRE(out[i].chi == path_from(ra[i], ri[i], 1e-9, radians).chi);
   }
+}
+
+TEST_CASE("rates in radians: the angles converted inside, the rates too where the units differ") {
+  // mpmath: -0.3398763551125269190416128, -0.3010377014931721743681519, 0.4374698555964021604303221
+  const EulerRates e = euler_rates(0.4, -1.1, {0.05, -0.2, 0.3}, 1e-9, attitude_euler_names, radians);
+  CHECK(e.phidot == -0.3398763551125269);
+  CHECK(e.thetadot == -0.30103770149317216);
+  CHECK(e.psidot == 0.43746985559640217);
+  const EulerRates edge =
+      euler_rates(to_degrees(0.4), to_degrees(-1.1), {to_degrees(0.05), to_degrees(-0.2), to_degrees(0.3)});
+  CHECK(to_radians(edge.phidot) != e.phidot);  // the edge's conversions are an ulp off here
+  // radians in, degrees out; mpmath: 18.18351509640896623149295, -7.518386788377099361799974, 11.64368136111541122020874
+  const BodyRates b = body_rates(0.4, -1.1, {0.05, -0.2, 0.3}, attitude_euler_names, {AngleUnit::radians, AngleUnit::degrees, false});
+  CHECK(b.p == 18.183515096408968);
+  CHECK(b.q == -7.518386788377099);
+  CHECK(b.r == 11.64368136111541);
+  // at a zero attitude the body rates are the Euler rates, exactly, in radians too
+  const BodyRates same = body_rates(0, 0, {0.05, -0.2, 0.3}, attitude_euler_names, radians);
+  CHECK(same.p == 0.05);
+  CHECK(same.q == -0.2);
+  CHECK(same.r == 0.3);
+  CHECK_THROWS_WITH(body_rates(0, 1.6, {0, 0, 0}, attitude_euler_names, radians),
+                    Equals("theta = 1.6 is out of range: |theta| must be at most pi/2 rad"));
+}
+
+TEST_CASE("quaternion kinematics in radians: rad/s taken as they are") {
+  // q' = 1/2 q (x) (0, w): at the identity, q1' = p / 2 exactly in rad/s
+  const QuaternionRates d = quaternion_rates(Quaternion{1, 0, 0, 0}, {0.2, -0.6, 0.1}, 1e-9, QuaternionSize::unit, radians);
+  CHECK(d.q0dot == 0);
+  CHECK(d.q1dot == 0.1);
+  CHECK(d.q2dot == -0.3);
+  CHECK(d.q3dot == 0.05);
+  // and back: omega = 2 q* (x) q'
+  const BodyRates w = body_rates(Quaternion{1, 0, 0, 0}, d, 1e-9, QuaternionSize::unit, radians);
+  CHECK(w.p == 0.2);
+  CHECK(w.q == -0.6);
+  CHECK(w.r == 0.1);
+  // from psi theta phi in radians: a zero attitude is the identity
+  const QuaternionRates z = quaternion_rates(Attitude{0, 0, 0}, {0.2, -0.6, 0.1}, radians);
+  CHECK(z.q1dot == 0.1);
+  CHECK(z.q2dot == -0.3);
+}
+
+TEST_CASE("radians of any size: reduced with enough bits of 180 / pi") {
+  // mpmath at 4000 bits: atan2(sin x, cos x) for x = 1e17, -8214979875401241, 1e20, 1e300 rad
+  struct Case {
+    double x, wrapped;
+  };
+  for (const Case c : {Case{1e17, -2.6584887370946806}, Case{-8214979875401241, 0.33006274285763193},
+                       Case{1e20, -0.7013521577153454}, Case{1e300, -2.1838724841522326},
+                       Case{1073741824, -0.6653397029163253}, Case{1e12, -0.6576247591367864}}) {
+    INFO(c.x);
+    CHECK(path_from({c.x, 0, 0}, {0, 0}, 1e-9, radians).chi == c.wrapped);
+  }
+  // pi as a double is not pi: sin of it is pi - pi_double = 1.2246467991473532e-16 (mpmath)
+  const Mat3 T = matrix(axis_turns(Axis::x, std::numbers::pi), AngleUnit::radians);
+  CHECK(T(1, 2) == 1.2246467991473532e-16);
+  CHECK(T(1, 1) == -1);
+}
+
+TEST_CASE("velocities in radians: a half turn keeps the sign of a y that underflowed, and a tiny negative heading is 2 pi") {
+  // atan2(-5e-324, -2) = -pi + 2.5e-324: the double nearest it is -pi's (above -pi)
+  CHECK(air_data({-2, 0, -5e-324}, radians).incidence.alpha == -std::numbers::pi);
+  CHECK(air_data({-2, 0, 5e-324}, radians).incidence.alpha == std::numbers::pi);
+  CHECK(air_data({-2, 0, -0.0}, radians).incidence.alpha == std::numbers::pi);  // -0 is 0: pi, in (-pi, pi]
+  CHECK(air_data({-2, 0, -5e-324}).incidence.alpha == 180);  // one direction, one double in degrees
+  CHECK(path_from_velocity({-3, -5e-324, 0}, {0, 0, 0}, radians).chi == -std::numbers::pi);
+  // 2 pi - 5e-624 rad: the double nearest it is below 2 pi, in range
+  const Units both{AngleUnit::radians, AngleUnit::radians, true};
+  CHECK(path_from_velocity({1e300, -5e-324, 0}, {0, 0, 0}, both).chi == 2 * std::numbers::pi);
+  CHECK(path_from_velocity({1e300, -5e-324, 0}, {0, 0, 0}, heading360).chi == 0);  // 360 - tiny rounds to 360: 0
+  CHECK_FALSE(std::signbit(path_from_velocity({1e300, -5e-324, 0}, {0, 0, 0}, radians).chi));  // -0 is not printed
 }

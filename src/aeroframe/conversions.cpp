@@ -455,7 +455,16 @@ double tiny_atan2d(extended::DoubleDouble Y, int ky, extended::DoubleDouble X, i
   const double rest = (t_hi - n) + t_lo;
   if (rest > 0.5) n += 1;
   if (rest < -0.5) n -= 1;
-  return std::ldexp(n, -1074) + 0.0;
+  return std::ldexp(n, -1074);  // a -0 keeps the sign a heading needs (tiny_heading); the callers add +0
+}
+
+/// A half turn atan2(y, x < 0) whose y underflowed in the scaling (w =
+/// -5e-324 beside u = -2 is 0 at the scale of u): in radians the sign of y,
+/// since -pi + tiny rounds to the double nearest -pi (above -pi, so in
+/// range), which is not pi's; in degrees the two are 180 once wrapped.
+double half_turn(double r, double y, AngleUnit u) {
+  if (u == AngleUnit::radians && std::fabs(r) == std::numbers::pi && y != 0) return std::copysign(std::numbers::pi, y);
+  return r;
 }
 
 /// One double component scaled into [1, 2), as tiny_atan2d takes it (0
@@ -502,7 +511,7 @@ AirData air_data(const Vec3& uvw, const Units& units) {
     throw Error("V = |(u, v, w)| is more than the largest double (1.8e308): the air velocity is not representable");
   // a 0 from a non-zero numerator is an angle whose scaled components
   // underflowed (w = 5e-324 beside u = 33): tiny too
-  double alpha = r[1] == 0 && uvw.z() != 0 && uvw.x() > 0 ? 0x1p-1074 : r[1];
+  double alpha = r[1] == 0 && uvw.z() != 0 && uvw.x() > 0 ? 0x1p-1074 : half_turn(r[1], uvw.z(), units.out);
   double beta = r[2] == 0 && uvw.y() != 0 ? 0x1p-1074 : r[2];
   if (is_tiny(alpha) || is_tiny(beta)) {
     int kw, kv, ku = 0;
@@ -544,11 +553,13 @@ B<R> norm3(const ExactVelocity& v, int k) {
 namespace {
 
 /// A tiny angle (tiny_atan2d) as a heading: with heading360 a negative one
-/// is 360 - tiny, whose nearest double is 360, the direction of 0; ±180 is
-/// 180 (±pi, pi).
+/// is 360 - tiny, whose nearest double is 360, the direction of 0 (in
+/// radians 2 pi - tiny, whose nearest double is below 2 pi); ±180 is 180
+/// (±pi, pi).
 double tiny_heading(double a, const Units& units) {
-  if (!units.heading360 || !(a < 0)) return a;
-  return std::fabs(a) >= 1 ? -a : 0.0;
+  if (!units.heading360 || !std::signbit(a)) return a;
+  if (std::fabs(a) >= 1) return -a;
+  return units.out == AngleUnit::radians ? 2 * std::numbers::pi : 0.0;
 }
 
 /// V, chi and gamma of an air velocity that air_velocity has checked, the
@@ -566,7 +577,9 @@ PathVelocity path_of(const ExactVelocity& air, const Units& units) {
   if (!std::isfinite(V))
     throw Error("V = |ground - wind| is more than the largest double (1.8e308): the air velocity is not representable");
   // a 0 from a non-zero numerator: an underflowed tiny angle (as air_data)
-  double chi = r[1] == 0 && air.hi[1] != 0 && air.hi[0] > 0 ? 0x1p-1074 : r[1];
+  double chi = r[1] == 0 && air.hi[1] != 0 && air.hi[0] > 0   ? 0x1p-1074
+               : units.heading360                              ? r[1]
+                                                               : half_turn(r[1], air.hi[1], units.out);
   double gamma = r[2] == 0 && air.hi[2] != 0 ? 0x1p-1074 : r[2];
   if (is_tiny(chi)) {
     const int ke = air.scale({1}), kn = air.scale({0});

@@ -10,6 +10,7 @@
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
 #include "aeroframe/extended/rounding.hpp"
+#include "aeroframe/extended/units.hpp"
 #include "aeroframe/frames.hpp"
 #include "aeroframe/validate.hpp"
 
@@ -53,9 +54,10 @@ Vec3 coefficients(CoefficientSet set, const Vec3& F) {
   }
 }
 
-Vec3 resolve_coefficients(const Vec3& c, CoefficientSet from, Frame to, const FrameAngles& known, double tol) {
+Vec3 resolve_coefficients(const Vec3& c, CoefficientSet from, Frame to, const FrameAngles& known, double tol,
+                          AngleUnit unit) {
   check(c, coefficient_sets[static_cast<std::size_t>(from)].names);
-  return resolve(force_vector(from, c), to, coefficient_sets[static_cast<std::size_t>(from)].frame, known, tol);
+  return resolve(force_vector(from, c), to, coefficient_sets[static_cast<std::size_t>(from)].frame, known, tol, unit);
 }
 
 BodyCoefficients body_from_wind(const WindCoefficients& w, const Incidence& inc) {
@@ -100,17 +102,23 @@ bool moderate_input(double x) { return x == 0 || (std::fabs(x) >= 0x1p-400 && st
 bool moderate_result(double x) { return x == 0 || (std::fabs(x) >= 0x1p-850 && std::fabs(x) <= 0x1p900); }
 
 // The terms of fin's quadratic: cy = Cy_beta beta (radians unless per
-// degree), c = cy + Cx0 sin beta, p = k sin beta, disc = cos^2 beta - 4 p c.
+// degree), c = cy + Cx0 sin beta, p = k sin beta, disc = cos^2 beta - 4 p c;
+// beta given in `unit`.
 template <class B>
 struct FinTerms {
   B sb, cb, cy, c, p, disc;
 };
 
 template <class B>
-FinTerms<B> fin_terms(double cy_beta, double cx0, double k, double beta, bool per_degree) {
+FinTerms<B> fin_terms(double cy_beta, double cx0, double k, double beta, bool per_degree, AngleUnit unit) {
+  using R = decltype(B{}.v);
   FinTerms<B> t;
-  extended::sincosd(B(beta), t.sb, t.cb);
-  t.cy = per_degree ? B(cy_beta) * B(beta) : extended::radians(B(cy_beta) * B(beta));
+  extended::sincosd(extended::given<R>(beta, unit), t.sb, t.cb);
+  const bool rad = unit == AngleUnit::radians;
+  if (per_degree)
+    t.cy = B(cy_beta) * (rad ? extended::degrees(B(beta)) : B(beta));
+  else
+    t.cy = rad ? B(cy_beta) * B(beta) : extended::radians(B(cy_beta) * B(beta));
   t.c = t.cy + B(cx0) * t.sb;
   t.p = B(k) * t.sb;
   t.disc = t.cb * t.cb - B(4.0) * (t.p * t.c);
@@ -119,20 +127,21 @@ FinTerms<B> fin_terms(double cy_beta, double cx0, double k, double beta, bool pe
 
 /// The discriminant, the double nearest the exact one (its sign decides
 /// whether there is a root); 0 where double-double cannot tell it from 0.
-double rounded_discriminant(double cy_beta, double cx0, double k, double beta, bool per_degree) {
+double rounded_discriminant(double cy_beta, double cx0, double k, double beta, bool per_degree, AngleUnit unit) {
   return extended::round_once<1>([&](auto zero) {
-    return std::array{fin_terms<decltype(zero)>(cy_beta, cx0, k, beta, per_degree).disc};
+    return std::array{fin_terms<decltype(zero)>(cy_beta, cx0, k, beta, per_degree, unit).disc};
   })[0] + 0.0;
 }
 
 /// fin's results, each the double nearest its exact value, for the root
 /// the double evaluation took (its branches and its checks stand; only
 /// the values are replaced).
-void correctly_rounded(FinResult& r, FinRoot root, double cy_beta, double cx0, double k, double beta, bool per_degree) {
+void correctly_rounded(FinResult& r, FinRoot root, double cy_beta, double cx0, double k, double beta, bool per_degree,
+                       AngleUnit unit) {
   const auto v = extended::round_once<7>([&](auto zero) {
     using R = decltype(zero.v);
     using B = extended::Bounded<R>;
-    const FinTerms<B> t = fin_terms<B>(cy_beta, cx0, k, beta, per_degree);
+    const FinTerms<B> t = fin_terms<B>(cy_beta, cx0, k, beta, per_degree, unit);
     const B &sb = t.sb, &cb = t.cb, &cy = t.cy, &c = t.c, &p = t.p, &disc = t.disc;
     const B sq = sqrt(disc);  // a disc within its bound of 0 rounds to 0 (rounded_discriminant): sqrt 0
     B cy_a, other(0.0);
@@ -163,15 +172,18 @@ void correctly_rounded(FinResult& r, FinRoot root, double cy_beta, double cx0, d
 
 }  // namespace
 
-FinResult fin(double cy_beta, double cx0, double k, double beta, bool per_degree) {
+FinResult fin(double cy_beta, double cx0, double k, double beta, bool per_degree, AngleUnit unit) {
   detail::check_finite(cy_beta, "cy_beta");
   detail::check_finite(cx0, "cx0");
   detail::check_finite(k, "k");
-  detail::check_pitch(beta, "beta");
+  detail::check_pitch(beta, "beta", unit);
+  // the double evaluation (its branches, checks and messages) in degrees;
+  // the extended one takes beta as given
+  const double beta_deg = degrees_of(beta, unit), beta_rad = unit == AngleUnit::radians ? beta : to_radians(beta);
   double sb, cb;
-  sincosd(beta, sb, cb);
+  sincosd(beta_deg, sb, cb);
   FinResult r{};
-  r.cy = cy_beta * (per_degree ? beta : to_radians(beta));
+  r.cy = cy_beta * (per_degree ? beta_deg : beta_rad);
   check_representable(r.cy, "cy = cy_beta beta");
   const double c = r.cy + cx0 * sb;
   check_representable(c, "c = cy_beta beta + cx0 sin beta");
@@ -185,7 +197,7 @@ FinResult fin(double cy_beta, double cx0, double k, double beta, bool per_degree
   // exact -2.4e-17), so in the extended range it is the rounded exact one
   const double in[4] = {cy_beta, cx0, k, beta};
   const bool extended_range = std::all_of(in, in + 4, moderate_input);
-  if (extended_range) r.discriminant = rounded_discriminant(cy_beta, cx0, k, beta, per_degree);
+  if (extended_range) r.discriminant = rounded_discriminant(cy_beta, cx0, k, beta, per_degree, unit);
   if (r.discriminant < 0) throw_no_real_root(r.discriminant);  // -inf too: 4 p c beyond the largest double
   check_representable(r.discriminant, "the discriminant cos^2 beta - 4 k sin beta c");
   const double sq = std::sqrt(r.discriminant);
@@ -236,7 +248,7 @@ FinResult fin(double cy_beta, double cx0, double k, double beta, bool per_degree
   const double out[6] = {r.cy, r.discriminant, r.cy_a, other.value_or(1.0), r.cx, r.fx_b};
   if (root != FinRoot::at_90 && extended_range && std::all_of(out, out + 6, moderate_result) &&
       moderate_result(r.fy_b))
-    correctly_rounded(r, root, cy_beta, cx0, k, beta, per_degree);
+    correctly_rounded(r, root, cy_beta, cx0, k, beta, per_degree, unit);
   return r;
 }
 

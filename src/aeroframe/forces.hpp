@@ -71,10 +71,11 @@ Vec3 coefficients(CoefficientSet set, const Vec3& F);
 /// @param c the coefficients of `from`, finite.
 /// @param to the frame wanted; its components, to be read with coefficients()
 ///   of a set of that frame, or as they are.
-/// @param known, tol as for transfer.
+/// @param known, tol, unit as for transfer.
 /// @return the force vector in `to`.
 /// @throws Error naming a non-finite coefficient, and as transfer does.
-Vec3 resolve_coefficients(const Vec3& c, CoefficientSet from, Frame to, const FrameAngles& known, double tol);
+Vec3 resolve_coefficients(const Vec3& c, CoefficientSet from, Frame to, const FrameAngles& known, double tol,
+                          AngleUnit unit = AngleUnit::degrees);
 
 /// F_b = T_ba (-cd, cy_a, -cl).  For beta = 0: cn = cl cos a + cd sin a and
 /// ca = cd cos a - cl sin a, i.e. CL = CN cos a - CA sin a, CD = CA cos a + CN sin a.
@@ -118,8 +119,9 @@ struct FinResult {
 /// @param cy_beta lateral force slope, per radian of beta (per degree when
 ///   per_degree), finite.
 /// @param cx0 zero-lift drag, finite.  @param k induced-drag factor, finite.
-/// @param beta sideslip, degrees, |beta| <= 90 (+1e-9).
+/// @param beta sideslip, degrees (or `unit`), |beta| <= 90 degrees (+1e-9).
 /// @param per_degree cy_beta is per degree, not per radian.
+/// @param unit the unit of beta (the results have none).
 /// @return the root, the forces and the discriminant; the far root, or
 ///   other_root_overflows.
 /// @throws Error when disc < 0 (no real root), for a non-finite input, or
@@ -127,6 +129,7 @@ struct FinResult {
 ///   or every cy_a); and, naming it, when finite inputs make cy, c, the
 ///   discriminant, cy_a, cx, fx_b or fy_b exceed the largest double (cy_beta
 ///   1e308 at beta = 60: "cy = cy_beta beta is more than the largest double").
-FinResult fin(double cy_beta, double cx0, double k, double beta, bool per_degree = false);
+FinResult fin(double cy_beta, double cx0, double k, double beta, bool per_degree = false,
+              AngleUnit unit = AngleUnit::degrees);
 
 }  // namespace aeroframe

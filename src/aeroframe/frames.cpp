@@ -166,19 +166,19 @@ std::vector<std::string_view> needs_of(const Walk& w) {
   return names;
 }
 
-void check_known(const FrameAngles& k) {
+void check_known(const FrameAngles& k, AngleUnit u) {
   if (k.attitude) {
     detail::check_finite(k.attitude->psi, "psi");
-    detail::check_pitch(k.attitude->theta, "theta");
+    detail::check_pitch(k.attitude->theta, "theta", u);
     detail::check_finite(k.attitude->phi, "phi");
   }
   if (k.path) {
     detail::check_finite(k.path->chi, "chi");
-    detail::check_pitch(k.path->gamma, "gamma");
+    detail::check_pitch(k.path->gamma, "gamma", u);
     detail::check_finite(k.path->mu, "mu");
   }
   if (k.alpha) detail::check_finite(*k.alpha, "alpha");
-  if (k.beta) detail::check_pitch(*k.beta, "beta");
+  if (k.beta) detail::check_pitch(*k.beta, "beta", u);
 }
 
 }  // namespace
@@ -209,8 +209,8 @@ std::vector<ElementaryRotation> transfer_chain(Frame to, Frame from, std::option
   return chain;
 }
 
-Turns transfer_turns(Frame to, Frame from, const FrameAngles& known, double tol) {
-  check_known(known);
+Turns transfer_turns(Frame to, Frame from, const FrameAngles& known, double tol, AngleUnit unit) {
+  check_known(known, unit);
   if (to == from) return {};
   bool all = true;
   for (int e = 0; e < 4; ++e) all = all && edge_known(e, known);
@@ -218,7 +218,7 @@ Turns transfer_turns(Frame to, Frame from, const FrameAngles& known, double tol)
     Walk loop;  // 0 -> b -> i -> a -> 0
     loop.count = 4;
     loop.edge = {0, 1, 2, 3};
-    const Mat3 loop_matrix = matrix(walk_turns(loop, known));
+    const Mat3 loop_matrix = matrix(walk_turns(loop, known), unit);
     const double d = (loop_matrix - Mat3::Identity()).cwiseAbs().maxCoeff();
     if (d > tol) {
       char buf[200];
@@ -249,18 +249,18 @@ Turns transfer_turns(Frame to, Frame from, const FrameAngles& known, double tol)
   throw Error(msg);
 }
 
-Mat3 transfer(Frame to, Frame from, const FrameAngles& known, double tol) {
-  return matrix(transfer_turns(to, from, known, tol));
+Mat3 transfer(Frame to, Frame from, const FrameAngles& known, double tol, AngleUnit unit) {
+  return matrix(transfer_turns(to, from, known, tol, unit), unit);
 }
 
-Vec3 resolve(const Vec3& v, Frame to, Frame from, const FrameAngles& known, double tol) {
+Vec3 resolve(const Vec3& v, Frame to, Frame from, const FrameAngles& known, double tol, AngleUnit unit) {
   detail::check_finite(v.x(), "x");
   detail::check_finite(v.y(), "y");
   detail::check_finite(v.z(), "z");
-  const Turns t = transfer_turns(to, from, known, tol);
+  const Turns t = transfer_turns(to, from, known, tol, unit);
   const auto r = extended::round_once<3>([&](auto zero) {
     using R = decltype(zero.v);
-    const extended::M3<R> M = extended::chain_matrix<R>(t);
+    const extended::M3<R> M = extended::chain_matrix<R>(t, unit);
     std::array<extended::Bounded<R>, 3> out;
     for (int i = 0; i < 3; ++i)
       out[static_cast<std::size_t>(i)] =

@@ -153,8 +153,9 @@ std::vector<ElementaryRotation> transfer_chain(Frame to, Frame from, std::option
 /// T_{to/from}, from the first way of transfer_needs whose angles are all
 /// known.  The product is formed edge by edge from `from`, each new factor
 /// on the left.
-/// @param known the angles (degrees): every one given must be finite, and
-///   |theta|, |gamma|, |beta| <= 90 (+1e-9), whether the way uses it or not.
+/// @param known the angles (degrees, or `unit`): every one given must be
+///   finite, and |theta|, |gamma|, |beta| <= 90 degrees (+1e-9), whether the
+///   way uses it or not.
 /// @param tol when every angle is known, the largest element of
 ///   T_0a T_ai T_ib T_b0 - I accepted (the sets must describe one state).
 /// @return T_{to/from}, each element the double nearest its exact value;
@@ -162,17 +163,22 @@ std::vector<ElementaryRotation> transfer_chain(Frame to, Frame from, std::option
 /// @throws Error naming the missing angles when neither way is known;
 ///   Error (Parameter::tolerance) giving the disagreement when the loop
 ///   differs from I by more than tol; Error for an angle out of its domain.
-Mat3 transfer(Frame to, Frame from, const FrameAngles& known, double tol);
+/// @param unit the unit of the angles in `known`.
+Mat3 transfer(Frame to, Frame from, const FrameAngles& known, double tol, AngleUnit unit = AngleUnit::degrees);
 
 /// The same rotation as transfer, as its elementary turns (rotation.hpp), for
 /// its other forms (Euler angles, quaternion) evaluated from the angles.
+/// The turns hold the angles as given, in `unit` (whoever evaluates them
+/// takes that unit: matrix(t, unit), GivenRotation(t, units)).
 /// @throws Error as transfer does.
-Turns transfer_turns(Frame to, Frame from, const FrameAngles& known, double tol);
+Turns transfer_turns(Frame to, Frame from, const FrameAngles& known, double tol, AngleUnit unit = AngleUnit::degrees);
 
 /// A vector resolved in another frame: v_to = T_{to/from} v_from.
 /// @param v the components in `from` (any unit; finite).
+/// @param unit the unit of the angles in `known`.
 /// @return T_{to/from} v, each component the double nearest its exact value.
 /// @throws Error as transfer does, and when a component of v is not finite.
-Vec3 resolve(const Vec3& v, Frame to, Frame from, const FrameAngles& known, double tol);
+Vec3 resolve(const Vec3& v, Frame to, Frame from, const FrameAngles& known, double tol,
+             AngleUnit unit = AngleUnit::degrees);
 
 }  // namespace aeroframe

@@ -11,6 +11,7 @@
 #include "aeroframe/error.hpp"
 #include "aeroframe/extended/rotation.hpp"
 #include "aeroframe/extended/rounding.hpp"
+#include "aeroframe/extended/units.hpp"
 #include "aeroframe/norm.hpp"
 
 namespace aeroframe {
@@ -53,11 +54,12 @@ Quaternion double_quaternion(const RotationVector& rv) {
 
 // The axis-angle of a canonical quaternion whose angle is below 2^-1000
 // degrees: atan2 is the ratio |v| / q0 itself, formed at scale and scaled
-// back once, so that the angle keeps the bits its radians would lose.
-AxisAngle tiny_axis_angle(const Quaternion& c) {
+// back once, so that the angle (in u) keeps the bits its radians would lose.
+AxisAngle tiny_axis_angle(const Quaternion& c, AngleUnit u) {
   const detail::Scaled<3> v = detail::scaled<3>({c.q1, c.q2, c.q3});
   const Vec3 axis = Vec3(v.x[0], v.x[1], v.x[2]) / v.norm;
-  return {axis, std::ldexp(2 * to_degrees(v.norm / c.q0), -v.k)};
+  const double half = v.norm / c.q0;  // radians, scaled by 2^k
+  return {axis, std::ldexp(2 * (u == AngleUnit::radians ? half : to_degrees(half)), -v.k)};
 }
 
 // A turn below 2^-900 degrees (1e-271): its half angle's sine and the
@@ -139,37 +141,44 @@ AEROFRAME_EXT_INLINE extended::M3<R> matrix_of(const Q4<R>& q) {
   return T;
 }
 
-// The quaternion of what was given (not yet canonical: q0 may be < 0).
+// The quaternion of what was given (not yet canonical: q0 may be < 0), its
+// angles in `in`.
 template <class R>
 struct QuaternionOf {
-  AEROFRAME_EXT_INLINE Q4<R> operator()(const Turns& t) const { return extended::quaternion(extended::chain_matrix<R>(t)); }
+  AngleUnit in;
+  AEROFRAME_EXT_INLINE Q4<R> operator()(const Turns& t) const {
+    return extended::quaternion(extended::chain_matrix<R>(t, in));
+  }
   AEROFRAME_EXT_INLINE Q4<R> operator()(const Mat3& T) const { return extended::quaternion(extended::exact<R>(T)); }
   AEROFRAME_EXT_INLINE Q4<R> operator()(const Quaternion& q) const { return extended::unit_quaternion<R>({q.q0, q.q1, q.q2, q.q3}); }
   AEROFRAME_EXT_INLINE Q4<R> operator()(const AxisAngle& aa) const {
-    return turn_about<R>(unit_axis<R>({aa.axis.x(), aa.axis.y(), aa.axis.z()}), extended::halved(B<R>(aa.angle)));
+    return turn_about<R>(unit_axis<R>({aa.axis.x(), aa.axis.y(), aa.axis.z()}),
+                         extended::halved(extended::given<R>(aa.angle, in)));
   }
   AEROFRAME_EXT_INLINE Q4<R> operator()(const RotationVector& rv) const {
     B<R> angle;
     std::array<B<R>, 3> n;
     angle_and_axis<R>(rv, angle, n);
-    return turn_about<R>(n, extended::halved(angle));
+    return turn_about<R>(n, extended::halved(extended::given(angle, in)));
   }
 };
 
-// The matrix of what was given.
+// The matrix of what was given, its angles in `in`.
 template <class R>
 struct MatrixOf {
-  AEROFRAME_EXT_INLINE extended::M3<R> operator()(const Turns& t) const { return extended::chain_matrix<R>(t); }
+  AngleUnit in;
+  AEROFRAME_EXT_INLINE extended::M3<R> operator()(const Turns& t) const { return extended::chain_matrix<R>(t, in); }
   AEROFRAME_EXT_INLINE extended::M3<R> operator()(const Mat3& T) const { return extended::exact<R>(T); }
   AEROFRAME_EXT_INLINE extended::M3<R> operator()(const Quaternion& q) const { return matrix_of<R>(extended::unit_quaternion<R>({q.q0, q.q1, q.q2, q.q3})); }
   AEROFRAME_EXT_INLINE extended::M3<R> operator()(const AxisAngle& aa) const {
-    const B<R> angle(aa.angle);
+    const B<R> angle = extended::given<R>(aa.angle, in);
     return rodrigues<R>(unit_axis<R>({aa.axis.x(), aa.axis.y(), aa.axis.z()}), angle, extended::halved(angle));
   }
   AEROFRAME_EXT_INLINE extended::M3<R> operator()(const RotationVector& rv) const {
-    B<R> angle;
+    B<R> r;
     std::array<B<R>, 3> n;
-    angle_and_axis<R>(rv, angle, n);
+    angle_and_axis<R>(rv, r, n);
+    const B<R> angle = extended::given(r, in);
     return rodrigues<R>(n, angle, extended::halved(angle));
   }
 };
@@ -202,42 +211,44 @@ bool flips(const Quaternion& q) {
 
 }  // namespace
 
-GivenRotation::GivenRotation(const Turns& t) : given_(t) {}
+GivenRotation::GivenRotation(const Turns& t, const Units& units) : given_(t), units_(units) {}
 
-GivenRotation::GivenRotation(const Mat3& T) : given_(T) {
+GivenRotation::GivenRotation(const Mat3& T, const Units& units) : given_(T), units_(units) {
   if (!T.allFinite()) throw Error("matrix has a non-finite element");
 }
 
-GivenRotation::GivenRotation(const Quaternion& q) : given_(q) {
+GivenRotation::GivenRotation(const Quaternion& q, const Units& units) : given_(q), units_(units) {
   for (double v : {q.q0, q.q1, q.q2, q.q3})
     if (!std::isfinite(v)) throw Error("quaternion has a non-finite component");
   if (q.q0 == 0 && q.q1 == 0 && q.q2 == 0 && q.q3 == 0) throw Error(no_direction);
 }
 
-GivenRotation::GivenRotation(const AxisAngle& aa) : given_(aa) {
+GivenRotation::GivenRotation(const AxisAngle& aa, const Units& units) : given_(aa), units_(units) {
   if (!aa.axis.allFinite() || !std::isfinite(aa.angle)) throw Error("axis-angle has a non-finite component");
   if (aa.axis.x() == 0 && aa.axis.y() == 0 && aa.axis.z() == 0)
     throw Error("axis-angle: the axis (0, 0, 0) has no direction");
   // a tiny angle (whose half and its sine double-double cannot hold): the
   // double quaternion, from which the rest is evaluated
-  if (aa.angle != 0 && std::fabs(aa.angle) < tiny_turn) given_ = double_quaternion(aa);
+  const double angle = degrees_of(aa.angle, units.in);
+  if (aa.angle != 0 && std::fabs(angle) < tiny_turn) given_ = double_quaternion(AxisAngle{aa.axis, angle});
 }
 
-GivenRotation::GivenRotation(const RotationVector& rv) : given_(rv) {
+GivenRotation::GivenRotation(const RotationVector& rv, const Units& units) : given_(rv), units_(units) {
   if (!rv.r.allFinite()) throw Error("rotation vector has a non-finite component");
   const detail::Scaled<3> s = detail::scaled<3>({rv.r.x(), rv.r.y(), rv.r.z()});
   if (s.norm == 0) {
     given_ = Quaternion{1, 0, 0, 0};
     return;
   }
-  const double a = std::ldexp(s.norm, -s.k);
+  const double a = degrees_of(std::ldexp(s.norm, -s.k), units.in);
   if (!std::isfinite(a)) throw Error("rotation vector: the angle |r| is more than the largest double");
   // a tiny angle, or one beyond 2^50 degrees (1e15), whose double-double
   // low part would no longer be small beside the reduction by 90 degrees:
   // the double quaternion, whose angle |r| as a double is off by up to
   // half its ulp (1/8 degree at 2^50), so that its components are that far
   // from the exact ones (README, Accuracy)
-  if (a < tiny_turn || a > 0x1p50) given_ = double_quaternion(rv);
+  if (a < tiny_turn || a > 0x1p50)
+    given_ = double_quaternion(units.in == AngleUnit::radians ? RotationVector{rv.r * to_degrees(1.0)} : rv);
 }
 
 // Each method dispatches on the form first and then rounds: one small
@@ -247,9 +258,9 @@ GivenRotation::GivenRotation(const RotationVector& rv) : given_(rv) {
 namespace {
 
 template <class F>
-Mat3 rounded_matrix(const F& form) {
+Mat3 rounded_matrix(const F& form, AngleUnit in) {
   const auto e = extended::round_once<9>([&](auto zero) {
-    const auto M = MatrixOf<decltype(zero.v)>{}(form);
+    const auto M = MatrixOf<decltype(zero.v)>{in}(form);
     std::array<decltype(zero), 9> out;
     for (int k = 0; k < 9; ++k) out[static_cast<std::size_t>(k)] = M(k / 3, k % 3);
     return out;
@@ -261,8 +272,8 @@ Mat3 rounded_matrix(const F& form) {
 
 // The quaternion of what was given, rounded, before canonical()'s sign.
 template <class F>
-Quaternion rounded_quaternion(const F& form) {
-  const auto q = extended::round_once<4>([&](auto zero) { return QuaternionOf<decltype(zero.v)>{}(form); });
+Quaternion rounded_quaternion(const F& form, AngleUnit in) {
+  const auto q = extended::round_once<4>([&](auto zero) { return QuaternionOf<decltype(zero.v)>{in}(form); });
   return {q[0], q[1], q[2], q[3]};
 }
 
@@ -275,8 +286,8 @@ struct ScaledAxis {
 };
 
 template <class R, class F>
-AEROFRAME_EXT_INLINE ScaledAxis<R> scaled_axis(const F& form, bool flip, int k) {
-  const Q4<R> q = QuaternionOf<R>{}(form);
+AEROFRAME_EXT_INLINE ScaledAxis<R> scaled_axis(const F& form, AngleUnit in, bool flip, int k) {
+  const Q4<R> q = QuaternionOf<R>{in}(form);
   ScaledAxis<R> a;
   auto times = [&](const B<R>& x) {  // x 2^k, negated where canonical() negates
     const B<R> y = extended::times_pow2(x, k);
@@ -297,75 +308,75 @@ struct AxisPlan {
 };
 
 template <class F>
-AxisPlan plan_axis(const F& form) {
+AxisPlan plan_axis(const F& form, const Units& units) {
   // the sign canonical() gives the rounded quaternion, on the exact one
-  const Quaternion raw = rounded_quaternion(form), c = canonical(raw);
+  const Quaternion raw = rounded_quaternion(form, units.in), c = canonical(raw);
   AxisPlan p;
   if (c.q1 == 0 && c.q2 == 0 && c.q3 == 0) {
     p.done = AxisAngle{Vec3(1, 0, 0), 0};
     return p;
   }
-  const AxisAngle tiny = tiny_axis_angle(c);
-  if (tiny.angle < tiny_turn) p.done = tiny;
+  if (tiny_axis_angle(c, AngleUnit::degrees).angle < tiny_turn) p.done = tiny_axis_angle(c, units.out);
   p.flip = flips(raw);
   p.k = extended::scale_of<3>({c.q1, c.q2, c.q3});
   return p;
 }
 
 template <class F>
-AxisAngle rounded_axis_angle(const F& form) {
-  const AxisPlan p = plan_axis(form);
+AxisAngle rounded_axis_angle(const F& form, const Units& units) {
+  const AxisPlan p = plan_axis(form, units);
   if (p.done) return *p.done;
   const auto r = extended::round_once<4>([&](auto zero) {
-    const ScaledAxis<decltype(zero.v)> a = scaled_axis<decltype(zero.v)>(form, p.flip, p.k);
-    return std::array{a.y[0] / a.norm, a.y[1] / a.norm, a.y[2] / a.norm, a.angle};
+    const ScaledAxis<decltype(zero.v)> a = scaled_axis<decltype(zero.v)>(form, units.in, p.flip, p.k);
+    return std::array{a.y[0] / a.norm, a.y[1] / a.norm, a.y[2] / a.norm, extended::returned(a.angle, units.out)};
   });
   return {Vec3(r[0] + 0.0, r[1] + 0.0, r[2] + 0.0), r[3]};
 }
 
 template <class F>
-RotationVector rounded_rotation_vector(const F& form) {
-  const AxisPlan p = plan_axis(form);
+RotationVector rounded_rotation_vector(const F& form, const Units& units) {
+  const AxisPlan p = plan_axis(form, units);
   if (p.done) return {p.done->axis * p.done->angle + Vec3::Zero()};
   const auto r = extended::round_once<3>([&](auto zero) {
-    const ScaledAxis<decltype(zero.v)> a = scaled_axis<decltype(zero.v)>(form, p.flip, p.k);
-    const auto per = a.angle / a.norm;  // the angle over |v|
+    const ScaledAxis<decltype(zero.v)> a = scaled_axis<decltype(zero.v)>(form, units.in, p.flip, p.k);
+    const auto per = extended::returned(a.angle, units.out) / a.norm;  // the angle over |v|
     return std::array{per * a.y[0], per * a.y[1], per * a.y[2]};
   });
   return {Vec3(r[0] + 0.0, r[1] + 0.0, r[2] + 0.0)};
 }
 
 template <class F>
-EulerAngles rounded_euler_angles(const F& form, Sequence seq, GimbalPolicy policy, double tol) {
+EulerAngles rounded_euler_angles(const F& form, Sequence seq, GimbalPolicy policy, double tol, const Units& units) {
   const auto a = extended::round_once<4>([&](auto zero) {
-    return extended::euler_angles(MatrixOf<decltype(zero.v)>{}(form), seq, policy, tol);
+    return extended::euler_in_units(extended::euler_angles(MatrixOf<decltype(zero.v)>{units.in}(form), seq, policy, tol),
+                                    seq, units);
   });
-  return {wrap180(a[0]), a[1] + 0.0, wrap180(a[2]), a[3] != 0};
+  return extended::euler_rounded(a, seq, units);
 }
 
 }  // namespace
 
 Mat3 GivenRotation::matrix() const {
   if (const Mat3* T = std::get_if<Mat3>(&given_)) return *T;
-  return visit_form([](const auto& form) { return rounded_matrix(form); }, given_);
+  return visit_form([&](const auto& form) { return rounded_matrix(form, units_.in); }, given_);
 }
 
 Quaternion GivenRotation::quaternion() const {
-  return canonical(visit_form([](const auto& form) { return rounded_quaternion(form); }, given_));
+  return canonical(visit_form([&](const auto& form) { return rounded_quaternion(form, units_.in); }, given_));
 }
 
 AxisAngle GivenRotation::axis_angle() const {
-  return visit_form([](const auto& form) { return rounded_axis_angle(form); }, given_);
+  return visit_form([&](const auto& form) { return rounded_axis_angle(form, units_); }, given_);
 }
 
 RotationVector GivenRotation::rotation_vector() const {
-  return visit_form([](const auto& form) { return rounded_rotation_vector(form); }, given_);
+  return visit_form([&](const auto& form) { return rounded_rotation_vector(form, units_); }, given_);
 }
 
 EulerAngles GivenRotation::euler_angles(Sequence seq, GimbalPolicy policy, double tol) const {
-  if (const Mat3* T = std::get_if<Mat3>(&given_)) return aeroframe::euler_angles(*T, seq, policy, tol);
-  if (const Turns* t = std::get_if<Turns>(&given_)) return aeroframe::euler_angles(*t, seq, policy, tol);
-  return visit_form([&](const auto& form) { return rounded_euler_angles(form, seq, policy, tol); }, given_);
+  if (const Mat3* T = std::get_if<Mat3>(&given_)) return aeroframe::euler_angles(*T, seq, policy, tol, units_);
+  if (const Turns* t = std::get_if<Turns>(&given_)) return aeroframe::euler_angles(*t, seq, policy, tol, units_);
+  return visit_form([&](const auto& form) { return rounded_euler_angles(form, seq, policy, tol, units_); }, given_);
 }
 
 }  // namespace aeroframe

@@ -16,28 +16,36 @@
 
 #include "aeroframe/representations.hpp"
 #include "aeroframe/rotation.hpp"
+#include "aeroframe/units.hpp"
 
 namespace aeroframe {
 
 class GivenRotation {
  public:
+  // Every constructor takes the units (units.hpp) of what it is given
+  // (units.in: the angles of turns, axis-angle, rotation vector) and of
+  // what the methods return (units.out: the angle of axis_angle(), the
+  // components of rotation_vector(), the Euler angles, with
+  // units.heading360 for a first angle about z).
+
   /// The rotation of a chain of turns (euler_turns, axis_turns).
-  explicit GivenRotation(const Turns& t);
+  explicit GivenRotation(const Turns& t, const Units& units = {});
   /// A rotation matrix, as it is: the caller checks it (check_rotation,
   /// with its tolerance); its elements are taken as exact.
   /// @throws Error for a non-finite element.
-  explicit GivenRotation(const Mat3& T);
+  explicit GivenRotation(const Mat3& T, const Units& units = {});
   /// A quaternion of any non-zero size, taken as the direction q / |q|
   /// (normalised() is the check of a unit quaternion, for callers that
   /// want one).
   /// @throws Error as unit() does.
-  explicit GivenRotation(const Quaternion& q);
-  /// An axis of any non-zero length and any finite angle, degrees.
+  explicit GivenRotation(const Quaternion& q, const Units& units = {});
+  /// An axis of any non-zero length and any finite angle, degrees (or
+  /// units.in).
   /// @throws Error as quaternion(AxisAngle) does.
-  explicit GivenRotation(const AxisAngle& aa);
-  /// A rotation vector, degrees, finite components.
+  explicit GivenRotation(const AxisAngle& aa, const Units& units = {});
+  /// A rotation vector, degrees (or units.in), finite components.
   /// @throws Error as quaternion(RotationVector) does.
-  explicit GivenRotation(const RotationVector& rv);
+  explicit GivenRotation(const RotationVector& rv, const Units& units = {});
 
   /// Each element the double nearest the exact element (a matrix as given
   /// comes back as it is).
@@ -45,7 +53,7 @@ class GivenRotation {
   /// The canonical unit quaternion, each component the double nearest the
   /// exact one (the sign rule applies to the rounded components).
   Quaternion quaternion() const;
-  /// The canonical axis-angle: angle in [0, 180] and the unit axis, each
+  /// The canonical axis-angle: angle in [0, 180] ([0, pi] in radians) and the unit axis, each
   /// the double nearest the exact value; axis (1, 0, 0) and angle 0 for
   /// the identity.
   AxisAngle axis_angle() const;
@@ -60,9 +68,11 @@ class GivenRotation {
   /// What was given.
   using Form = std::variant<Turns, Mat3, Quaternion, AxisAngle, RotationVector>;
   const Form& given() const { return given_; }
+  const Units& units() const { return units_; }
 
  private:
   Form given_;
+  Units units_;
 };
 
 }  // namespace aeroframe

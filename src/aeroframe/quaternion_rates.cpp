@@ -10,6 +10,7 @@
 #include "aeroframe/error.hpp"
 #include "aeroframe/extended/rotation.hpp"
 #include "aeroframe/extended/rounding.hpp"
+#include "aeroframe/extended/units.hpp"
 #include "aeroframe/given_rotation.hpp"
 #include "aeroframe/validate.hpp"
 
@@ -67,13 +68,15 @@ void check(const QuaternionRates& d) {
 }
 
 // The quaternion of T_b0 = Tx(phi) Ty(theta) Tz(psi) from the half angles,
-// negated where `flip` (the canonical sign, decided on its rounding).
+// negated where `flip` (the canonical sign, decided on its rounding); the
+// angles in u.
 template <class R>
-Q4<R> zyx_quaternion(const Attitude& a, bool flip) {
+Q4<R> zyx_quaternion(const Attitude& a, bool flip, AngleUnit u) {
+  using extended::given, extended::halved;
   B<R> sy, cy, st, ct, sr, cr;
-  extended::sincosd(extended::halved(B<R>(a.psi)), sy, cy);
-  extended::sincosd(extended::halved(B<R>(a.theta)), st, ct);
-  extended::sincosd(extended::halved(B<R>(a.phi)), sr, cr);
+  extended::sincosd(halved(given<R>(a.psi, u)), sy, cy);
+  extended::sincosd(halved(given<R>(a.theta, u)), st, ct);
+  extended::sincosd(halved(given<R>(a.phi, u)), sr, cr);
   const B<R> cc = cy * ct, ss = sy * st, cs = cy * st, sc = sy * ct;
   Q4<R> q = {cc * cr + ss * sr, cc * sr - ss * cr, cs * cr + sc * sr, sc * cr - cs * sr};
   if (flip)
@@ -81,29 +84,31 @@ Q4<R> zyx_quaternion(const Attitude& a, bool flip) {
   return q;
 }
 
-// 1/2 (q0, v) (x) (0, w) = 1/2 (-v.w, q0 w + v x w), w in rad/s.
+// 1/2 (q0, v) (x) (0, w) = 1/2 (-v.w, q0 w + v x w), w in rad/s (the body
+// rates given in u per second).
 template <class R>
-Q4<R> derivative(const Q4<R>& q, const BodyRates& body) {
-  using extended::radians;
-  const B<R> w1 = radians(B<R>(body.p)), w2 = radians(B<R>(body.q)), w3 = radians(B<R>(body.r)), h(0.5);
+Q4<R> derivative(const Q4<R>& q, const BodyRates& body, AngleUnit u) {
+  using extended::given_radians;
+  const B<R> w1 = given_radians<R>(body.p, u), w2 = given_radians<R>(body.q, u), w3 = given_radians<R>(body.r, u);
+  const B<R> h(0.5);
   return {-(h * ((q[1] * w1 + q[2] * w2) + q[3] * w3)), h * ((q[0] * w1 + q[2] * w3) - q[3] * w2),
           h * ((q[0] * w2 + q[3] * w1) - q[1] * w3), h * ((q[0] * w3 + q[1] * w2) - q[2] * w1)};
 }
 
-// 2 (q0, -v) (x) (d0, d), vector part: 2 (q0 d - d0 v - v x d), in degrees/s.
+// 2 (q0, -v) (x) (d0, d), vector part: 2 (q0 d - d0 v - v x d), in u per
+// second.
 template <class R>
-std::array<B<R>, 3> omega(const Q4<R>& q, const Q4<R>& qd) {
+std::array<B<R>, 3> omega(const Q4<R>& q, const Q4<R>& qd, AngleUnit u) {
   const B<R> &d0 = qd[0], &d1 = qd[1], &d2 = qd[2], &d3 = qd[3];
   const B<R> x = (q[0] * d1 - d0 * q[1]) - (q[2] * d3 - q[3] * d2);
   const B<R> y = (q[0] * d2 - d0 * q[2]) - (q[3] * d1 - q[1] * d3);
   const B<R> z = (q[0] * d3 - d0 * q[3]) - (q[1] * d2 - q[2] * d1);
-  const B<R> deg(R(extended::tables::deg_per_rad.hi, extended::tables::deg_per_rad.lo), 0x1p-101);
-  const B<R> k = B<R>(2.0) * deg;
+  const B<R> two(2.0), k = u == AngleUnit::radians ? two : extended::degrees(two);
   return {k * x, k * y, k * z};
 }
 template <class R>
-std::array<B<R>, 3> omega(const Q4<R>& q, const QuaternionRates& d) {
-  return omega<R>(q, Q4<R>{B<R>(d.q0dot), B<R>(d.q1dot), B<R>(d.q2dot), B<R>(d.q3dot)});
+std::array<B<R>, 3> omega(const Q4<R>& q, const QuaternionRates& d, AngleUnit u) {
+  return omega<R>(q, Q4<R>{B<R>(d.q0dot), B<R>(d.q1dot), B<R>(d.q2dot), B<R>(d.q3dot)}, u);
 }
 
 // q . qdot = 0 within tol |qdot| (on the rounded unit quaternion: a check)
@@ -122,8 +127,8 @@ void check_tangent(const Quaternion& q, const QuaternionRates& d, double tol) {
 
 // Whether the quaternion of att is negated to be canonical (q0 >= 0), on
 // its rounding, as GivenRotation and canonical() decide it.
-bool flips(const Attitude& att) {
-  const auto q = extended::round_once<4>([&](auto zero) { return zyx_quaternion<decltype(zero.v)>(att, false); });
+bool flips(const Attitude& att, AngleUnit u) {
+  const auto q = extended::round_once<4>([&](auto zero) { return zyx_quaternion<decltype(zero.v)>(att, false, u); });
   const Quaternion raw{q[0], q[1], q[2], q[3]}, c = canonical(raw);
   return c.q0 != raw.q0 || c.q1 != raw.q1 || c.q2 != raw.q2 || c.q3 != raw.q3;
 }
@@ -132,37 +137,40 @@ QuaternionRates rates_of(const std::array<double, 4>& d) { return {d[0] + 0.0, d
 
 }  // namespace
 
-QuaternionRates quaternion_rates(const Quaternion& attitude, const BodyRates& body, double tol, QuaternionSize size) {
+QuaternionRates quaternion_rates(const Quaternion& attitude, const BodyRates& body, double tol, QuaternionSize size,
+                                 const Units& units) {
   check(body);
   check_size(attitude, tol, size);
   return rates_of(extended::round_once<4>([&](auto zero) {
     using R = decltype(zero.v);
-    return derivative<R>(extended::unit_quaternion<R>({attitude.q0, attitude.q1, attitude.q2, attitude.q3}), body);
+    return derivative<R>(extended::unit_quaternion<R>({attitude.q0, attitude.q1, attitude.q2, attitude.q3}), body,
+                         units.in);
   }));
 }
 
-QuaternionRates quaternion_rates(const Attitude& att, const BodyRates& body) {
+QuaternionRates quaternion_rates(const Attitude& att, const BodyRates& body, const Units& units) {
   check(body);
   for (double a : {att.psi, att.theta, att.phi})
     if (!std::isfinite(a)) detail::throw_not_finite("attitude angle");
-  const bool flip = flips(att);
+  const bool flip = flips(att, units.in);
   return rates_of(extended::round_once<4>([&](auto zero) {
     using R = decltype(zero.v);
-    return derivative<R>(zyx_quaternion<R>(att, flip), body);
+    return derivative<R>(zyx_quaternion<R>(att, flip, units.in), body, units.in);
   }));
 }
 
-BodyRates body_rates(const Quaternion& attitude, const QuaternionRates& d, double tol, QuaternionSize size) {
+BodyRates body_rates(const Quaternion& attitude, const QuaternionRates& d, double tol, QuaternionSize size,
+                     const Units& units) {
   check(d);
   check_size(attitude, tol, size);
   check_tangent(unit_attitude(attitude), d, tol);
   const auto w = extended::round_once<3>([&](auto zero) {
     using R = decltype(zero.v);
     if (size == QuaternionSize::unit)
-      return omega<R>(extended::unit_quaternion<R>({attitude.q0, attitude.q1, attitude.q2, attitude.q3}), d);
+      return omega<R>(extended::unit_quaternion<R>({attitude.q0, attitude.q1, attitude.q2, attitude.q3}), d, units.out);
     Q4<R> u, du;
     unit_with_rates<R>(attitude, d, u, du);
-    return omega<R>(u, du);
+    return omega<R>(u, du, units.out);
   });
   for (double v : w)
     if (!std::isfinite(v)) throw Error("qdot / |q| is beyond the largest double: the body rates are not representable");

@@ -15,6 +15,7 @@
 #include "aeroframe/angles.hpp"
 #include "aeroframe/rates.hpp"
 #include "aeroframe/representations.hpp"
+#include "aeroframe/units.hpp"
 
 namespace aeroframe {
 
@@ -33,16 +34,17 @@ struct QuaternionRates {
 ///   kept), or of any non-zero size with QuaternionSize::any.
 /// @param body (p, q, r) in Rb, degrees/s, finite.
 /// @param tol the accepted distance of |q| from 1 (1e-9 as a rule).
+/// @param units units.in is the unit of body (per second) (units.hpp).
 /// @return q' of q / |q|, per second; q . q' = 0.
 /// @throws Error for a non-finite input, for q = 0, and (Parameter::tolerance)
 ///   when | |q| - 1 | > tol for QuaternionSize::unit.
 QuaternionRates quaternion_rates(const Quaternion& q, const BodyRates& body, double tol = 1e-9,
-                                 QuaternionSize size = QuaternionSize::unit);
-/// The same for the attitude psi theta phi (degrees, finite): q is the
-/// canonical quaternion of T_b0 (q0 >= 0), evaluated from the angles with
-/// q' rather than rounded first.
+                                 QuaternionSize size = QuaternionSize::unit, const Units& units = {});
+/// The same for the attitude psi theta phi (degrees, or units.in, finite):
+/// q is the canonical quaternion of T_b0 (q0 >= 0), evaluated from the
+/// angles with q' rather than rounded first.
 /// @throws Error for a non-finite input.
-QuaternionRates quaternion_rates(const Attitude& att, const BodyRates& body);
+QuaternionRates quaternion_rates(const Attitude& att, const BodyRates& body, const Units& units = {});
 
 /// omega = 2 q* (x) q' (its vector part): the body rates of a quaternion
 /// and its derivative.  Every result of this file is the double nearest its
@@ -54,12 +56,13 @@ QuaternionRates quaternion_rates(const Attitude& att, const BodyRates& body);
 ///   |q . q'| <= tol |q'| (a q' with a part along q changes |q|, which no
 ///   rotation does).
 /// @param tol as above.
-/// @return (p, q, r) in Rb, degrees/s.
+/// @param units units.out is the unit of the result (per second).
+/// @return (p, q, r) in Rb, degrees/s (or units.out per second).
 /// @throws Error for a non-finite input, for q = 0; Error
 ///   (Parameter::tolerance) when |q| is off 1 (QuaternionSize::unit) or q'
 ///   not tangent, by more than tol.
 BodyRates body_rates(const Quaternion& q, const QuaternionRates& qdot, double tol = 1e-9,
-                     QuaternionSize size = QuaternionSize::unit);
+                     QuaternionSize size = QuaternionSize::unit, const Units& units = {});
 
 
 }  // namespace aeroframe

@@ -11,6 +11,7 @@
 #include "aeroframe/error.hpp"
 #include "aeroframe/extended/rounding.hpp"
 #include "aeroframe/extended/trig.hpp"
+#include "aeroframe/extended/units.hpp"
 #include "aeroframe/validate.hpp"
 
 namespace aeroframe {
@@ -21,9 +22,9 @@ void check_rate(double x, const char* angle) {
   if (!std::isfinite(x)) detail::throw_not_finite((std::string(angle) + "dot").c_str());
 }
 
-void check_angles(double phi, double theta, const EulerNames& n) {
+void check_angles(double phi, double theta, const EulerNames& n, AngleUnit u) {
   detail::check_finite(phi, n.roll);
-  detail::check_pitch(theta, n.pitch);
+  detail::check_pitch(theta, n.pitch, u);
 }
 
 void check_body(const BodyRates& b, const EulerNames& n) {
@@ -34,30 +35,35 @@ void check_body(const BodyRates& b, const EulerNames& n) {
 
 }  // namespace
 
-BodyRates body_rates(double phi, double theta, const EulerRates& e, const EulerNames& names) {
-  check_angles(phi, theta, names);
+BodyRates body_rates(double phi, double theta, const EulerRates& e, const EulerNames& names, const Units& units) {
+  check_angles(phi, theta, names, units.in);
   check_rate(e.phidot, names.roll);
   check_rate(e.thetadot, names.pitch);
   check_rate(e.psidot, names.yaw);
   const auto r = extended::round_once<3>([&](auto zero) {
     using B = decltype(zero);
+    using R = decltype(zero.v);
+    using extended::given, extended::rate;
     B sp, cp, st, ct;
-    extended::sincosd(B(phi), sp, cp);
-    extended::sincosd(B(theta), st, ct);
-    const B phidot(e.phidot), thetadot(e.thetadot), psidot(e.psidot);
+    extended::sincosd(given<R>(phi, units.in), sp, cp);
+    extended::sincosd(given<R>(theta, units.in), st, ct);
+    const B phidot = rate<R>(e.phidot, units), thetadot = rate<R>(e.thetadot, units), psidot = rate<R>(e.psidot, units);
     return std::array<B, 3>{phidot - psidot * st, psidot * sp * ct + thetadot * cp, psidot * cp * ct - thetadot * sp};
   });
   return {r[0], r[1], r[2]};
 }
 
-EulerRates euler_rates(double phi, double theta, const BodyRates& b, double tol, const EulerNames& names) {
-  check_angles(phi, theta, names);
+EulerRates euler_rates(double phi, double theta, const BodyRates& b, double tol, const EulerNames& names,
+                       const Units& units) {
+  check_angles(phi, theta, names, units.in);
   check_body(b, names);
   const auto r = extended::round_once<3>([&](auto zero) {
     using B = decltype(zero);
+    using R = decltype(zero.v);
+    using extended::given, extended::rate;
     B sp, cp, st, ct;
-    extended::sincosd(B(phi), sp, cp);
-    extended::sincosd(B(theta), st, ct);
+    extended::sincosd(given<R>(phi, units.in), sp, cp);
+    extended::sincosd(given<R>(theta, units.in), st, ct);
     const long double cos_theta = extended::to_long_double(ct.v);
     if (std::fabs(cos_theta) <= tol) {
       const char* n = names.pitch;
@@ -68,7 +74,7 @@ EulerRates euler_rates(double phi, double theta, const BodyRates& b, double tol,
                     n, theta, n, n, static_cast<double>(std::fabs(cos_theta)), tol);
       throw Error(buf, Error::Parameter::tolerance);
     }
-    const B p(b.p), q(b.q), rr(b.r);
+    const B p = rate<R>(b.p, units), q = rate<R>(b.q, units), rr = rate<R>(b.r, units);
     const B psidot = (q * sp + rr * cp) / ct;
     return std::array<B, 3>{p + psidot * st, q * cp - rr * sp, psidot};
   });
@@ -79,18 +85,20 @@ EulerRates euler_rates(double phi, double theta, const BodyRates& b, double tol,
   return e;
 }
 
-EulerRates euler_rates(double phi, double theta, const BodyRates& b, double tol, const char* pitch_name) {
-  if (std::strcmp(pitch_name, "gamma") == 0) return euler_rates(phi, theta, b, tol, path_euler_names);
+EulerRates euler_rates(double phi, double theta, const BodyRates& b, double tol, const char* pitch_name,
+                       const Units& units) {
+  if (std::strcmp(pitch_name, "gamma") == 0) return euler_rates(phi, theta, b, tol, path_euler_names, units);
   EulerNames n = attitude_euler_names;
   n.pitch = pitch_name;
-  return euler_rates(phi, theta, b, tol, n);
+  return euler_rates(phi, theta, b, tol, n, units);
 }
 
 namespace {
 
-void check_incidence_rates(double alpha, double beta, double alphadot, double betadot, const BodyRates& b) {
+void check_incidence_rates(double alpha, double beta, double alphadot, double betadot, const BodyRates& b,
+                           AngleUnit u = AngleUnit::degrees) {
   detail::check_finite(alpha, "alpha");
-  detail::check_pitch(beta, "beta");
+  detail::check_pitch(beta, "beta", u);
   detail::check_finite(alphadot, "alphadot");
   detail::check_finite(betadot, "betadot");
   check_body(b, attitude_euler_names);
@@ -98,16 +106,19 @@ void check_incidence_rates(double alpha, double beta, double alphadot, double be
 
 }  // namespace
 
-BodyRates aero_rates(double alpha, double beta, double alphadot, double betadot, const BodyRates& b) {
-  check_incidence_rates(alpha, beta, alphadot, betadot, b);
+BodyRates aero_rates(double alpha, double beta, double alphadot, double betadot, const BodyRates& b,
+                     const Units& units) {
+  check_incidence_rates(alpha, beta, alphadot, betadot, b, units.in);
   const auto r = extended::round_once<3>([&](auto zero) {
     using B = decltype(zero);
+    using R = decltype(zero.v);
+    using extended::given, extended::rate;
     B sa, ca, sb, cb;
-    extended::sincosd(B(alpha), sa, ca);
-    extended::sincosd(B(beta), sb, cb);
-    const B p(b.p), rr(b.r);
-    const B x = p * ca + rr * sa, q = B(b.q) - B(alphadot);
-    return std::array<B, 3>{x * cb + q * sb, q * cb - x * sb, (B(betadot) + rr * ca) - p * sa};
+    extended::sincosd(given<R>(alpha, units.in), sa, ca);
+    extended::sincosd(given<R>(beta, units.in), sb, cb);
+    const B p = rate<R>(b.p, units), rr = rate<R>(b.r, units);
+    const B x = p * ca + rr * sa, q = rate<R>(b.q, units) - rate<R>(alphadot, units);
+    return std::array<B, 3>{x * cb + q * sb, q * cb - x * sb, (rate<R>(betadot, units) + rr * ca) - p * sa};
   });
   return {r[0], r[1], r[2]};
 }

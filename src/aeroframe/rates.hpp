@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the aeroframe authors
-// Angular rates (doc/conventions.md §5), in degrees per second, angles in degrees.
+// Angular rates (doc/conventions.md §5), in degrees per second, angles in
+// degrees; or in the units of a Units argument (units.hpp): angles and
+// rates given in units.in (per second), rates returned in units.out per
+// second, each result the double nearest the exact value in that unit.
 //
 // Body rates Omega_b0 = (p, q, r) in Rb from the Euler rates of the
 // attitude; the same relations give the aerodynamic rates (p_a, q_a, r_a)
@@ -8,6 +11,8 @@
 // (mu, gamma, chi).  The aerodynamic rates follow from the body rates with
 // Omega_ab = beta' z_a - alpha' y_b and Omega_a0 = Omega_ab + Omega_b0.
 #pragma once
+
+#include "aeroframe/units.hpp"
 
 namespace aeroframe {
 
@@ -39,9 +44,12 @@ inline constexpr EulerNames path_euler_names{"mu", "gamma", "chi", "pa", "qa", "
 /// @param theta pitch (or gamma), degrees, |theta| <= 90 (+1e-9).
 /// @param rates the Euler rates, degrees/s, finite.
 /// @param names what the messages call the quantities.
+/// @param units of the angles and rates given (units.in) and returned
+///   (units.out).
 /// @return (p, q, r) in Rb (or (p_a, q_a, r_a) in Ra), degrees/s.
-/// @throws Error for a non-finite input or |theta| > 90.
-BodyRates body_rates(double phi, double theta, const EulerRates& rates, const EulerNames& names = attitude_euler_names);
+/// @throws Error for a non-finite input or |theta| > 90 degrees.
+BodyRates body_rates(double phi, double theta, const EulerRates& rates, const EulerNames& names = attitude_euler_names,
+                     const Units& units = {});
 
 /// The inverse: psi' cos theta = q sin phi + r cos phi; theta' = q cos phi -
 /// r sin phi; phi' = p + psi' sin theta.  Singular at cos theta = 0 (gimbal
@@ -50,14 +58,16 @@ BodyRates body_rates(double phi, double theta, const EulerRates& rates, const Eu
 /// @param body (p, q, r), degrees/s, finite.
 /// @param tol |cos theta| at or below which the rates are refused.
 /// @param names what the messages call the quantities.
+/// @param units as for body_rates.
 /// @return the Euler rates, degrees/s.
 /// @throws Error (Parameter::tolerance) when |cos theta| <= tol; Error for a
-///   non-finite input or |theta| > 90.
-EulerRates euler_rates(double phi, double theta, const BodyRates& body, double tol, const EulerNames& names);
+///   non-finite input or |theta| > 90 degrees.
+EulerRates euler_rates(double phi, double theta, const BodyRates& body, double tol, const EulerNames& names,
+                       const Units& units = {});
 /// The same, naming the pitch angle only: "gamma" selects path_euler_names, any
 /// other name attitude_euler_names with that pitch name.  Kept for existing callers.
 EulerRates euler_rates(double phi, double theta, const BodyRates& body, double tol = 1e-9,
-                       const char* pitch_name = "theta");
+                       const char* pitch_name = "theta", const Units& units = {});
 
 /// Aerodynamic rates in Ra from the body rates and the incidence rates:
 ///   p_a = (p ca + r sa) cb + (q - alpha') sb
@@ -66,9 +76,11 @@ EulerRates euler_rates(double phi, double theta, const BodyRates& body, double t
 /// @param alpha degrees, finite; @param beta degrees, |beta| <= 90 (+1e-9).
 /// @param alphadot, betadot degrees/s, finite.
 /// @param body (p, q, r), degrees/s, finite.
+/// @param units as for body_rates.
 /// @return (p_a, q_a, r_a), degrees/s.
-/// @throws Error for a non-finite input or |beta| > 90.
-BodyRates aero_rates(double alpha, double beta, double alphadot, double betadot, const BodyRates& body);
+/// @throws Error for a non-finite input or |beta| > 90 degrees.
+BodyRates aero_rates(double alpha, double beta, double alphadot, double betadot, const BodyRates& body,
+                     const Units& units = {});
 
 /// Small-angle forms: p_a ~ p + r alpha, q_a ~ q - alpha', r_a ~ r - p alpha + beta'
 /// (alpha in radians in the products).  beta does not enter them.

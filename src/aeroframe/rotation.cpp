@@ -43,8 +43,9 @@ void Turns::push(Axis axis, double angle) {
   turn[static_cast<std::size_t>(count++)] = {axis, angle};
 }
 
-Mat3 matrix(const Turns& t) {
-  return rounded(extended::round_once<9>([&](auto zero) { return elements(extended::chain_matrix<decltype(zero.v)>(t)); }));
+Mat3 matrix(const Turns& t, AngleUnit unit) {
+  return rounded(
+      extended::round_once<9>([&](auto zero) { return elements(extended::chain_matrix<decltype(zero.v)>(t, unit)); }));
 }
 
 Mat3 Tx(double a) { return T_axis(Axis::x, a); }
@@ -94,24 +95,18 @@ Mat3 euler_matrix(Sequence seq, double angle1, double angle2, double angle3) {
   return matrix(euler_turns(seq, angle1, angle2, angle3));
 }
 
-namespace {
-
-EulerAngles wrapped(const std::array<double, 4>& a) {
-  return {wrap180(a[0]), a[1] + 0.0, wrap180(a[2]), a[3] != 0};
+EulerAngles euler_angles(const Mat3& T, Sequence seq, GimbalPolicy policy, double tol, const Units& units) {
+  return extended::euler_rounded(extended::round_once<4>([&](auto zero) {
+    return extended::euler_in_units(extended::euler_angles(extended::exact<decltype(zero.v)>(T), seq, policy, tol), seq,
+                                    units);
+  }), seq, units);
 }
 
-}  // namespace
-
-EulerAngles euler_angles(const Mat3& T, Sequence seq, GimbalPolicy policy, double tol) {
-  return wrapped(extended::round_once<4>([&](auto zero) {
-    return extended::euler_angles(extended::exact<decltype(zero.v)>(T), seq, policy, tol);
-  }));
-}
-
-EulerAngles euler_angles(const Turns& t, Sequence seq, GimbalPolicy policy, double tol) {
-  return wrapped(extended::round_once<4>([&](auto zero) {
-    return extended::euler_angles(extended::chain_matrix<decltype(zero.v)>(t), seq, policy, tol);
-  }));
+EulerAngles euler_angles(const Turns& t, Sequence seq, GimbalPolicy policy, double tol, const Units& units) {
+  return extended::euler_rounded(extended::round_once<4>([&](auto zero) {
+    return extended::euler_in_units(
+        extended::euler_angles(extended::chain_matrix<decltype(zero.v)>(t, units.in), seq, policy, tol), seq, units);
+  }), seq, units);
 }
 
 RotationDefect rotation_defect(const Mat3& T) {

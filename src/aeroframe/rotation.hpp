@@ -15,6 +15,8 @@
 #include <string>
 #include <string_view>
 
+#include "aeroframe/units.hpp"
+
 namespace aeroframe {
 
 using Mat3 = Eigen::Matrix3d;
@@ -82,10 +84,14 @@ struct EulerAngles {
 /// @param seq the sequence.  @param policy the free angle at gimbal lock.
 /// @param tol lock is declared when the cosine (Tait-Bryan) or sine
 ///   (proper) of angle2 is at most tol.
+/// @param units units.out is the unit of the angles (units.in is not read);
+///   with units.heading360 the first angle of a sequence that starts with z
+///   (a heading) is in [0, 360) ([0, 2 pi)).
 /// @return angle1, angle3 in (-180, 180]; angle2 in [-90, 90] (Tait-Bryan)
-///   or [0, 180] (proper Euler), degrees, each the double nearest the exact
-///   angle of the given elements; and whether lock was declared.
-EulerAngles euler_angles(const Mat3& T, Sequence seq, GimbalPolicy policy, double tol);
+///   or [0, 180] (proper Euler), degrees (or in radians), each the double
+///   nearest the exact angle of the given elements; and whether lock was
+///   declared.
+EulerAngles euler_angles(const Mat3& T, Sequence seq, GimbalPolicy policy, double tol, const Units& units = {});
 
 /// How far T is from a rotation.
 struct RotationDefect {
@@ -129,12 +135,16 @@ Turns axis_turns(Axis axis, double angle);
 Turns euler_turns(Sequence seq, double angle1, double angle2, double angle3);
 
 /// @param t the turns (finite angles: the functions that make turns check).
+/// @param unit the unit of t's angles.
 /// @return the matrix of t, each element the double nearest its exact value.
-Mat3 matrix(const Turns& t);
+Mat3 matrix(const Turns& t, AngleUnit unit = AngleUnit::degrees);
 
 /// The Euler angles of the matrix of t, as euler_angles(matrix(t), ...)
 /// would give them for the exact matrix: each the double nearest its exact
 /// value (integer angles come back exactly).
-EulerAngles euler_angles(const Turns& t, Sequence seq, GimbalPolicy policy, double tol);
+/// @param units units.in is the unit of t's angles, units.out of the
+///   result's; with units.heading360 the first angle of a sequence that
+///   starts with z (a heading) is in [0, 360) ([0, 2 pi)).
+EulerAngles euler_angles(const Turns& t, Sequence seq, GimbalPolicy policy, double tol, const Units& units = {});
 
 }  // namespace aeroframe

@@ -29,12 +29,13 @@ io::Planner planner(const Fin& fin_cmd) {
                   disc = s.output(io::plain("discriminant")), fx_b = s.output(io::plain("fx_b")),
                   fy_b = s.output(io::plain("fy_b")), cy_a_other = s.output(other);
     s.kernel = [=](io::RowRef r) {
-      const FinResult f = fin(r[cy_beta], r[cx0], r[k], r[beta], per_degree);
+      const FinResult f = fin(r[cy_beta], r[cx0], r[k], r[beta], per_degree, r.units().in);
       r[cy_a] = f.cy_a, r[cx] = f.cx, r[cy] = f.cy, r[disc] = f.discriminant;
       r[fx_b] = f.fx_b, r[fy_b] = f.fy_b;
       r[cy_a_other] = f.other_root ? *f.other_root : std::nan("");  // absent: the equation is linear, or
       if (f.other_root_overflows) r.note("cy_a_other: the other root exceeds the largest double; left empty");
     };
+    s.units_inside = true;  // beta read in r.units().in; the outputs have no unit
     return s;
   };
 }

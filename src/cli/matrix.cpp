@@ -76,16 +76,18 @@ io::Planner planner(const Matrix& m, const Globals& g) {
     const std::optional<RotationInput> r = rot;
     spec.kernel = [=](io::RowRef row) {
       const double* in = first ? row.inputs() + first->slot : nullptr;
+      const Units& u = row.units();
       auto given = [&] {
         switch (subject.kind) {
-          case MatrixSubject::Kind::axis: return GivenRotation(axis_turns(subject.axis, in[0]));
-          case MatrixSubject::Kind::sequence: return GivenRotation(euler_turns(seq, in[0], in[1], in[2]));
-          case MatrixSubject::Kind::none: return r->read(in, tol, normalize);
-          default: return GivenRotation(transfer_turns(to, from, frames.read(row), tol));
+          case MatrixSubject::Kind::axis: return GivenRotation(axis_turns(subject.axis, in[0]), u);
+          case MatrixSubject::Kind::sequence: return GivenRotation(euler_turns(seq, in[0], in[1], in[2]), u);
+          case MatrixSubject::Kind::none: return r->read(in, tol, normalize, u);
+          default: return GivenRotation(transfer_turns(to, from, frames.read(row), tol, u.in), u);
         }
       };
       write_representations(reps, given(), policy, tol, &row[out]);
     };
+    spec.units_inside = true;  // GivenRotation converts: read in row.units().in, written in .out
     return spec;
   };
   if (!pair) return base;

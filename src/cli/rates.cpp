@@ -40,9 +40,10 @@ io::Spec euler_to_body(const Names& angles, const Names& in, const Names& out, c
   const RatesIn e(s, in);
   const RatesOut o(s, out);
   s.kernel = [=](io::RowRef r) {
-    const BodyRates b = body_rates(r[roll], r[pitch], {r[e.a], r[e.b], r[e.c]}, names);
+    const BodyRates b = body_rates(r[roll], r[pitch], {r[e.a], r[e.b], r[e.c]}, names, r.units());
     o(r, b.p, b.q, b.r);
   };
+  s.units_inside = true;
   return s;
 }
 
@@ -52,9 +53,10 @@ io::Spec body_to_euler(const Names& angles, const Names& in, const Names& out, c
   const RatesIn b(s, in);
   const RatesOut o(s, out);
   s.kernel = [=](io::RowRef r) {
-    const EulerRates e = euler_rates(r[roll], r[pitch], {r[b.a], r[b.b], r[b.c]}, tol, names);
+    const EulerRates e = euler_rates(r[roll], r[pitch], {r[b.a], r[b.b], r[b.c]}, tol, names, r.units());
     o(r, e.phidot, e.thetadot, e.psidot);
   };
+  s.units_inside = true;
   return s;
 }
 
@@ -85,10 +87,11 @@ io::Spec quaternion_to_rates(const io::Known& known, double tol, bool normalize)
   for (const auto& n : quatdot_names) out.push_back(s.output(io::plain(n)));
   s.kernel = [=](io::RowRef r) {
     const BodyRates body{r[w.a], r[w.b], r[w.c]};
-    const QuaternionRates d =
-        att.given ? quaternion_rates(att.quaternion(r), body, tol, att.size) : quaternion_rates(att.angles(r), body);
+    const QuaternionRates d = att.given ? quaternion_rates(att.quaternion(r), body, tol, att.size, r.units())
+                                        : quaternion_rates(att.angles(r), body, r.units());
     r[out[0]] = d.q0dot, r[out[1]] = d.q1dot, r[out[2]] = d.q2dot, r[out[3]] = d.q3dot;
   };
+  s.units_inside = true;
   return s;
 }
 
@@ -100,9 +103,10 @@ io::Spec rates_from_quaternion(const io::Known& known, double tol, bool normaliz
   const RatesOut o(s, {"p", "q", "r"});
   s.kernel = [=](io::RowRef r) {
     const QuaternionRates qdot{r[d[0]], r[d[1]], r[d[2]], r[d[3]]};
-    const BodyRates b = body_rates(att.quaternion(r), qdot, tol, att.size);
+    const BodyRates b = body_rates(att.quaternion(r), qdot, tol, att.size, r.units());
     o(r, b.p, b.q, b.r);
   };
+  s.units_inside = true;
   return s;
 }
 
@@ -186,7 +190,15 @@ io::Planner planner(const Rates& rt, const Globals& g) {
         o(r, a.p, a.q, a.r);
       };
     };
-    return approximated(s, kernel(aero_rates), kernel(aero_rates_approx), mode);
+    s.units_inside = mode == Approximation::exact;  // the small-angle forms take degrees
+    return approximated(
+        s,
+        [=](io::RowRef r) {
+          const BodyRates a = aero_rates(r[inc.alpha], r[inc.beta], r[alphadot], r[betadot],
+                                         {r[body.a], r[body.b], r[body.c]}, r.units());
+          o(r, a.p, a.q, a.r);
+        },
+        kernel(aero_rates_approx), mode);
   };
 }
 

@@ -72,21 +72,21 @@ io::In RotationInput::declare(io::Spec& spec) const {
   return *first;
 }
 
-GivenRotation RotationInput::read(const double* in, double tol, bool normalize) const {
+GivenRotation RotationInput::read(const double* in, double tol, bool normalize, const Units& units) const {
   switch (form) {
     case RotationForm::quat: {
       const Quaternion q{in[0], in[1], in[2], in[3]};
       if (!normalize) check_unit(q, tol);  // q / |q| is GivenRotation's
-      return GivenRotation(q);
+      return GivenRotation(q, units);
     }
     case RotationForm::dcm: {
       Mat3 T;
       for (int k = 0; k < 9; ++k) T(k / 3, k % 3) = in[k];
       check_rotation(T, tol);
-      return GivenRotation(T);
+      return GivenRotation(T, units);
     }
-    case RotationForm::axis_angle: return GivenRotation(AxisAngle{Vec3(in[0], in[1], in[2]), in[3]});
-    default: return GivenRotation(RotationVector{Vec3(in[0], in[1], in[2])});
+    case RotationForm::axis_angle: return GivenRotation(AxisAngle{Vec3(in[0], in[1], in[2]), in[3]}, units);
+    default: return GivenRotation(RotationVector{Vec3(in[0], in[1], in[2])}, units);
   }
 }
 

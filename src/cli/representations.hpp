@@ -32,7 +32,7 @@ struct RotationInput {
   /// Throws Error for a quaternion off unit norm by more than tol (any
   /// non-zero one with `normalize`), a matrix that is no rotation within
   /// tol, a zero axis.
-  GivenRotation read(const double* in, double tol, bool normalize) const;
+  GivenRotation read(const double* in, double tol, bool normalize, const Units& units = {}) const;
 };
 
 /// The names of a form, and the option that gives them.

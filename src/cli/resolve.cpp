@@ -74,12 +74,15 @@ io::Planner planner(const Resolve& rs, const Globals& g) {
     for (const auto& n : out) o.push_back(s.output(io::plain(n)));
     s.kernel = [=](io::RowRef r) {
       const FrameAngles known_angles = frames.read(r);
-      const Vec3 F = set ? resolve_coefficients(v(r), *set, t, known_angles, tol) : resolve(v(r), t, f, known_angles, tol);
+      const AngleUnit u = r.units().in;
+      const Vec3 F = set ? resolve_coefficients(v(r), *set, t, known_angles, tol, u)
+                         : resolve(v(r), t, f, known_angles, tol, u);
       // read back as the target frame's coefficients: wind with its signs, body also axial/normal
       const Vec3 c = named && t == Frame::aero ? coefficients(CoefficientSet::wind, F) : F;
       r[o[0]] = c.x(), r[o[1]] = c.y(), r[o[2]] = c.z();
       if (named && t == Frame::body) r[o[3]] = -F.x(), r[o[4]] = -F.z();
     };
+    s.units_inside = true;  // the angles read in r.units().in; the outputs are plain
     return s;
   };
 }

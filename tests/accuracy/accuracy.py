@@ -575,8 +575,11 @@ COMMANDS = [
 
 # ---- the same commands with angles in radians, and headings in [0, 360)
 
-ANGLE_COLUMNS = {"psi", "theta", "phi", "chi", "gamma", "mu", "alpha", "beta"}
-HEADINGS = {"psi", "chi"}
+ANGLE_COLUMNS = {"psi", "theta", "phi", "chi", "gamma", "mu", "alpha", "beta", "angle", "angle1", "angle2", "angle3"}
+# converted but not wrapped: rates, and a rotation vector's components (angle times axis)
+RATE_COLUMNS = {"p", "q", "r", "phidot", "thetadot", "psidot", "pa", "qa", "ra", "alphadot", "betadot", "mudot",
+                "gammadot", "chidot", "rx", "ry", "rz"}
+HEADINGS = {"psi", "chi", "angle1"}  # angle1 of euler:zyx, a first turn about z
 
 
 def in_units(entry, flags):
@@ -590,14 +593,16 @@ def in_units(entry, flags):
     rad_out = "--units rad" in flags or "--output-units rad" in flags
     units = {"in": "rad" if rad_in else "deg", "out": "rad" if rad_out else "deg", "h360": "--heading 360" in flags,
              "base": name}
-    idx = [i for i, c in enumerate(columns) if c in ANGLE_COLUMNS]
+    idx = [i for i, c in enumerate(columns) if c in ANGLE_COLUMNS | RATE_COLUMNS]
+    rates_out = [i for i, c in enumerate(outputs) if c in RATE_COLUMNS]
 
     def make_u(kind, rng):
         r = make(kind, rng)
         return [float(rad(v)) if rad_in and i in idx else v for i, v in enumerate(r)]
 
     def ref_u(r):
-        return ref([deg(v) if rad_in and i in idx else v for i, v in enumerate(r)])
+        out = ref([deg(v) if rad_in and i in idx else v for i, v in enumerate(r)])
+        return [rad(x) if rad_out and i in rates_out and x is not None else x for i, x in enumerate(out)]
 
     return (f"{name} {flags}", argv + flags.split(), columns, outputs, angular, make_u, ref_u, units)
 
@@ -623,6 +628,22 @@ COMMANDS += [in_units(c, flags) for c in COMMANDS
 COMMANDS += [in_units(c, flags) for c in COMMANDS
              if c[0] in ("angles --to incidence (u v w)", "angles --to path (velocities)", "angles --to all")
              for flags in ("--units rad", "--heading 360")]
+COMMANDS += [in_units(c, "--units rad") for c in COMMANDS if c[0] == "fin"]
+COMMANDS += [in_units(c, flags) for c in COMMANDS
+             if c[0] in ("matrix b/0", "matrix a/0 (through b)", "matrix b/0 --as quat")
+             for flags in ("--units rad", "--input-units rad")]
+COMMANDS += [in_units(c, flags) for c in COMMANDS
+             if c[0] == "matrix --quat --as matrix,axis-angle,rotvec,euler:zyx"
+             for flags in ("--output-units rad", "--heading 360", "--units rad --heading 360")]
+COMMANDS += [in_units(c, flags) for c in COMMANDS
+             if c[0] in ("matrix --axis-angle --as matrix,quat,rotvec,euler:zyx",
+                         "matrix --rotvec --as matrix,quat,axis-angle,euler:zyx")
+             for flags in ("--units rad", "--input-units rad", "--heading 360")]
+COMMANDS += [in_units(c, flags) for c in COMMANDS
+             if c[0] in ("rates --to euler", "rates --to body", "rates --to quatdot (psi theta phi)",
+                         "rates --to quatdot (q)", "rates --to quatdot --normalize (q of any size)",
+                         "rates --to body (q, qdot)")
+             for flags in ("--units rad", "--input-units rad", "--output-units rad")]
 
 
 # commands whose tiny results are true values (a velocity's small component),
@@ -753,11 +774,17 @@ def main():
                     worst_deep = max(worst_deep, float(err / ulp(want)))
                     continue
                 half = (period(units) / 2) if is_angle else None
-                if half is not None and abs(abs(have) - float(half)) < 1e-15 and abs(abs(x) - half) <= mpf("1e-28") \
-                        and (have > 0) != (x > 0):
+                at_cut = half is not None and abs(abs(have) - float(half)) < 1e-15 and \
+                    abs(abs(x) - half) <= mpf("1e-28") and (have > 0) != (x > 0)
+                # and a heading in [0, 2 pi) printed as 0 where it is 2 pi less a cancellation
+                at_cut = at_cut or (half is not None and col in HEADINGS and units["h360"] and have == 0 and
+                                    abs(x - 2 * half) <= mpf("1e-28"))
+                if at_cut:
                     # -180 printed as 180 (-pi as pi): an atan2 whose y cancelled beside a
                     # negative x, y below double-double's reach (1e-62 of terms near 1),
-                    # taken as 0 (extended::on_branch_cut): a deep cancellation too
+                    # taken as 0 (extended::on_branch_cut); or a heading of -1e-40 taken
+                    # as 0, whose [0, 2 pi) value is the double below 2 pi: the same
+                    # direction, another double; a deep cancellation too
                     deep += 1
                     if args.show_deep and deep <= 10:
                         print(f"  deep (branch cut): {name}: {dict(zip(columns, r))} {col} = {g[col]}, exact {mp.nstr(x, 25)}")

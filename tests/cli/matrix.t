@@ -140,10 +140,13 @@ psi,phi,m11,m23
 10,0,0.984807753012208,0
 10,90,0.984807753012208,1
 
-# Radians in and out.
+# Radians in and out.  pi as a double is not pi: sin of it is
+# 1.2246467991473532e-16 (pi - its double), the double nearest the exact
+# value, as numpy's sin(pi) prints it.  Converted to degrees first, it
+# would have been 180 and sin 0.
 $ aeroframe matrix x 3.141592653589793 --units rad -f csv
 angle,m11,m12,m13,m21,m22,m23,m31,m32,m33
-3.141592653589793,1,0,0,0,-1,0,0,0,-1
+3.141592653589793,1,0,0,0,-1,1.2246467991473532e-16,0,-1.2246467991473532e-16,-1
 
 $ aeroframe matrix zyx 0.7854 0.1 0 --units rad --as quat -f csv --precision 4
 a1,a2,a3,q0,q1,q2,q3

@@ -15,6 +15,7 @@
 #include "aeroframe/extended/bounded.hpp"
 #include "aeroframe/extended/quick.hpp"
 #include "aeroframe/extended/trig.hpp"
+#include "aeroframe/extended/units.hpp"
 #include "aeroframe/rotation.hpp"
 
 namespace aeroframe::extended {
@@ -111,12 +112,12 @@ M3<R> zyx_matrix(const Bounded<R>& a1, const Bounded<R>& a2, const Bounded<R>& a
 }
 
 /// The matrix of a chain: T = T_axis(turn[0]) T_axis(turn[1]) ..., the
-/// rightmost first.
+/// rightmost first; the angles in u.
 template <class R>
-M3<R> chain_matrix(const Turns& t) {
+M3<R> chain_matrix(const Turns& t, AngleUnit u = AngleUnit::degrees) {
   if (t.count == 0) return identity<R>();
-  M3<R> M = axis_matrix<R>(t.turn[t.count - 1].axis, Bounded<R>(t.turn[t.count - 1].angle));
-  for (int n = t.count - 2; n >= 0; --n) M = turned<R>(t.turn[n].axis, Bounded<R>(t.turn[n].angle), M);
+  M3<R> M = axis_matrix<R>(t.turn[t.count - 1].axis, given<R>(t.turn[t.count - 1].angle, u));
+  for (int n = t.count - 2; n >= 0; --n) M = turned<R>(t.turn[n].axis, given<R>(t.turn[n].angle, u), M);
   return M;
 }
 
@@ -222,6 +223,24 @@ AEROFRAME_EXT_INLINE Q4<R> unit_quaternion(const std::array<double, 4>& q) {
   const Bounded<R> n = sqrt(((x[0] * x[0] + x[1] * x[1]) + x[2] * x[2]) + x[3] * x[3]);
   for (Bounded<R>& v : x) v = v / n;
   return x;
+}
+
+/// Whether an Euler sequence's first angle is a heading: a first rotation
+/// about z (zyx: psi), which units.heading360 puts in [0, 360).
+inline bool heading_first(Sequence seq) { return seq.axes[0] == Axis::z; }
+
+/// euler_angles' results in units.out (the lock flag as it is).
+template <class R>
+std::array<Bounded<R>, 4> euler_in_units(const std::array<Bounded<R>, 4>& a, Sequence seq, const Units& units) {
+  return {heading_first(seq) ? returned_heading(a[0], units) : returned(a[0], units.out), returned(a[1], units.out),
+          returned(a[2], units.out), a[3]};
+}
+
+/// The rounded results of euler_in_units: angle1 and angle3 on the circle
+/// (a -180 rounded is 180), angle1 as a heading where it is one.
+inline EulerAngles euler_rounded(const std::array<double, 4>& a, Sequence seq, const Units& units) {
+  return {heading_first(seq) ? on_heading(a[0], units) : on_circle(a[0], units.out), a[1] + 0.0,
+          on_circle(a[2], units.out), a[3] != 0};
 }
 
 }  // namespace aeroframe::extended

@@ -13,21 +13,50 @@
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/extended/bounded.hpp"
+#include "aeroframe/extended/double_double.hpp"
+#include "aeroframe/extended/radians.hpp"
 #include "aeroframe/extended/trig.hpp"
 #include "aeroframe/units.hpp"
 
 namespace aeroframe::extended {
 
-/// An angle or rate given in u, in degrees (per second).
+/// An angle given in u, in degrees; in radians less a multiple of 720
+/// degrees (radians_in_degrees, extended/radians.hpp): every use of a given
+/// angle is a sine or cosine of it or of its half.
 template <class R>
 AEROFRAME_EXT_INLINE Bounded<R> given(double x, AngleUnit u) {
-  return u == AngleUnit::radians ? degrees(Bounded<R>(x)) : Bounded<R>(x);
+  return u == AngleUnit::radians ? radians_in_degrees<R>(x) : Bounded<R>(x);
+}
+
+/// A bounded angle in u, in degrees (an angle formed from values given in
+/// u, as |r| of a rotation vector): its high part reduced as a given angle
+/// is, its low part and bound converted as they are.
+template <class R>
+AEROFRAME_EXT_INLINE Bounded<R> given(const Bounded<R>& x, AngleUnit u) {
+  if (u == AngleUnit::degrees) return x;
+  return radians_in_degrees<R>(x.v.hi) + degrees(Bounded<R>(R(x.v.lo), x.e));
 }
 
 /// A result in degrees (per second), in u.
 template <class R>
 AEROFRAME_EXT_INLINE Bounded<R> returned(const Bounded<R>& deg, AngleUnit u) {
   return u == AngleUnit::radians ? radians(deg) : deg;
+}
+
+/// A rate given in units.in per second, in units.out per second: the rate
+/// equations are linear in their rates, so the conversion is done on the
+/// way in (none where the two units are one).
+template <class R>
+AEROFRAME_EXT_INLINE Bounded<R> rate(double x, const Units& units) {
+  if (units.in == units.out) return Bounded<R>(x);
+  return units.in == AngleUnit::radians ? degrees(Bounded<R>(x)) : radians(Bounded<R>(x));
+}
+
+/// An angle or rate given in u, in radians (per second): for the
+/// quaternion kinematics, whose rates are in rad/s.
+template <class R>
+AEROFRAME_EXT_INLINE Bounded<R> given_radians(double x, AngleUnit u) {
+  return u == AngleUnit::radians ? Bounded<R>(x) : radians(Bounded<R>(x));
 }
 
 /// A heading (psi, chi) in degrees in (-180, 180], in units.out: with

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/io/number.hpp"
@@ -44,14 +45,23 @@ ComputeStage::ComputeStage(Spec spec, std::vector<SlotSource> sources, const Uni
   }
 }
 
-double rounded_in_range(double v, Wrap wrap, int precision) {
+double rounded_in_range(double v, Wrap wrap, int precision, bool radians) {
   if (precision <= 0 || wrap == Wrap::none) return v;
   char buf[max_number_chars + 8];
   char* end = format_number(buf, v, precision);
   double r = v;
   if (parse_number(std::string_view(buf, static_cast<std::size_t>(end - buf)), r) != NumStatus::ok) return v;
-  if (wrap == Wrap::pm180 && !(r > -180 && r <= 180)) return wrap180(r);
-  if (wrap == Wrap::heading && !(r >= 0 && r < 360)) return wrap360(r);
+  if (!radians) {
+    if (wrap == Wrap::pm180 && !(r > -180 && r <= 180)) return wrap180(r);
+    if (wrap == Wrap::heading && !(r >= 0 && r < 360)) return wrap360(r);
+    return v;
+  }
+  // radians: v is in range, its printed rounding may not be (6.2831853 at
+  // 2 digits is 6.3, -pi's double at 5 is -3.1416): the same direction from
+  // the other end
+  constexpr double pi = std::numbers::pi;
+  if (wrap == Wrap::pm180 && !(r > -pi)) return v + 2 * pi;
+  if (wrap == Wrap::heading && !(r < 2 * pi)) return 0.0;
   return v;
 }
 
@@ -87,8 +97,8 @@ bool ComputeStage::begin(RowData& row, double* rec, char* present, double* in) {
 }
 
 // A computed row's outputs into its record: wrapped (a kernel that converts
-// units returns them in range already), rounded in range (degrees), scaled
-// to the output unit.  Throws Error for a result that is not finite.
+// units returns them in range already), scaled to the output unit, rounded
+// in range.  Throws Error for a result that is not finite.
 void ComputeStage::end(double* rec, const double* out) {
   for (std::size_t k = 0; k < nout_; ++k) {
     double v = out[k];
@@ -98,8 +108,7 @@ void ComputeStage::end(double* rec, const double* out) {
       if (out_wrap_[k] == Wrap::pm180) v = wrap180(v);
       else if (out_wrap_[k] == Wrap::heading) v = wrap360(v);
     }
-    if (out_degrees_[k]) v = rounded_in_range(v, out_wrap_[k], precision_);
-    rec[nin_ + k] = v * out_scale_[k];
+    rec[nin_ + k] = rounded_in_range(v * out_scale_[k], out_wrap_[k], precision_, !out_degrees_[k]);
   }
 }
 

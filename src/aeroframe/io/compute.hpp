@@ -42,8 +42,10 @@ using DescribeError = std::function<std::string(const Error&)>;
 
 /// v as it prints with `precision` significant digits (0: shortest), wrapped
 /// again when the rounding carried it out of its range (179.96 at 3 digits
-/// is 180; 359.96 with --heading 360 is 360, so 0).  Degrees.
-double rounded_in_range(double v, Wrap wrap, int precision);
+/// is 180; 359.96 with --heading 360 is 360, so 0).  In radians, v is
+/// carried to the other end where its printed rounding falls out of (-pi,
+/// pi] or [0, 2 pi) (6.2831853 at 2 digits is 0).
+double rounded_in_range(double v, Wrap wrap, int precision, bool radians = false);
 
 class ComputeStage {
  public:
