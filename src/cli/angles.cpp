@@ -30,7 +30,8 @@ io::Spec to_path(const io::Known& known, Approximation mode, double tol) {
     const IncidenceIn inc(s);
     if (io::all_known(path_names, known)) {  // over-determined: checked, and the given path carried once
       const PathIn path(s);
-      s.kernel = [=](io::RowRef r) { check_loop(att(r), path(r), inc(r), tol); };
+      s.kernel = [=](io::RowRef r) { check_loop(att(r), path(r), inc(r), tol, r.units().in); };
+      s.units_inside = true;
       return s;
     }
     const PathOut out(s);
@@ -87,7 +88,8 @@ io::Spec to_attitude(const io::Known& known, Approximation mode, double tol) {
   const IncidenceIn inc(s);
   if (io::all_known(attitude_names, known)) {  // over-determined: checked, given once
     const AttitudeIn att(s);
-    s.kernel = [=](io::RowRef r) { check_loop(att(r), path(r), inc(r), tol); };
+    s.kernel = [=](io::RowRef r) { check_loop(att(r), path(r), inc(r), tol, r.units().in); };
+    s.units_inside = true;
     return s;
   }
   const AttitudeOut out(s);
@@ -109,13 +111,18 @@ io::Spec to_incidence(const io::Known& known, Approximation mode, double tol) {
       r[alpha] = ib.incidence.alpha, r[beta] = ib.incidence.beta;
       if (mu_out) r[*mu_out] = ib.mu;
     };
-    // the small-angle forms, and transfer() for a given mu, take degrees
-    s.units_inside = mode == Approximation::exact && !mu;
+    s.units_inside = mode == Approximation::exact;  // the small-angle forms take degrees
     return approximated(
         s,
         [=](io::RowRef r) {
-          const IncidenceBank ib = incidence_from(att(r), r[chi], r[gamma], tol, r.units());
-          if (mu) check_loop(att(r), {r[chi], r[gamma], r[*mu]}, ib.incidence, tol);
+          const Units& u = r.units();
+          const IncidenceBank ib = incidence_from(att(r), r[chi], r[gamma], tol, u);
+          if (mu) {  // the loop checked with the incidence in the unit of the given angles
+            const Units same{u.in, u.in, false};
+            const bool differ = u.out != u.in || u.heading360;
+            check_loop(att(r), {r[chi], r[gamma], r[*mu]},
+                       differ ? incidence_from(att(r), r[chi], r[gamma], tol, same).incidence : ib.incidence, tol, u.in);
+          }
           write(r, ib);
         },
         [=](io::RowRef r) { write(r, incidence_from_approx(att(r), r[chi], r[gamma])); }, mode);

@@ -25,11 +25,13 @@ inline const Names body_velocity = {"u", "v", "w"};
 inline const Names ned_velocity = {"vn", "ve", "vd"};
 inline const Names wind = {"wn", "we", "wd"};
 
-/// Checks that attitude, path and incidence close the frame loop (an
-/// over-determined row): transfer() throws with the size of the disagreement.
-inline void check_loop(const Attitude& a, const Path& p, const Incidence& i, double tol) {
+/// Checks that attitude, path and incidence (all in `unit`) close the frame
+/// loop (an over-determined row): transfer() throws with the size of the
+/// disagreement.
+inline void check_loop(const Attitude& a, const Path& p, const Incidence& i, double tol,
+                       AngleUnit unit = AngleUnit::degrees) {
   FrameAngles k{a, p, i.alpha, i.beta};
-  (void)transfer(Frame::aero, Frame::earth, k, tol);
+  (void)transfer(Frame::aero, Frame::earth, k, tol, unit);
 }
 
 /// Any of --wn --we --wd: the wind, the components not given being zero.
