@@ -394,7 +394,7 @@ TEST_CASE("compute: a kernel that converts units itself sees the values as given
   CHECK_THAT(edge.out(0), WithinULP(0.5, 1));  // to degrees and back
 }
 
-TEST_CASE("compute: a printed heading in radians stays in [0, 2 pi), and -pi's double prints as pi", "[compute]") {
+TEST_CASE("compute: a printed heading in radians stays below 2 pi, and the double of -pi prints as pi", "[compute]") {
   CHECK(rounded_in_range(6.2831853, Wrap::heading, 2, true) == 0);  // 6.3 at 2 digits
   CHECK(rounded_in_range(6.2831853, Wrap::heading, 0, true) == 6.2831853);
   CHECK(rounded_in_range(1.5, Wrap::heading, 2, true) == 1.5);

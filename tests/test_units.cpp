@@ -18,6 +18,7 @@
 #include "aeroframe/conversions.hpp"
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
+#include "aeroframe/forces.hpp"
 #include "aeroframe/quaternion_rates.hpp"
 #include "aeroframe/rates.hpp"
 #include "aeroframe/rotation.hpp"
@@ -252,4 +253,45 @@ TEST_CASE("velocities in radians: a half turn keeps the sign of a y that underfl
   CHECK(path_from_velocity({1e300, -5e-324, 0}, {0, 0, 0}, both).chi == 2 * std::numbers::pi);
   CHECK(path_from_velocity({1e300, -5e-324, 0}, {0, 0, 0}, heading360).chi == 0);  // 360 - tiny rounds to 360: 0
   CHECK_FALSE(std::signbit(path_from_velocity({1e300, -5e-324, 0}, {0, 0, 0}, radians).chi));  // -0 is not printed
+}
+
+TEST_CASE("radians near a multiple of pi/2: the remainder keeps 106 bits of its own") {
+  // mpmath at 5000 bits; a double-double of the whole angle in degrees
+  // left these up to an ulp off
+  CHECK(euler_matrix(Sequence::parse("zyx"), 0, 0, 0)(0, 0) == 1);
+  const Units rad{AngleUnit::radians, AngleUnit::radians, false};
+  auto m = [&](Axis a, double x) { return matrix(axis_turns(a, x), AngleUnit::radians); };
+  CHECK(m(Axis::x, 14461176.67027838)(1, 1) == -1.6985038298986004e-18);    // below 2^30: 180/pi as three doubles
+  CHECK(m(Axis::x, 43799237342.726166)(1, 1) == -8.624944140705218e-17);    // beyond: Payne and Hanek
+  CHECK(m(Axis::x, 1426668733016935.2)(1, 1) == 1.0593866161281405e-16);
+  CHECK(matrix(euler_turns(Sequence::parse("zyx"), std::numbers::pi, -0.2601145154776363, 0), AngleUnit::radians)(0, 1) ==
+        1.1834503324535362e-16);  // cos theta sin psi
+  // the half angle of the quaternion kinematics: q at psi = pi (as a double) is (6.1e-17, 0, 0, 1)
+  const QuaternionRates d = quaternion_rates(Attitude{std::numbers::pi, 0, 0}, {0, 0, 2}, rad);
+  CHECK(d.q0dot == -1);                         // -1/2 q3 r
+  CHECK(d.q3dot == 6.123233995736766e-17);      // 1/2 q0 r, q0 = cos(pi_double / 2) (mpmath)
+}
+
+TEST_CASE("small-angle forms in radians: the same formulas, rounded once, and refused beyond ±1 exactly") {
+  const Units rad{AngleUnit::radians, AngleUnit::radians, false};
+  // chi = psi - alpha sin phi = -pi_double + 2e-27: -pi's double, which is in range, not pi + an ulp
+  // (the double of the sum is -180 degrees, whose turns were taken as -360)
+  CHECK(path_from_approx({-std::numbers::pi, 0.5235987755982989, -std::numbers::pi}, {1.7453292519943298e-11, 0}, rad)
+            .chi == -std::numbers::pi);
+  // |sin mu| = 1 + 1.9e-28 (mpmath): refused, though the double of sin mu is -1
+  CHECK_THROWS_WITH(path_from_approx({0.7853981633974483, 0, -1.5707963267948966}, {-0.17453292519943295, -1.7453292519943298e-11}, rad),
+                    Catch::Matchers::StartsWith("the small-angle sin mu = -(1 + 1.86522e-28) is outside [-1, 1]"));
+  // the rates: linear, exact where nothing rounds (alpha = 0: pa = p, qa = q - alphadot, ra = r + betadot)
+  const BodyRates a = aero_rates_approx(0, 0, 0.25, 0.5, {0.1, 0.2, 0.3}, rad);
+  CHECK(a.p == 0.1);
+  CHECK(a.q == 0.2 - 0.25);
+  CHECK(a.r == 0.3 + 0.5);
+}
+
+TEST_CASE("fin with beta in radians: pi/2 as a double is below pi/2, cos beta > 0, so a root exists") {
+  // mpmath: c / cos beta = -3.358020437605271e16
+  const FinResult f = fin(-1.5, 0.3, 0, 1.5707963267948966, false, AngleUnit::radians);
+  CHECK(f.cy_a == -3.358020437605271e16);
+  CHECK(f.cy == -1.5 * 1.5707963267948966);  // cy_beta beta, radians as given
+  CHECK(fin(-1.5, 0.3, 0.2, 0.1, false, AngleUnit::radians).cy == -1.5 * 0.1);
 }

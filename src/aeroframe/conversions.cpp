@@ -157,12 +157,15 @@ Path path_from(const Attitude& att, const Incidence& inc, double tol, const Unit
   check(inc, units.in);
   const auto r = extended::round_once<3>([&](auto zero) {
     using R = decltype(zero.v);
-    using extended::given;
     const AngleUnit u = units.in;
-    const std::array<B<R>, 5> angles{given<R>(att.psi, u), given<R>(att.theta, u), given<R>(att.phi, u),
-                                     given<R>(inc.alpha, u), given<R>(inc.beta, u)};
+    const double given[5] = {att.psi, att.theta, att.phi, inc.alpha, inc.beta};
     std::array<B<R>, 5> s, c;
-    extended::sincosd_n(angles, s, c);
+    if (u == AngleUnit::degrees) {
+      const std::array<B<R>, 5> angles{given[0], given[1], given[2], given[3], given[4]};
+      extended::sincosd_n(angles, s, c);  // four at a time where the tier has lanes
+    } else {
+      for (std::size_t i = 0; i < 5; ++i) extended::sincosd(extended::given<R>(given[i], u), s[i], c[i]);
+    }
     std::array<B<R>, 6> e;  // a00, a01, a02, a12, a22, lock
     if constexpr (extended::is_quick<R>) {
       // The first tier: the elements without a bound each, then the bounds
@@ -622,28 +625,38 @@ AirState all_from_ground_velocity(const Attitude& att, const Vec3& ground_ned, c
 
 namespace {
 
-/// The small-angle mu from its approximate sine, on the side of phi:
-/// asin(sin mu), or 180 - asin(sin mu) wrapped, written as -180 - asin for
-/// a negative sine so that the exact value is wrapped before it is rounded.
-/// The first tier refuses |sin mu| > 1 (the approximation does not hold).
+/// Refuses a small-angle sin mu beyond ±1 (the approximation does not hold
+/// there): `sin_mu` is a generic computation of it (zero -> Bounded), whose
+/// excess |sin mu| - 1 is rounded once, so that its sign is the exact one
+/// (1 + 1.9e-28 is refused; the first tier's bound alone cannot see it).
+/// An excess within double-double's reach of 0 is 0: taken as ±1.  The
+/// double shows 1 for 1 + 3e-22, so the message gives the excess too.
+template <class F>
+void check_sin_mu(const F& sin_mu) {
+  const auto r = extended::round_once<2>([&](auto zero) {
+    const auto x = sin_mu(zero);
+    return std::array{x, abs(x) - decltype(zero)(1.0)};
+  });
+  const double s = r[0], excess = r[1];
+  if (!(excess > 0)) return;
+  char buf[200];
+  if (std::fabs(s) == 1)
+    std::snprintf(buf, sizeof buf, "the small-angle sin mu = %s1 + %.6g%s is outside [-1, 1]: the approximation "
+                  "does not hold here", s < 0 ? "-(" : "", excess, s < 0 ? ")" : "");
+  else
+    std::snprintf(buf, sizeof buf, "the small-angle sin mu = %.6g is outside [-1, 1]: the approximation does not "
+                  "hold here", s);
+  throw Error(buf);
+}
+
+/// The small-angle mu from its approximate sine (check_sin_mu has accepted
+/// it: a value within its bound beyond ±1 is taken as ±1 by asind), on the
+/// side of phi (degrees): asin(sin mu), or 180 - asin(sin mu) wrapped,
+/// written as -180 - asin for a negative sine so that the exact value is
+/// wrapped before it is rounded.
 template <class R>
 B<R> approx_mu(const B<R>& sin_mu, double phi) {
   const double s = extended::to_long_double(sin_mu.v);
-  // refused when certainly beyond ±1 (a value within its bound of ±1 is
-  // taken as ±1 by asind); the double shows 1 for 1 + 3e-22, so the excess
-  // is printed too
-  const R a = s < 0 ? -sin_mu.v : sin_mu.v;
-  const double excess = extended::to_long_double(a - R(1));
-  if (!(excess - sin_mu.e <= 0)) {
-    char buf[200];
-    if (std::fabs(s) == 1)
-      std::snprintf(buf, sizeof buf, "the small-angle sin mu = %s1 + %.6g%s is outside [-1, 1]: the approximation "
-                    "does not hold here", s < 0 ? "-(" : "", excess, s < 0 ? ")" : "");
-    else
-      std::snprintf(buf, sizeof buf, "the small-angle sin mu = %.6g is outside [-1, 1]: the approximation does not "
-                    "hold here", s);
-    throw Error(buf);
-  }
   const B<R> m = extended::asind(sin_mu);
   if (!(std::fabs(wrap180(phi)) > 90)) return m;
   return (s < 0 ? B<R>(-180.0) : B<R>(180.0)) - m;
@@ -651,6 +664,16 @@ B<R> approx_mu(const B<R>& sin_mu, double phi) {
 
 /// sin mu of the small-angle forms: sin phi + beta (theta - alpha cos phi),
 /// the angles in radians.
+
+/// x wrapped into (-180, 180] where the turns taken off it by its double
+/// value left it just outside (a sum whose double is -180 and exact value
+/// -180 + 7e-15, with pi as a double).
+template <class R>
+B<R> on_circle_degrees(const B<R>& x) {
+  if (x.v > R(180.0)) return x - B<R>(360.0);
+  if (!(R(-180.0) < x.v)) return x + B<R>(360.0);
+  return x;
+}
 template <class R>
 B<R> approx_sin_mu(const B<R>& sp, const B<R>& cp, const B<R>& theta, const B<R>& alpha, const B<R>& beta) {
   using extended::radians;
@@ -663,47 +686,97 @@ B<R> approx_sin_mu(const B<R>& sp, const B<R>& cp, const B<R>& theta, const B<R>
 // in principle and rounded once, as the exact conversions are: the printed
 // double is the one nearest the approximate formula's value.
 
-Path path_from_approx(const Attitude& att, const Incidence& inc) {
-  check(att);
-  check(inc);
+namespace {
+
+/// A heading given in u as a bounded value in degrees on the circle: in
+/// degrees wrapped into (-180, 180] (exact), in radians less a multiple of
+/// 720 (radians_in_degrees); the same value in every tier, so that the
+/// turns taken off a sum of it are decided once, on `hi`.
+struct GivenHeading {
+  double hi, lo = 0, e = 0;
+  GivenHeading(double x, AngleUnit u) : hi(wrap180(x)) {
+    if (u == AngleUnit::degrees) return;
+    const B<extended::DoubleDouble> d = extended::radians_in_degrees<extended::DoubleDouble>(x);
+    hi = d.v.hi, lo = d.v.lo, e = d.e;
+  }
+  template <class R>
+  B<R> value() const {
+    return {R(hi, lo), e};
+  }
+};
+
+}  // namespace
+
+Path path_from_approx(const Attitude& att, const Incidence& inc, const Units& units) {
+  check(att, units.in);
+  check(inc, units.in);
+  const AngleUnit u = units.in;
   // chi wrapped into (-180, 180] before it is rounded, by the multiple of
   // 360 its double value takes (wrapping the rounded value would round
   // twice where the wrap changes its binade: 179 + 67.3 - 360)
   // (psi itself wrapped first, exactly, so that a psi of 1e20 does not
   // cancel against its turns in double-double)
-  const double psi = wrap180(att.psi);
+  const GivenHeading psi(att.psi, u);
+  const double phi_d = degrees_of(att.phi, u);
   double sp_d, cp_d;
-  sincosd(att.phi, sp_d, cp_d);
-  const double chi_d = psi + inc.beta * cp_d - inc.alpha * sp_d, turns = chi_d - wrap180(chi_d);
+  sincosd(phi_d, sp_d, cp_d);
+  const double chi_d = psi.hi + degrees_of(inc.beta, u) * cp_d - degrees_of(inc.alpha, u) * sp_d;
+  const double turns = chi_d - wrap180(chi_d);
+  auto sin_mu = [&](auto zero) {
+    using R = decltype(zero.v);
+    using extended::given_linear;
+    B<R> sp, cp;
+    extended::sincosd(extended::given<R>(att.phi, u), sp, cp);
+    return approx_sin_mu(sp, cp, given_linear<R>(att.theta, u), given_linear<R>(inc.alpha, u),
+                         given_linear<R>(inc.beta, u));
+  };
+  check_sin_mu(sin_mu);
   const auto r = extended::round_once<3>([&](auto zero) {
     using R = decltype(zero.v);
+    using extended::given_linear, extended::returned;
     B<R> sp, cp;
-    extended::sincosd(B<R>(att.phi), sp, cp);
-    const B<R> alpha(inc.alpha), beta(inc.beta);
-    return std::array<B<R>, 3>{((B<R>(psi) + beta * cp) - alpha * sp) - B<R>(turns),
-                               (B<R>(att.theta) - alpha * cp) - beta * sp,
-                               approx_mu(approx_sin_mu(sp, cp, B<R>(att.theta), alpha, beta), att.phi)};
+    extended::sincosd(extended::given<R>(att.phi, u), sp, cp);
+    const B<R> alpha = given_linear<R>(inc.alpha, u), beta = given_linear<R>(inc.beta, u);
+    const B<R> theta = given_linear<R>(att.theta, u);
+    return std::array<B<R>, 3>{
+        extended::returned_heading(on_circle_degrees(((psi.value<R>() + beta * cp) - alpha * sp) - B<R>(turns)), units),
+        returned((theta - alpha * cp) - beta * sp, units.out), returned(approx_mu(sin_mu(zero), phi_d), units.out)};
   });
-  return {wrap180(r[0]), r[1] + 0.0, wrap180(r[2])};
+  const auto [chi, gamma, mu] = on_circles(r, units);
+  return {chi, gamma, mu};
 }
 
-IncidenceBank incidence_from_approx(const Attitude& att, double chi, double gamma) {
-  check(att);
-  check_direction(chi, gamma);
+IncidenceBank incidence_from_approx(const Attitude& att, double chi, double gamma, const Units& units) {
+  check(att, units.in);
+  check_direction(chi, gamma, units.in);
+  const AngleUnit u = units.in;
   // chi - psi wrapped into (-180, 180] by the multiple of 360 the double
   // difference takes, subtracted exactly
-  const double d = chi - att.psi, turns = d - wrap180(d);
-  const auto r = extended::round_once<3>([&](auto zero) {
+  const GivenHeading chi_h(chi, u), psi_h(att.psi, u);
+  const double d = chi_h.hi - psi_h.hi, turns = d - wrap180(d);
+  const double phi_d = degrees_of(att.phi, u);
+  // alpha, beta (degrees) and sin mu
+  auto terms = [&](auto zero) {
     using R = decltype(zero.v);
+    using extended::given_linear;
     B<R> sp, cp;
-    extended::sincosd(B<R>(att.phi), sp, cp);
-    const B<R> dchi = (B<R>(chi) - B<R>(att.psi)) - B<R>(turns), dth = B<R>(att.theta) - B<R>(gamma);
+    extended::sincosd(extended::given<R>(att.phi, u), sp, cp);
+    const B<R> theta = given_linear<R>(att.theta, u);
+    const B<R> dchi = on_circle_degrees((chi_h.value<R>() - psi_h.value<R>()) - B<R>(turns));
+    const B<R> dth = theta - given_linear<R>(gamma, u);
     const B<R> alpha = dth * cp - dchi * sp, beta = dchi * cp + dth * sp;
-    return std::array<B<R>, 3>{alpha, beta, approx_mu(approx_sin_mu(sp, cp, B<R>(att.theta), alpha, beta), att.phi)};
+    return std::array<B<R>, 3>{alpha, beta, approx_sin_mu(sp, cp, theta, alpha, beta)};
+  };
+  check_sin_mu([&](auto zero) { return terms(zero)[2]; });
+  const auto r = extended::round_once<3>([&](auto zero) {
+    using extended::returned;
+    const auto t = terms(zero);
+    return std::array{returned(t[0], units.out), returned(t[1], units.out),
+                      returned(approx_mu(t[2], phi_d), units.out)};
   });
   IncidenceBank b{};
   b.incidence = {r[0] + 0.0, r[1] + 0.0};
-  b.mu = wrap180(r[2]);
+  b.mu = extended::on_circle(r[2], units.out);
   return b;
 }
 

@@ -138,20 +138,23 @@ AirState all_from_ground_velocity(const Attitude& att, const Vec3& ground_ned, c
 ///   sin mu ~ sin phi + beta (theta - alpha cos phi)   (products in radians)
 /// mu is taken on the side of phi (|mu| > 90° when |phi| > 90°).  Exact for
 /// longitudinal flight (beta = phi = 0: theta = alpha + gamma).
-/// @param att, inc degrees.
+/// @param att, inc degrees (or units.in).
+/// @param units as for path_from: the formulas hold in either unit.
 /// @return the approximate path angles: chi and mu in (-180, 180] (chi
-///   wrapped before it is rounded), gamma not wrapped.
+///   wrapped before it is rounded; [0, 360) with units.heading360), gamma
+///   not wrapped; in units.out.
 /// @throws Error when the approximate sin mu falls outside [-1, 1], for a
 ///   non-finite angle or |theta|, |beta| > 90.
-Path path_from_approx(const Attitude& att, const Incidence& inc);
+Path path_from_approx(const Attitude& att, const Incidence& inc, const Units& units = {});
 
 /// The inverse of the linear forms above (a rotation by phi):
 ///   alpha ~ (theta - gamma) cos phi - (chi - psi) sin phi
 ///   beta  ~ (chi - psi) cos phi + (theta - gamma) sin phi
 /// and mu from sin mu ~ sin phi + beta (theta - alpha cos phi).
-/// @param att degrees; @param chi, gamma degrees, |gamma| <= 90.
-/// @return the approximate incidence and mu.
+/// @param att degrees; @param chi, gamma degrees, |gamma| <= 90 (or units.in).
+/// @param units as for path_from.
+/// @return the approximate incidence and mu, in units.out.
 /// @throws Error as path_from_approx does.
-IncidenceBank incidence_from_approx(const Attitude& att, double chi, double gamma);
+IncidenceBank incidence_from_approx(const Attitude& att, double chi, double gamma, const Units& units = {});
 
 }  // namespace aeroframe

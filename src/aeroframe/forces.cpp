@@ -181,7 +181,16 @@ FinResult fin(double cy_beta, double cx0, double k, double beta, bool per_degree
   // the extended one takes beta as given
   const double beta_deg = degrees_of(beta, unit), beta_rad = unit == AngleUnit::radians ? beta : to_radians(beta);
   double sb, cb;
-  sincosd(beta_deg, sb, cb);
+  if (unit == AngleUnit::degrees) {
+    sincosd(beta, sb, cb);
+  } else {  // rounded once, so that pi/2 as a double (below pi/2) has its cos > 0, as to_degrees's 90 has not
+    const auto sc = extended::round_once<2>([&](auto zero) {
+      decltype(zero) s, c;
+      extended::sincosd(extended::given<decltype(zero.v)>(beta, unit), s, c);
+      return std::array{s, c};
+    });
+    sb = sc[0], cb = sc[1];
+  }
   FinResult r{};
   r.cy = cy_beta * (per_degree ? beta_deg : beta_rad);
   check_representable(r.cy, "cy = cy_beta beta");

@@ -80,9 +80,11 @@ AEROFRAME_EXT_INLINE std::array<B<R>, 3> unit_axis(const std::array<double, 3>& 
   return x;
 }
 
-// (cos(a/2), sin(a/2) n) for the unit axis n and a/2 in degrees.
-template <class R>
-AEROFRAME_EXT_INLINE Q4<R> turn_about(const std::array<B<R>, 3>& n, const B<R>& half) {
+// (cos(a/2), sin(a/2) n) for the unit axis n and a/2 in degrees (a bounded
+// value, or a given angle: extended::AngleOf).
+template <class R, class Angle>
+  requires extended::AngleOf<Angle, R>
+AEROFRAME_EXT_INLINE Q4<R> turn_about(const std::array<B<R>, 3>& n, const Angle& half) {
   B<R> s, c;
   extended::sincosd(half, s, c);
   return {c, s * n[0], s * n[1], s * n[2]};
@@ -93,8 +95,9 @@ AEROFRAME_EXT_INLINE Q4<R> turn_about(const std::array<B<R>, 3>& n, const B<R>& 
 // = 2 sin^2(a/2).  From the angle itself rather than through the
 // quaternion, whose products cancel where an element is small (at a = 90
 // the diagonal element n_i^2 would come out of 1/2 - 1/2 (1 - n_i^2)).
-template <class R>
-AEROFRAME_EXT_INLINE extended::M3<R> rodrigues(const std::array<B<R>, 3>& n, const B<R>& angle, const B<R>& half) {
+template <class R, class Angle>
+  requires extended::AngleOf<Angle, R>
+AEROFRAME_EXT_INLINE extended::M3<R> rodrigues(const std::array<B<R>, 3>& n, const Angle& angle, const Angle& half) {
   B<R> s, c, sh, ch;
   extended::sincosd(angle, s, c);
   extended::sincosd(half, sh, ch);
@@ -171,14 +174,14 @@ struct MatrixOf {
   AEROFRAME_EXT_INLINE extended::M3<R> operator()(const Mat3& T) const { return extended::exact<R>(T); }
   AEROFRAME_EXT_INLINE extended::M3<R> operator()(const Quaternion& q) const { return matrix_of<R>(extended::unit_quaternion<R>({q.q0, q.q1, q.q2, q.q3})); }
   AEROFRAME_EXT_INLINE extended::M3<R> operator()(const AxisAngle& aa) const {
-    const B<R> angle = extended::given<R>(aa.angle, in);
+    const auto angle = extended::given<R>(aa.angle, in);
     return rodrigues<R>(unit_axis<R>({aa.axis.x(), aa.axis.y(), aa.axis.z()}), angle, extended::halved(angle));
   }
   AEROFRAME_EXT_INLINE extended::M3<R> operator()(const RotationVector& rv) const {
     B<R> r;
     std::array<B<R>, 3> n;
     angle_and_axis<R>(rv, r, n);
-    const B<R> angle = extended::given(r, in);
+    const auto angle = extended::given(r, in);
     return rodrigues<R>(n, angle, extended::halved(angle));
   }
 };

@@ -123,13 +123,18 @@ BodyRates aero_rates(double alpha, double beta, double alphadot, double betadot,
   return {r[0], r[1], r[2]};
 }
 
-BodyRates aero_rates_approx(double alpha, double beta, double alphadot, double betadot, const BodyRates& b) {
-  check_incidence_rates(alpha, beta, alphadot, betadot, b);
+BodyRates aero_rates_approx(double alpha, double beta, double alphadot, double betadot, const BodyRates& b,
+                            const Units& units) {
+  check_incidence_rates(alpha, beta, alphadot, betadot, b, units.in);
   // the approximate formulas, each rounded once (as the exact ones)
   const auto r = extended::round_once<3>([&](auto zero) {
     using B = decltype(zero);
-    const B a = extended::radians(B(alpha)), p(b.p), rr(b.r);
-    return std::array<B, 3>{p + rr * a, B(b.q) - B(alphadot), (rr - p * a) + B(betadot)};
+    using R = decltype(zero.v);
+    using extended::rate;
+    const B a = units.in == AngleUnit::radians ? B(alpha) : extended::radians(B(alpha));
+    const B p = rate<R>(b.p, units), rr = rate<R>(b.r, units);
+    return std::array<B, 3>{p + rr * a, rate<R>(b.q, units) - rate<R>(alphadot, units),
+                            (rr - p * a) + rate<R>(betadot, units)};
   });
   return {r[0] + 0.0, r[1] + 0.0, r[2] + 0.0};
 }

@@ -84,9 +84,10 @@ BodyRates aero_rates(double alpha, double beta, double alphadot, double betadot,
 
 /// Small-angle forms: p_a ~ p + r alpha, q_a ~ q - alpha', r_a ~ r - p alpha + beta'
 /// (alpha in radians in the products).  beta does not enter them.
-/// @param alpha, beta, alphadot, betadot, body as for aero_rates.
+/// @param alpha, beta, alphadot, betadot, body, units as for aero_rates.
 /// @return the approximate (p_a, q_a, r_a), degrees/s.
 /// @throws Error for a non-finite input or |beta| > 90.
-BodyRates aero_rates_approx(double alpha, double beta, double alphadot, double betadot, const BodyRates& body);
+BodyRates aero_rates_approx(double alpha, double beta, double alphadot, double betadot, const BodyRates& body,
+                            const Units& units = {});
 
 }  // namespace aeroframe

@@ -37,9 +37,9 @@ io::Spec to_path(const io::Known& known, Approximation mode, double tol) {
     const PathOut out(s);
     io::Spec spec = approximated(
         s, [=](io::RowRef r) { out(r, path_from(att(r), inc(r), tol, r.units())); },
-        [=](io::RowRef r) { out(r, path_from_approx(att(r), inc(r))); }, mode);
+        [=](io::RowRef r) { out(r, path_from_approx(att(r), inc(r), r.units())); }, mode);
+    spec.units_inside = true;
     if (mode == Approximation::exact) {
-      spec.units_inside = true;  // the small-angle forms take degrees: --approx and --compare do not
       // the library's batch form: the same doubles, four rows a time
       spec.batch = [=](std::span<const io::RowRef> rows, std::span<std::optional<Error>> errors) {
         thread_local std::vector<Attitude> a;
@@ -111,7 +111,7 @@ io::Spec to_incidence(const io::Known& known, Approximation mode, double tol) {
       r[alpha] = ib.incidence.alpha, r[beta] = ib.incidence.beta;
       if (mu_out) r[*mu_out] = ib.mu;
     };
-    s.units_inside = mode == Approximation::exact;  // the small-angle forms take degrees
+    s.units_inside = true;
     return approximated(
         s,
         [=](io::RowRef r) {
@@ -125,7 +125,7 @@ io::Spec to_incidence(const io::Known& known, Approximation mode, double tol) {
           }
           write(r, ib);
         },
-        [=](io::RowRef r) { write(r, incidence_from_approx(att(r), r[chi], r[gamma])); }, mode);
+        [=](io::RowRef r) { write(r, incidence_from_approx(att(r), r[chi], r[gamma], r.units())); }, mode);
   }
   if (io::all_known(body_velocity, known)) {
     if (mode != Approximation::exact)

@@ -7,9 +7,11 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <numbers>
 #include <sstream>
 
 #include "aeroframe/degrees.hpp"
@@ -171,9 +173,11 @@ io::Spec approximated(io::Spec spec, io::Kernel exact, io::Kernel approx, Approx
       r.note("the small-angle form is undefined here (and maybe on later rows): _approx and _diff left empty");
       return;
     }
+    // the difference of two angles on the circle, in the unit they are in
+    const bool radians = r.units().out == AngleUnit::radians;
     for (std::size_t k = 0; k < n; ++k) {
       const double d = out[n + k] - out[k];
-      out[2 * n + k] = angular[k] ? wrap180(d) : d;
+      out[2 * n + k] = !angular[k] ? d : radians ? std::remainder(d, 2 * std::numbers::pi) + 0.0 : wrap180(d);
     }
   };
   return spec;

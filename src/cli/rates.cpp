@@ -186,19 +186,13 @@ io::Planner planner(const Rates& rt, const Globals& g) {
     const RatesOut o(s, {"pa", "qa", "ra"});
     auto kernel = [=](auto rates) {
       return [=](io::RowRef r) {
-        const BodyRates a = rates(r[inc.alpha], r[inc.beta], r[alphadot], r[betadot], {r[body.a], r[body.b], r[body.c]});
+        const BodyRates a =
+            rates(r[inc.alpha], r[inc.beta], r[alphadot], r[betadot], {r[body.a], r[body.b], r[body.c]}, r.units());
         o(r, a.p, a.q, a.r);
       };
     };
-    s.units_inside = mode == Approximation::exact;  // the small-angle forms take degrees
-    return approximated(
-        s,
-        [=](io::RowRef r) {
-          const BodyRates a = aero_rates(r[inc.alpha], r[inc.beta], r[alphadot], r[betadot],
-                                         {r[body.a], r[body.b], r[body.c]}, r.units());
-          o(r, a.p, a.q, a.r);
-        },
-        kernel(aero_rates_approx), mode);
+    s.units_inside = true;
+    return approximated(s, kernel(aero_rates), kernel(aero_rates_approx), mode);
   };
 }
 

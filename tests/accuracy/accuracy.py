@@ -309,10 +309,19 @@ def make_small_att_dir(kind, rng):
     return [psi, theta, phi, psi + small(kind, rng, 10), theta - small(kind, rng, 10)]
 
 
+class Refused(ValueError):
+    """A small-angle sin mu beyond ±1, by `excess`."""
+
+    def __init__(self, text, excess):
+        super().__init__(text)
+        self.excess = excess
+
+
 def approx_mu(sin_mu, phi):
     """mu on the side of phi; the tool's (-180, 180] for the wrapped side."""
     if abs(sin_mu) > 1:
-        raise ValueError(f"sin mu = {mp.nstr(sin_mu, 20)} is outside [-1, 1]: the tool should refuse this row")
+        raise Refused(f"sin mu = {mp.nstr(sin_mu, 20)} is outside [-1, 1]: the tool should refuse this row",
+                      abs(sin_mu) - 1)
     m = deg(asin(sin_mu))
     if abs(((phi + 180) % 360) - 180) > 90 or phi % 360 == 180:
         return -180 - m if sin_mu < 0 else 180 - m
@@ -630,6 +639,9 @@ COMMANDS += [in_units(c, flags) for c in COMMANDS
              for flags in ("--units rad", "--heading 360")]
 COMMANDS += [in_units(c, "--units rad") for c in COMMANDS if c[0] == "fin"]
 COMMANDS += [in_units(c, flags) for c in COMMANDS
+             if c[0] in ("angles --to path --approx", "angles --to incidence --approx", "rates --to aero --approx")
+             for flags in ("--units rad", "--input-units rad", "--heading 360")]
+COMMANDS += [in_units(c, flags) for c in COMMANDS
              if c[0] in ("matrix b/0", "matrix a/0 (through b)", "matrix b/0 --as quat")
              for flags in ("--units rad", "--input-units rad")]
 COMMANDS += [in_units(c, flags) for c in COMMANDS
@@ -740,6 +752,12 @@ def main():
             try:
                 exact = ref([mpf(v) for v in r])
             except ValueError as e:
+                if isinstance(e, Refused) and e.excess <= mpf("1e-29"):
+                    # an excess below double-double's reach (1e-31 of the terms near 1):
+                    # taken as ±1 (README, Accuracy), counted with the deep cancellations
+                    deep += len(outputs)
+                    n += len(outputs)
+                    continue
                 print(f"  {name}: {dict(zip(columns, r))}: {e}; the tool printed {dict((c, g[c]) for c in outputs)}")
                 failures += 1
                 continue

@@ -5,10 +5,10 @@
 //
 // x 180 / pi as a double-double has 106 bits, but sincosd then takes its
 // remainder by 90 degrees: where x lies near a multiple of pi / 2 (pi as a
-// double is 180 - 7e-15 degrees) the remainder is tiny and keeps only the
-// bits the product had beyond the cancelled ones, 50 for pi.  So the
-// remainder by 720 degrees (which neither an angle nor its half can tell)
-// is formed with more bits of 180 / pi than the result needs:
+// double is 180 - 7e-15 degrees) the remainder is tiny and would keep only
+// the bits the product had beyond the cancelled ones, 50 for pi.  So the
+// reduction gives the quarter turns and the remainder apart, the remainder
+// with 106 bits of its own, formed with more bits of 180 / pi than it needs:
 // - |x| < 2^30: 180 / pi as three doubles (159 bits), each product exact;
 // - beyond: Payne and Hanek's reduction, x = m 2^e times the bits of
 //   1 / (4 pi) that reach the fraction (those above it give whole turns of
@@ -50,10 +50,22 @@ inline std::uint64_t bits(int skip) {
 
 }  // namespace radian_tables
 
-/// frac(|x| / (4 pi)) 720: |x| in degrees less a multiple of 720, for
-/// |x| >= 2^30 rad (finite); within 2^-129 of the exact value plus the
-/// double-double sums' 2^-102 of it.
-inline DoubleDouble huge_radians_in_degrees(double x) {
+/// An angle x given in radians as 90 quarter + rem degrees: quarter in
+/// [-4, 4] (x less a multiple of 720 degrees, which neither an angle nor
+/// its half can tell), rem in [-45, 45] with 106 bits of its own, and
+/// |exact rem - rem| <= e.
+struct RadianReduction {
+  DoubleDouble rem;
+  int quarter;
+  double e;
+};
+
+namespace radian_detail {
+
+/// 8 frac(|x| / (4 pi)) = |x| / (90 degrees), its integer part mod 8 and
+/// its remainder, for |x| >= 2^30 rad (finite), from 192 bits of the
+/// fraction (those past them add less than 2^-139 of a turn of 720).
+inline RadianReduction payne_hanek(double x) {
   __extension__ using u128 = unsigned __int128;
   int ex;
   const double f = std::frexp(std::fabs(x), &ex);  // |x| = f 2^ex, f in [0.5, 1)
@@ -61,40 +73,70 @@ inline DoubleDouble huge_radians_in_degrees(double x) {
   const int skip = ex - 53;  // the bits of 1 / (4 pi) at or above 2^-skip make whole turns
   const std::uint64_t w0 = radian_tables::bits(skip), w1 = radian_tables::bits(skip + 64),
                       w2 = radian_tables::bits(skip + 128);
-  // m (w0 w1 w2) mod 2^192: the fraction, 192 bits (those past w2 add less than m 2^-192 < 2^-139)
+  // m (w0 w1 w2) mod 2^192: the fraction of a turn of 720 degrees
   const u128 t2 = static_cast<u128>(m) * w2;
   const u128 t1 = static_cast<u128>(m) * w1 + static_cast<std::uint64_t>(t2 >> 64);
-  const std::uint64_t r0 = static_cast<std::uint64_t>(m * w0 + static_cast<std::uint64_t>(t1 >> 64));
-  const auto r1 = static_cast<std::uint64_t>(t1), r2 = static_cast<std::uint64_t>(t2);
-  // the fraction as a double-double, from pieces of 53 bits and fewer, each exact
-  const DoubleDouble frac = ((dd::two_sum(std::ldexp(static_cast<double>(r0 >> 11), -53),
-                                          std::ldexp(static_cast<double>(r0 & 0x7ff), -64)) +
-                              DoubleDouble(std::ldexp(static_cast<double>(r1 >> 11), -117))) +
-                             DoubleDouble(std::ldexp(static_cast<double>(r1 & 0x7ff), -128))) +
-                            DoubleDouble(std::ldexp(static_cast<double>(r2 >> 11), -181));
-  return frac * DoubleDouble(720.0);
+  std::uint64_t r0 = m * w0 + static_cast<std::uint64_t>(t1 >> 64);
+  std::uint64_t r1 = static_cast<std::uint64_t>(t1), r2 = static_cast<std::uint64_t>(t2);
+  // times 8: the top three bits are the quarters, the rest the remainder,
+  // taken in [-1/2, 1/2) of a quarter (negated, two's complement, above)
+  int quarter = static_cast<int>(r0 >> 61);
+  r0 = (r0 << 3) | (r1 >> 61);
+  r1 = (r1 << 3) | (r2 >> 61);
+  r2 <<= 3;
+  const bool negative = (r0 >> 63) != 0;
+  if (negative) {
+    ++quarter;
+    r2 = ~r2 + 1;
+    r1 = ~r1 + (r2 == 0 ? 1 : 0);
+    r0 = ~r0 + (r2 == 0 && r1 == 0 ? 1 : 0);
+  }
+  // the remainder of a quarter as a double-double, from pieces of 53 bits
+  // and fewer, each exact, then in degrees
+  auto piece = [](std::uint64_t bits, int shift) { return std::ldexp(static_cast<double>(bits), shift); };
+  DoubleDouble frac = dd::two_sum(piece(r0 >> 11, -53), piece(r0 & 0x7ff, -64));
+  frac = frac + DoubleDouble(piece(r1 >> 11, -117));
+  frac = frac + DoubleDouble(piece(r1 & 0x7ff, -128));
+  frac = frac + DoubleDouble(piece(r2 >> 11, -181));
+  DoubleDouble rem = frac * DoubleDouble(90.0);
+  if (negative) rem = -rem;
+  quarter &= 7;
+  if (quarter > 4) quarter -= 8;
+  if (x < 0) {
+    rem = -rem;
+    quarter = -quarter;
+  }
+  return {rem, quarter, 90 * 0x1p-136 + 0x1p-101 * std::fabs(rem.hi)};
 }
 
-/// An angle x given in radians, in degrees less a multiple of 720, with a
-/// bound (see above).
-template <class R>
-AEROFRAME_EXT_INLINE Bounded<R> radians_in_degrees(double x) {
-  if (!(std::fabs(x) < 0x1p30)) {
-    const DoubleDouble d = huge_radians_in_degrees(x);
-    const double e = 720 * 0x1p-129 + 0x1p-101 * std::fabs(d.hi);
-    return {x < 0 ? R(-d.hi, -d.lo) : R(d.hi, d.lo), e};
-  }
+}  // namespace radian_detail
+
+/// See above: below 2^30 rad from 180 / pi as three doubles, beyond by
+/// Payne and Hanek's reduction.
+inline RadianReduction reduce_radians(double x) {
+  if (!(std::fabs(x) < 0x1p30)) return radian_detail::payne_hanek(x);
   constexpr const double* K = radian_tables::deg_per_rad_3;
   const DoubleDouble p = dd::two_prod(x, K[0]);  // exact
-  const double n = std::nearbyint(p.hi / 720);
-  // exact: p.hi and 720 n are multiples of ulp(p.hi) <= 2^-16, |difference| <= 360
-  const DoubleDouble head = dd::two_sum(p.hi - 720 * n, p.lo);
-  const DoubleDouble d = (head + dd::two_prod(x, K[1])) + DoubleDouble(x * K[2]);
+  const double n = std::nearbyint(p.hi / 90);    // quarters, |n| < 2^30
+  // exact: p.hi and 90 n are multiples of ulp(p.hi) <= 2^-16, |difference| <= 45
+  const DoubleDouble head = dd::two_sum(p.hi - 90 * n, p.lo);
+  const DoubleDouble rem = (head + dd::two_prod(x, K[1])) + DoubleDouble(x * K[2]);
   // two sums of double-double (2^-104 each, of the result), the product
   // x K[2] (half its ulp, below 2^-123 here) and the constant's truncation
-  // (1e-50 of x 180 / pi)
-  const double e = 0x1p-102 * std::fabs(d.hi) + std::fabs(x) * 0x1p-150;
-  return {R(d.hi, d.lo), e};
+  // (1e-50 of x 180 / pi, below 2^-128)
+  int quarter = static_cast<int>(static_cast<long long>(n) & 7);
+  if (quarter > 4) quarter -= 8;
+  return {rem, quarter, 0x1p-102 * std::fabs(rem.hi) + std::fabs(x) * 0x1p-150};
+}
+
+/// An angle x given in radians, in degrees less a multiple of 720, as one
+/// bounded value (for the small-angle forms' linear sums, where the 106
+/// bits of the angle, not of its remainder by 90, are what counts).
+template <class R>
+AEROFRAME_EXT_INLINE Bounded<R> radians_in_degrees(double x) {
+  const RadianReduction r = reduce_radians(x);
+  const DoubleDouble d = r.rem + DoubleDouble(90.0 * r.quarter);
+  return {R(d.hi, d.lo), r.e + 0x1p-103 * std::fabs(d.hi)};
 }
 
 }  // namespace aeroframe::extended

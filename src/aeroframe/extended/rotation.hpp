@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 
 #include "aeroframe/extended/bounded.hpp"
@@ -61,8 +62,14 @@ M3<R> operator*(const M3<R>& A, const M3<R>& B) {
 /// T_axis(axis, angle) M, formed as the two rows it mixes: row j becomes
 /// c row_j + s row_k and row k becomes c row_k - s row_j, (j, k) the
 /// cyclic successors of the axis; the axis's own row is unchanged.
-template <class R>
-M3<R> turned(Axis axis, const Bounded<R>& angle, const M3<R>& A) {
+/// An angle argument: a bounded value in degrees, or a given angle
+/// (extended/units.hpp); either has a sincosd.
+template <class A, class R>
+concept AngleOf = std::same_as<A, Bounded<R>> || std::same_as<A, GivenAngle<R>>;
+
+template <class R, class Angle>
+  requires AngleOf<Angle, R>
+M3<R> turned(Axis axis, const Angle& angle, const M3<R>& A) {
   Bounded<R> s, c;
   sincosd(angle, s, c);
   const int i = static_cast<int>(axis), j = (i + 1) % 3, k = (i + 2) % 3;
@@ -76,8 +83,9 @@ M3<R> turned(Axis axis, const Bounded<R>& angle, const M3<R>& A) {
 }
 
 /// T_axis(axis, angle).
-template <class R>
-M3<R> axis_matrix(Axis axis, const Bounded<R>& angle) {
+template <class R, class Angle>
+  requires AngleOf<Angle, R>
+M3<R> axis_matrix(Axis axis, const Angle& angle) {
   Bounded<R> s, c;
   sincosd(angle, s, c);
   const int i = static_cast<int>(axis), j = (i + 1) % 3, k = (i + 2) % 3;
@@ -91,8 +99,9 @@ M3<R> axis_matrix(Axis axis, const Bounded<R>& angle) {
 }
 
 /// Tx(a3) Ty(a2) Tz(a1) written out (T_b0 for psi theta phi, T_a0 for chi gamma mu).
-template <class R>
-M3<R> zyx_matrix(const Bounded<R>& a1, const Bounded<R>& a2, const Bounded<R>& a3) {
+template <class R, class Angle>
+  requires AngleOf<Angle, R>
+M3<R> zyx_matrix(const Angle& a1, const Angle& a2, const Angle& a3) {
   Bounded<R> s1, c1, s2, c2, s3, c3;
   sincosd(a1, s1, c1);
   sincosd(a2, s2, c2);

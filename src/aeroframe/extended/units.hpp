@@ -15,26 +15,74 @@
 #include "aeroframe/extended/bounded.hpp"
 #include "aeroframe/extended/double_double.hpp"
 #include "aeroframe/extended/radians.hpp"
+#include "aeroframe/extended/quick.hpp"
 #include "aeroframe/extended/trig.hpp"
 #include "aeroframe/units.hpp"
 
 namespace aeroframe::extended {
 
-/// An angle given in u, in degrees; in radians less a multiple of 720
-/// degrees (radians_in_degrees, extended/radians.hpp): every use of a given
-/// angle is a sine or cosine of it or of its half.
+/// An angle given by the caller, in degrees: 90 quarter + rem.  In degrees
+/// rem is the angle itself (quarter 0, sincosd reduces it exactly); in
+/// radians rem is the remainder by 90 degrees with 106 bits of its own
+/// (extended/radians.hpp), which one double-double value of the whole angle
+/// would not hold where it is small (pi as a double).  Only its sine and
+/// cosine, and those of its half, are taken: it is not a number to add.
 template <class R>
-AEROFRAME_EXT_INLINE Bounded<R> given(double x, AngleUnit u) {
-  return u == AngleUnit::radians ? radians_in_degrees<R>(x) : Bounded<R>(x);
+struct GivenAngle {
+  Bounded<R> rem;
+  int quarter = 0;  ///< in [-4, 4]: the angle less a multiple of 720 degrees
+};
+
+/// sin and cos of a given angle: of rem, turned by its quarters.
+template <class R>
+AEROFRAME_EXT_INLINE void sincosd(const GivenAngle<R>& a, Bounded<R>& s, Bounded<R>& c) {
+  Bounded<R> sr, cr;
+  sincosd(a.rem, sr, cr);
+  switch (static_cast<unsigned>(a.quarter) & 3u) {
+    case 0: s = sr, c = cr; break;
+    case 1: s = cr, c = -sr; break;
+    case 2: s = -sr, c = -cr; break;
+    default: s = -cr, c = sr; break;
+  }
+  // a negated 0 is -0, which is not printed
+  if (magnitude(s.v) == 0) s.v = R(0.0);
+  if (magnitude(c.v) == 0) c.v = R(0.0);
 }
 
-/// A bounded angle in u, in degrees (an angle formed from values given in
-/// u, as |r| of a rotation vector): its high part reduced as a given angle
-/// is, its low part and bound converted as they are.
+/// Half a given angle: (90 q + r) / 2 is 90 (q / 2) + r / 2 for an even q,
+/// and 90 (q - 1) / 2 + (45 + r / 2) for an odd one (45 + r / 2 needs no
+/// more bits of r than a double-double holds: its sine is not small).
 template <class R>
-AEROFRAME_EXT_INLINE Bounded<R> given(const Bounded<R>& x, AngleUnit u) {
-  if (u == AngleUnit::degrees) return x;
-  return radians_in_degrees<R>(x.v.hi) + degrees(Bounded<R>(R(x.v.lo), x.e));
+AEROFRAME_EXT_INLINE GivenAngle<R> halved(const GivenAngle<R>& a) {
+  const Bounded<R> h = halved(a.rem);
+  if (a.quarter % 2 == 0) return {h, a.quarter / 2};
+  return {h + Bounded<R>(45.0), (a.quarter - 1) / 2};
+}
+
+/// An angle given in u.
+template <class R>
+AEROFRAME_EXT_INLINE GivenAngle<R> given(double x, AngleUnit u) {
+  if (u == AngleUnit::degrees) return {Bounded<R>(x), 0};
+  const RadianReduction r = reduce_radians(x);
+  return {Bounded<R>(R(r.rem.hi, r.rem.lo), r.e), r.quarter};
+}
+
+/// An angle given in u, in degrees, not reduced: for the linear small-angle
+/// forms, where it is a term and not the argument of a sine.
+template <class R>
+AEROFRAME_EXT_INLINE Bounded<R> given_linear(double x, AngleUnit u) {
+  return u == AngleUnit::radians ? degrees(Bounded<R>(x)) : Bounded<R>(x);
+}
+
+/// A bounded angle in u (one formed from values given in u, as |r| of a
+/// rotation vector): its high part reduced as a given angle is, its low
+/// part and bound converted as they are.
+template <class R>
+AEROFRAME_EXT_INLINE GivenAngle<R> given(const Bounded<R>& x, AngleUnit u) {
+  if (u == AngleUnit::degrees) return {x, 0};
+  GivenAngle<R> a = given<R>(x.v.hi, u);
+  a.rem = a.rem + degrees(Bounded<R>(R(x.v.lo), x.e));
+  return a;
 }
 
 /// A result in degrees (per second), in u.
