@@ -202,7 +202,7 @@ namespace {
 #if AEROFRAME_EXT_LANES
 /// Four rows of path_from's first tier, one a lane (the FMA tier's
 /// kernels, extended/quick.hpp, and path_elements on Quick4), the angles
-/// given in degrees and returned in units.out.  decided[l] is false for a
+/// given in units.in and returned in units.out.  decided[l] is false for a
 /// row whose results the bounds do not decide, or at gimbal lock:
 /// path_from takes those one by one.
 [[gnu::flatten]] __attribute__((target("avx2,fma"))) void path_lanes(const Attitude* const att[4],
@@ -220,18 +220,28 @@ namespace {
       const double v[5] = {att[l]->psi, att[l]->theta, att[l]->phi, inc[l]->alpha, inc[l]->beta};
       x[l] = v[j];
     }
-    const auto near = ext::lanes::abs(x) < 1e12;
-    if (!(near[0] && near[1] && near[2] && near[3])) {  // the reduction's rare path: one by one
-      for (int l = 0; l < 4; ++l) decided[l] = false;
-      return;
-    }
     ext::lanes::U4 q;
-    const V4 d = ext::quick::reduce90_near(x, q);
-    const ext::quick::SinCos<V4> r = ext::quick::sincos_lanes<true>(d, V4{}, q);
+    V4 d, d_lo{}, prop{};
+    if (units.in == AngleUnit::degrees) {
+      const auto near = ext::lanes::abs(x) < 1e12;
+      if (!(near[0] && near[1] && near[2] && near[3])) {  // the reduction's rare path: one by one
+        for (int l = 0; l < 4; ++l) decided[l] = false;
+        return;
+      }
+      d = ext::quick::reduce90_near(x, q);
+    } else {  // radians: the quarters and the remainder of each, as extended::given takes them
+      for (int l = 0; l < 4; ++l) {
+        const ext::RadianReduction rr = ext::reduce_radians(x[l]);
+        d[l] = rr.rem.hi, d_lo[l] = rr.rem.lo, prop[l] = rr.e * ext::quick::rad_per_deg_up;
+        q[l] = static_cast<std::uint64_t>(rr.quarter) & 3u;
+      }
+    }
+    const ext::quick::SinCos<V4> r = ext::quick::sincos_lanes<true>(d, d_lo, q);
     s[j] = {r.s.hi, r.s.lo};
     c[j] = {r.c.hi, r.c.lo};
-    eps = ext::lanes::select(ext::lanes::mask(r.es > eps), r.es, eps);
-    eps = ext::lanes::select(ext::lanes::mask(r.ec > eps), r.ec, eps);
+    const V4 es = r.es + prop, ec = r.ec + prop;
+    eps = ext::lanes::select(ext::lanes::mask(es > eps), es, eps);
+    eps = ext::lanes::select(ext::lanes::mask(ec > eps), ec, eps);
   }
   const std::array<Quick4, 6> e = path_elements(s, c);
   const ext::quick::Angle<V4> chi = ext::quick::atan2_lanes<true>(e[1].hi, e[1].lo, e[0].hi, e[0].lo);
@@ -293,8 +303,7 @@ void path_from(std::span<const Attitude> att, std::span<const Incidence> inc, st
     Path p[4];
     bool decided[4] = {false, false, false, false};
 #if AEROFRAME_EXT_LANES
-    // the lanes reduce angles in degrees: radians go one by one
-    if (extended::tier::use_fma && units.in == AngleUnit::degrees) path_lanes(a, b, tol, units, p, decided);
+    if (extended::tier::use_fma) path_lanes(a, b, tol, units, p, decided);
 #endif
     for (int l = 0; l < n; ++l) {
       if (decided[l]) {

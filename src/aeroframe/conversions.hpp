@@ -42,8 +42,7 @@ Path path_from(const Attitude& att, const Incidence& inc, double tol = 1e-9, con
 /// same doubles, where error[i] is left empty; where path_from would throw,
 /// error[i] holds what it would throw and out[i] is untouched.  Four rows
 /// at a time go through the evaluation together (one a vector lane), which
-/// is what makes it faster than a loop of path_from (angles given in
-/// radians go one by one).
+/// is what makes it faster than a loop of path_from.
 /// @throws Error when the four spans differ in length.
 void path_from(std::span<const Attitude> att, std::span<const Incidence> inc, std::span<Path> out,
                std::span<std::optional<Error>> error, double tol = 1e-9, const Units& units = {});
