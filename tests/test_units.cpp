@@ -295,3 +295,26 @@ TEST_CASE("fin with beta in radians: pi/2 as a double is below pi/2, cos beta > 
   CHECK(f.cy == -1.5 * 1.5707963267948966);  // cy_beta beta, radians as given
   CHECK(fin(-1.5, 0.3, 0.2, 0.1, false, AngleUnit::radians).cy == -1.5 * 0.1);
 }
+
+TEST_CASE("small-angle forms in radians: mu's side and chi's turns from the reduced phi and psi") {
+  // mpmath (3000 bits), review of 867891f
+  const Units rad{AngleUnit::radians, AngleUnit::radians, false};
+  // 3 pi / 2 as a double is 270 - 1e-14 degrees: beyond -90 once wrapped, so mu is -pi - asin(sin mu)
+  CHECK(path_from_approx({0, 0.3, 4.71238898038469}, {0, 0.3}, rad).mu == -1.9983085917397663);
+  CHECK(path_from_approx({0, 0, 4.71238898038469}, {0, 0}, rad).mu == -1.5707963267948968);
+  // phi = 1e20 rad is -0.7013521577153454 rad on the circle (to_degrees of it is no angle)
+  CHECK(path_from_approx({0, 0, 1e20}, {0, 0}, rad).mu == -0.7013521577153454);
+  CHECK(path_from_approx({0.294, 1.3736, 4.511702752825394e20}, {-3.14159, -1.5707}, rad).chi == -2.477032017795666);
+  // a heading near a multiple of 2 pi keeps its remainder's bits: 2 pi_double - 2 pi + beta
+  CHECK(path_from_approx({6.283185307179586, 0, 0}, {0, 2.4492935982947064e-16}, rad).chi == 5.989539619436679e-33);
+  CHECK(path_from_approx({43.98229715025712, 0, 0}, {0, 0}, rad).chi == 1.2496349196395708e-14);  // 14 pi as a double
+}
+
+TEST_CASE("the small-angle alpha is wrapped into (-180, 180] by the library, before it is rounded") {
+  // (theta - gamma) cos phi - (chi - psi) sin phi = -183.477 degrees here; mpmath: 176.5229914834667415
+  const IncidenceBank b = incidence_from_approx({-176.915523, 63.272086, -107.316002}, 10, 2);
+  CHECK(b.incidence.alpha == 176.52299148346674);
+  const IncidenceBank r = incidence_from_approx({to_radians(-176.915523), to_radians(63.272086), to_radians(-107.316002)},
+                                                to_radians(10), to_radians(2), {AngleUnit::radians, AngleUnit::degrees});
+  CHECK(std::fabs(r.incidence.alpha - 176.523) < 1e-3);  // in range from radians too
+}

@@ -649,7 +649,7 @@ void check_sin_mu(const F& sin_mu) {
   const double s = r[0], excess = r[1];
   if (!(excess > 0)) return;
   char buf[200];
-  if (std::fabs(s) == 1)
+  if (excess < 1e-6)  // %.6g of sin mu would show 1
     std::snprintf(buf, sizeof buf, "the small-angle sin mu = %s1 + %.6g%s is outside [-1, 1]: the approximation "
                   "does not hold here", s < 0 ? "-(" : "", excess, s < 0 ? ")" : "");
   else
@@ -658,21 +658,44 @@ void check_sin_mu(const F& sin_mu) {
   throw Error(buf);
 }
 
-/// The small-angle mu from its approximate sine (check_sin_mu has accepted
-/// it: a value within its bound beyond ±1 is taken as ±1 by asind), on the
-/// side of phi (degrees): asin(sin mu), or 180 - asin(sin mu) wrapped,
-/// written as -180 - asin for a negative sine so that the exact value is
-/// wrapped before it is rounded.
-template <class R>
-B<R> approx_mu(const B<R>& sin_mu, double phi) {
-  const double s = extended::to_long_double(sin_mu.v);
-  const B<R> m = extended::asind(sin_mu);
-  if (!(std::fabs(wrap180(phi)) > 90)) return m;
-  return (s < 0 ? B<R>(-180.0) : B<R>(180.0)) - m;
+/// Whether phi, given in u, is beyond ±90 degrees once wrapped into (-180,
+/// 180]: exactly, from its quarter turns and the sign of its remainder in
+/// radians (3 pi / 2 as a double is 270 - 1e-14 degrees, which to_degrees
+/// rounds to 270).
+bool beyond_quarter(double phi, AngleUnit u) {
+  if (u == AngleUnit::degrees) return std::fabs(wrap180(phi)) > 90;
+  const extended::RadianReduction r = extended::reduce_radians(phi);
+  const unsigned q = static_cast<unsigned>(r.quarter) & 3u;  // 3 is -1
+  return q == 2 || (q == 1 && r.rem.hi > 0) || (q == 3 && r.rem.hi < 0);
 }
 
-/// sin mu of the small-angle forms: sin phi + beta (theta - alpha cos phi),
-/// the angles in radians.
+/// sin and cos of phi given in u, in double arithmetic, from its reduction:
+/// for the estimates that decide turns (to_degrees of 1e20 rad is no angle).
+void sincos_estimate(double phi, AngleUnit u, double& s, double& c) {
+  if (u == AngleUnit::degrees) return sincosd(phi, s, c);
+  const extended::RadianReduction r = extended::reduce_radians(phi);
+  double sr, cr;
+  sincosd(r.rem.hi, sr, cr);
+  switch (static_cast<unsigned>(r.quarter) & 3u) {
+    case 0: s = sr, c = cr; break;
+    case 1: s = cr, c = -sr; break;
+    case 2: s = -sr, c = -cr; break;
+    default: s = -cr, c = sr; break;
+  }
+}
+
+/// The small-angle mu from its approximate sine (check_sin_mu has accepted
+/// it: a value within its bound beyond ±1 is taken as ±1 by asind), on the
+/// side of phi (beyond_quarter): asin(sin mu), or 180 - asin(sin mu)
+/// wrapped, written as -180 - asin for a negative sine so that the exact
+/// value is wrapped before it is rounded.
+template <class R>
+B<R> approx_mu(const B<R>& sin_mu, bool beyond) {
+  const double s = extended::to_long_double(sin_mu.v);
+  const B<R> m = extended::asind(sin_mu);
+  if (!beyond) return m;
+  return (s < 0 ? B<R>(-180.0) : B<R>(180.0)) - m;
+}
 
 /// x wrapped into (-180, 180] where the turns taken off it by its double
 /// value left it just outside (a sum whose double is -180 and exact value
@@ -683,6 +706,18 @@ B<R> on_circle_degrees(const B<R>& x) {
   if (!(R(-180.0) < x.v)) return x + B<R>(360.0);
   return x;
 }
+
+/// x wrapped into (-180, 180] before it is rounded (the small-angle alpha,
+/// which is a sum of terms and not an angle of atan2): by the turns its
+/// double value takes, then at the ends on the bounded value.
+template <class R>
+B<R> wrapped_degrees(const B<R>& x) {
+  const double d = extended::to_long_double(x.v);
+  return on_circle_degrees(x - B<R>(d - wrap180(d)));
+}
+
+/// sin mu of the small-angle forms: sin phi + beta (theta - alpha cos phi),
+/// the angles in radians.
 template <class R>
 B<R> approx_sin_mu(const B<R>& sp, const B<R>& cp, const B<R>& theta, const B<R>& alpha, const B<R>& beta) {
   using extended::radians;
@@ -697,20 +732,30 @@ B<R> approx_sin_mu(const B<R>& sp, const B<R>& cp, const B<R>& theta, const B<R>
 
 namespace {
 
-/// A heading given in u as a bounded value in degrees on the circle: in
-/// degrees wrapped into (-180, 180] (exact), in radians less a multiple of
-/// 720 (radians_in_degrees); the same value in every tier, so that the
-/// turns taken off a sum of it are decided once, on `hi`.
+/// A heading given in u, as a whole part and a remainder in degrees: in
+/// degrees wrapped into (-180, 180] exactly (no remainder); in radians 90
+/// times its quarter turns and the remainder, with its own 106 bits
+/// (reduce_radians).  The same in every tier, so that the turns taken off
+/// a sum of it are decided once, on estimate(); in radians the whole part
+/// less the turns is exact (multiples of 90), and the remainder is added to
+/// it with its bits.
 struct GivenHeading {
-  double hi, lo = 0, e = 0;
-  GivenHeading(double x, AngleUnit u) : hi(wrap180(x)) {
+  double whole, rem_hi = 0, rem_lo = 0, e = 0;
+  GivenHeading(double x, AngleUnit u) : whole(wrap180(x)) {
     if (u == AngleUnit::degrees) return;
-    const B<extended::DoubleDouble> d = extended::radians_in_degrees<extended::DoubleDouble>(x);
-    hi = d.v.hi, lo = d.v.lo, e = d.e;
+    const extended::RadianReduction r = extended::reduce_radians(x);
+    whole = 90.0 * r.quarter, rem_hi = r.rem.hi, rem_lo = r.rem.lo, e = r.e;
   }
+  double estimate() const { return whole + rem_hi; }
+  /// the heading less `turns` (a multiple of 360)
   template <class R>
-  B<R> value() const {
-    return {R(hi, lo), e};
+  B<R> less(double turns) const {
+    return (B<R>(whole) - B<R>(turns)) + B<R>(R(rem_hi, rem_lo), e);
+  }
+  /// this heading less another one, less `turns`
+  template <class R>
+  B<R> minus(const GivenHeading& o, double turns) const {
+    return ((B<R>(whole) - B<R>(o.whole)) - B<R>(turns)) + (B<R>(R(rem_hi, rem_lo), e) - B<R>(R(o.rem_hi, o.rem_lo), o.e));
   }
 };
 
@@ -726,30 +771,28 @@ Path path_from_approx(const Attitude& att, const Incidence& inc, const Units& un
   // (psi itself wrapped first, exactly, so that a psi of 1e20 does not
   // cancel against its turns in double-double)
   const GivenHeading psi(att.psi, u);
-  const double phi_d = degrees_of(att.phi, u);
   double sp_d, cp_d;
-  sincosd(phi_d, sp_d, cp_d);
-  const double chi_d = psi.hi + degrees_of(inc.beta, u) * cp_d - degrees_of(inc.alpha, u) * sp_d;
+  sincos_estimate(att.phi, u, sp_d, cp_d);
+  const double chi_d = psi.estimate() + degrees_of(inc.beta, u) * cp_d - degrees_of(inc.alpha, u) * sp_d;
   const double turns = chi_d - wrap180(chi_d);
-  auto sin_mu = [&](auto zero) {
+  const bool beyond = beyond_quarter(att.phi, u);
+  // chi (less its turns), gamma (degrees) and sin mu
+  auto terms = [&](auto zero) {
     using R = decltype(zero.v);
     using extended::given_linear;
     B<R> sp, cp;
     extended::sincosd(extended::given<R>(att.phi, u), sp, cp);
-    return approx_sin_mu(sp, cp, given_linear<R>(att.theta, u), given_linear<R>(inc.alpha, u),
-                         given_linear<R>(inc.beta, u));
-  };
-  check_sin_mu(sin_mu);
-  const auto r = extended::round_once<3>([&](auto zero) {
-    using R = decltype(zero.v);
-    using extended::given_linear, extended::returned;
-    B<R> sp, cp;
-    extended::sincosd(extended::given<R>(att.phi, u), sp, cp);
     const B<R> alpha = given_linear<R>(inc.alpha, u), beta = given_linear<R>(inc.beta, u);
     const B<R> theta = given_linear<R>(att.theta, u);
-    return std::array<B<R>, 3>{
-        extended::returned_heading(on_circle_degrees(((psi.value<R>() + beta * cp) - alpha * sp) - B<R>(turns)), units),
-        returned((theta - alpha * cp) - beta * sp, units.out), returned(approx_mu(sin_mu(zero), phi_d), units.out)};
+    return std::array<B<R>, 3>{on_circle_degrees((psi.less<R>(turns) + beta * cp) - alpha * sp),
+                               (theta - alpha * cp) - beta * sp, approx_sin_mu(sp, cp, theta, alpha, beta)};
+  };
+  check_sin_mu([&](auto zero) { return terms(zero)[2]; });
+  const auto r = extended::round_once<3>([&](auto zero) {
+    using extended::returned;
+    const auto t = terms(zero);
+    return std::array{extended::returned_heading(t[0], units), returned(t[1], units.out),
+                      returned(approx_mu(t[2], beyond), units.out)};
   });
   const auto [chi, gamma, mu] = on_circles(r, units);
   return {chi, gamma, mu};
@@ -762,8 +805,8 @@ IncidenceBank incidence_from_approx(const Attitude& att, double chi, double gamm
   // chi - psi wrapped into (-180, 180] by the multiple of 360 the double
   // difference takes, subtracted exactly
   const GivenHeading chi_h(chi, u), psi_h(att.psi, u);
-  const double d = chi_h.hi - psi_h.hi, turns = d - wrap180(d);
-  const double phi_d = degrees_of(att.phi, u);
+  const double d = chi_h.estimate() - psi_h.estimate(), turns = d - wrap180(d);
+  const bool beyond = beyond_quarter(att.phi, u);
   // alpha, beta (degrees) and sin mu
   auto terms = [&](auto zero) {
     using R = decltype(zero.v);
@@ -771,7 +814,7 @@ IncidenceBank incidence_from_approx(const Attitude& att, double chi, double gamm
     B<R> sp, cp;
     extended::sincosd(extended::given<R>(att.phi, u), sp, cp);
     const B<R> theta = given_linear<R>(att.theta, u);
-    const B<R> dchi = on_circle_degrees((chi_h.value<R>() - psi_h.value<R>()) - B<R>(turns));
+    const B<R> dchi = on_circle_degrees(chi_h.minus<R>(psi_h, turns));
     const B<R> dth = theta - given_linear<R>(gamma, u);
     const B<R> alpha = dth * cp - dchi * sp, beta = dchi * cp + dth * sp;
     return std::array<B<R>, 3>{alpha, beta, approx_sin_mu(sp, cp, theta, alpha, beta)};
@@ -780,8 +823,8 @@ IncidenceBank incidence_from_approx(const Attitude& att, double chi, double gamm
   const auto r = extended::round_once<3>([&](auto zero) {
     using extended::returned;
     const auto t = terms(zero);
-    return std::array{returned(t[0], units.out), returned(t[1], units.out),
-                      returned(approx_mu(t[2], phi_d), units.out)};
+    return std::array{returned(wrapped_degrees(t[0]), units.out), returned(t[1], units.out),
+                      returned(approx_mu(t[2], beyond), units.out)};
   });
   IncidenceBank b{};
   b.incidence = {r[0] + 0.0, r[1] + 0.0};

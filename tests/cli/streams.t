@@ -25,7 +25,7 @@ a1,a2,a3,q0,q1,q2,q3
 30,10,20,0.951549,0.144878,0.127679,0.239298
 
 # ... and a command line that is complete does not read it.
-$ printf 'junk\n' | aeroframe matrix x 90 -f csv --fields m23
+$ aeroframe matrix x 90 -f csv --fields m23 < <(printf 'junk\n')
 m23
 1
 

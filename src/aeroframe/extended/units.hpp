@@ -3,10 +3,14 @@
 // Internal (not installed): angles into and out of the extended evaluation
 // in the caller's units (aeroframe/units.hpp).
 //
-// The evaluation works in degrees.  An argument in radians enters as
-// x 180 / pi, a bounded double-double (so its conversion is not rounded to a
-// double first); a result leaves as its degrees times pi / 180, wrapped to
-// its range before round_once rounds it.  Degrees in and out cost nothing.
+// The evaluation works in degrees.  An angle given in radians enters as
+// its quarter turns and its remainder in degrees (GivenAngle, reduced by
+// extended/radians.hpp: the conversion is not rounded to a double first,
+// and the remainder keeps its own 106 bits); a term of the linear
+// small-angle forms as x 180 / pi in double-double; a rate as x 180 / pi
+// or x pi / 180 where the units in and out differ.  A result leaves as its
+// degrees times pi / 180, wrapped to its range before round_once rounds it.
+// Degrees in and out cost nothing.
 #pragma once
 
 #include <cmath>
