@@ -310,7 +310,7 @@ TEST_CASE("small-angle forms in radians: mu's side and chi's turns from the redu
   CHECK(path_from_approx({43.98229715025712, 0, 0}, {0, 0}, rad).chi == 1.2496349196395708e-14);  // 14 pi as a double
 }
 
-TEST_CASE("the small-angle alpha is wrapped into (-180, 180] by the library, before it is rounded") {
+TEST_CASE("the small-angle alpha is wrapped to -180 ... 180 by the library, before it is rounded") {
   // (theta - gamma) cos phi - (chi - psi) sin phi = -183.477 degrees here; mpmath: 176.5229914834667415
   const IncidenceBank b = incidence_from_approx({-176.915523, 63.272086, -107.316002}, 10, 2);
   CHECK(b.incidence.alpha == 176.52299148346674);
