@@ -38,8 +38,11 @@ catch_discover_tests(unit_tests)
 # case's name splits it, and a '[' or ']' starts or ends a bracketed
 # element that swallows the names after it; either way ctest gets tests
 # that match no case, run nothing and pass.  Refuse such names here rather
-# than lose the tests.
-file(GLOB unit_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# than lose the tests.  The test sources are configure dependencies, so
+# that an incremental build runs the check again after an edit (it once
+# passed locally and failed on a fresh clone).
+file(GLOB unit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${unit_test_sources})
 foreach(source ${unit_test_sources})
   file(STRINGS ${source} cases REGEX "TEST_CASE\\(\"[^\"]*[][;]")
   if(cases)
