@@ -676,12 +676,7 @@ void sincos_estimate(double phi, AngleUnit u, double& s, double& c) {
   const extended::RadianReduction r = extended::reduce_radians(phi);
   double sr, cr;
   sincosd(r.rem.hi, sr, cr);
-  switch (static_cast<unsigned>(r.quarter) & 3u) {
-    case 0: s = sr, c = cr; break;
-    case 1: s = cr, c = -sr; break;
-    case 2: s = -sr, c = -cr; break;
-    default: s = -cr, c = sr; break;
-  }
+  extended::turned_by_quarters(r.quarter, sr, cr, s, c);
 }
 
 /// The small-angle mu from its approximate sine (check_sin_mu has accepted

@@ -129,14 +129,4 @@ inline RadianReduction reduce_radians(double x) {
   return {rem, quarter, 0x1p-102 * std::fabs(rem.hi) + std::fabs(x) * 0x1p-150};
 }
 
-/// An angle x given in radians, in degrees less a multiple of 720, as one
-/// bounded value (for the small-angle forms' linear sums, where the 106
-/// bits of the angle, not of its remainder by 90, are what counts).
-template <class R>
-AEROFRAME_EXT_INLINE Bounded<R> radians_in_degrees(double x) {
-  const RadianReduction r = reduce_radians(x);
-  const DoubleDouble d = r.rem + DoubleDouble(90.0 * r.quarter);
-  return {R(d.hi, d.lo), r.e + 0x1p-103 * std::fabs(d.hi)};
-}
-
 }  // namespace aeroframe::extended

@@ -37,17 +37,24 @@ struct GivenAngle {
   int quarter = 0;  ///< in [-4, 4]: the angle less a multiple of 720 degrees
 };
 
-/// sin and cos of a given angle: of rem, turned by its quarters.
-template <class R>
-AEROFRAME_EXT_INLINE void sincosd(const GivenAngle<R>& a, Bounded<R>& s, Bounded<R>& c) {
-  Bounded<R> sr, cr;
-  sincosd(a.rem, sr, cr);
-  switch (static_cast<unsigned>(a.quarter) & 3u) {
+/// sin and cos of 90 quarter + r from those of r (sr, cr): a double or a
+/// bounded value.
+template <class T>
+AEROFRAME_EXT_INLINE void turned_by_quarters(int quarter, const T& sr, const T& cr, T& s, T& c) {
+  switch (static_cast<unsigned>(quarter) & 3u) {
     case 0: s = sr, c = cr; break;
     case 1: s = cr, c = -sr; break;
     case 2: s = -sr, c = -cr; break;
     default: s = -cr, c = sr; break;
   }
+}
+
+/// sin and cos of a given angle: of rem, turned by its quarters.
+template <class R>
+AEROFRAME_EXT_INLINE void sincosd(const GivenAngle<R>& a, Bounded<R>& s, Bounded<R>& c) {
+  Bounded<R> sr, cr;
+  sincosd(a.rem, sr, cr);
+  turned_by_quarters(a.quarter, sr, cr, s, c);
   // a negated 0 is -0, which is not printed
   if (magnitude(s.v) == 0) s.v = R(0.0);
   if (magnitude(c.v) == 0) c.v = R(0.0);
