@@ -122,6 +122,37 @@ struct KernelCheck {
       }
     }
   }
+  // The same with a low part: angles that are pairs, as a radian angle's
+  // remainder or a rotation vector's |r| gives them, the low part anywhere
+  // below half an ulp of the high one (the kernel once left out the low
+  // part's share of rho^4 / 24: 2^-86, four times its bound, at 148.6
+  // degrees plus 1.2e-14).
+  void sincos_low(const std::vector<double>& x) {
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double frac = static_cast<double>((i * 2654435761u) % 1000) / 1000 - 0.5;  // in [-0.5, 0.5)
+      if (x[i] == 0 || !std::isfinite(x[i]) || std::fabs(x[i]) > 1e11) continue;
+      const double lo = frac * std::ldexp(1.0, std::ilogb(x[i]) - 52);  // of an ulp of x
+      Bounded<Quick<Fma>> s, c;
+      sincosd(Bounded<Quick<Fma>>(Quick<Fma>{x[i], lo}, 0.0), s, c);
+      Bounded<DoubleDouble> S, C;
+      sincosd(Bounded<DoubleDouble>(DoubleDouble{x[i], lo}, 0.0), S, C);
+      if (distance(s.v, S.v) > s.e + S.e || distance(c.v, C.v) > c.e + C.e) ++outside;
+    }
+  }
+  void atan2_low(const std::vector<double>& x) {
+    auto pair = [](double v, std::size_t i) {  // v with a low part below half its ulp
+      const double frac = static_cast<double>((i * 40503u) % 1000) / 1000 - 0.5;
+      return v == 0 ? Quick<Fma>{v} : Quick<Fma>{v, frac * std::ldexp(1.0, std::ilogb(v) - 52)};
+    };
+    for (std::size_t i = 0; i + 1 < x.size(); i += 2) {
+      if (!(std::fabs(x[i]) < 1e11 && std::fabs(x[i + 1]) < 1e11)) continue;
+      const Quick<Fma> y = pair(x[i] / 400, i), w = pair(x[i + 1] / 400, i + 1);
+      const Bounded<Quick<Fma>> a = atan2d(Bounded<Quick<Fma>>(y, 0.0), Bounded<Quick<Fma>>(w, 0.0));
+      const Bounded<DoubleDouble> A =
+          atan2d(Bounded<DoubleDouble>(DoubleDouble{y.hi, y.lo}, 0.0), Bounded<DoubleDouble>(DoubleDouble{w.hi, w.lo}, 0.0));
+      if (distance(a.v, A.v) > a.e + A.e) ++outside;
+    }
+  }
   void atan2(const std::vector<double>& x) {
     for (std::size_t i = 0; i + 8 <= x.size(); i += 8) {
       Bounded<Quick<Fma>> y4[4], x4[4], a4[4];
@@ -143,13 +174,17 @@ struct KernelCheck {
 [[gnu::flatten]] __attribute__((target("avx2,fma"))) KernelCheck<true> check_fma(const std::vector<double>& x) {
   KernelCheck<true> k;
   k.sincos(x);
+  k.sincos_low(x);
   k.atan2(x);
+  k.atan2_low(x);
   return k;
 }
 [[gnu::flatten]] KernelCheck<false> check_baseline(const std::vector<double>& x) {
   KernelCheck<false> k;
   k.sincos(x);
+  k.sincos_low(x);
   k.atan2(x);
+  k.atan2_low(x);
   return k;
 }
 

@@ -250,16 +250,22 @@ AEROFRAME_EXT_INLINE SinCos<V> sincos_lanes(V d, V d_lo, U q) {
   const Pair<V> rrr = two_prod<Fma>(r2, r);
   const V r3 = rrr.hi, r3e = rrr.lo + fma(r, r2e, rl * r2);
   // tc = tc_hi + tc_lo: -rho^2/2 exactly, then r^4/24 - r^6/720 + r^8/40320
+  // and the first-order part of rl in rho^4/24, r^3 rl / 6.  That part
+  // matters where the angle has a low part of its own (a radian angle's
+  // remainder, a rotation vector's |r|): rl is then up to 2^-47 of the step
+  // (half an ulp of 45 degrees), not 2^-53 of r, and r^3 rl / 6 reaches
+  // 2^-84 (a rotation vector's angle of 148.6 degrees was 2^-86 off, four
+  // times its bound)
   const V tc_hi = -0.5 * r2;
   const V tc_lo = fma(r2 * r2, fma(r2, fma(r2, broadcast<V>(1.0 / 40320), broadcast<V>(-1.0 / 720)), broadcast<V>(1.0 / 24)),
-                      -0.5 * r2e);
+                      fma(r3, rl * (1.0 / 6), -0.5 * r2e));
   // ts = ts_hi + ts_lo: -rho^3/6 as a pair (1/6 as one too), then
-  // r^5/120 - r^7/5040 + r^9/362880
+  // r^5/120 - r^7/5040 + r^9/362880, and r^4 rl / 24 of rho^5 / 120
   constexpr double sixth = 0x1.5555555555555p-3, sixth_lo = 0x1.5555555555555p-57;
   const Pair<V> t6 = two_prod<Fma>(r3, broadcast<V>(sixth));
   const V ts_hi = -t6.hi;
   const V ts_lo = fma(r2 * r2 * r, fma(r2, fma(r2, broadcast<V>(1.0 / 362880), broadcast<V>(-1.0 / 5040)), broadcast<V>(1.0 / 120)),
-                      -(t6.lo + fma(r3, broadcast<V>(sixth_lo), r3e * sixth)));
+                      fma(r2 * r2, rl * (1.0 / 24), -(t6.lo + fma(r3, broadcast<V>(sixth_lo), r3e * sixth))));
   V SC[4];  // {sin hi, sin lo, cos hi, cos lo} of k / 4 degrees
   lanes::gather4(&tables::sin_cos[0][0].hi, k, SC);
   const V S = SC[0], S_lo = SC[1], C = SC[2], C_lo = SC[3];
