@@ -419,3 +419,47 @@ TEST_CASE("the review's rows: a subnormal alpha, and the approximate chi wrapped
   // psi of 1e20 degrees: wrapped first, exactly (mpmath)
   CHECK(path_from_approx({1e20, 3, 10}, {2, 1}).chi == -79.36248860232165);
 }
+
+// The attitude given as a rotation: the conversions evaluate it as given,
+// not through its rounded angles.  Expected values: mpmath at 50 digits
+// (tests/accuracy's formulas: quat2dcm(q) / |q|^2, T_a0 = T_ab T_b0, its
+// zyx angles), rounded once.
+TEST_CASE("path_from, incidence_from, all_from_ground_velocity: the attitude as a rotation (T_b0)") {
+  const GivenRotation q(Quaternion{0.8, 0.1, 0.5, -0.3});  // |q|^2 = 0.99: taken as q / |q|
+  SECTION("path_from") {
+    const Path p = path_from(q, Incidence{5, 2});
+    CHECK(p.chi == -44.81660855694289);
+    CHECK(p.gamma == 55.93857522170016);
+    CHECK(p.mu == -11.594847855595475);
+  }
+  SECTION("incidence_from") {
+    const IncidenceBank b = incidence_from(q, 10, 3);
+    CHECK(b.incidence.alpha == 65.50846545591966);
+    CHECK(b.incidence.beta == 46.215401619350246);
+    CHECK(b.mu == -8.625271684415251);
+  }
+  SECTION("all_from_ground_velocity") {
+    const AirState a = all_from_ground_velocity(q, Vec3(100, 20, -5));
+    CHECK(a.V == 102.10288928331069);
+    CHECK(a.incidence.alpha == 66.08008795116059);
+    CHECK(a.incidence.beta == 47.47872301889807);
+    CHECK(a.path.chi == 11.309932474020213);
+    CHECK(a.path.gamma == 2.8069090235733998);
+    CHECK(a.path.mu == -8.97595959369674);
+  }
+  SECTION("a rotation that is exact in doubles gives what its angles give") {
+    // Tz(90) Ty(0) Tx(0) as a matrix, and T_b0 of psi theta phi = 90 0 0
+    Mat3 T;
+    T << 0, 1, 0, -1, 0, 0, 0, 0, 1;
+    const Path a = path_from(GivenRotation(T), Incidence{5, 2}), b = path_from(Attitude{90, 0, 0}, Incidence{5, 2});
+    CHECK(a.chi == b.chi);
+    CHECK(a.gamma == b.gamma);
+    CHECK(a.mu == b.mu);
+    // and in radians, the rotation's and the incidence's units apart
+    const Path r = path_from(GivenRotation(T), Incidence{5, 2}, 1e-9, {AngleUnit::degrees, AngleUnit::radians});
+    CHECK(r.chi == path_from(Attitude{90, 0, 0}, Incidence{5, 2}, 1e-9, {AngleUnit::degrees, AngleUnit::radians}).chi);
+  }
+  SECTION("the incidence is checked") {
+    CHECK_THROWS_WITH(path_from(q, Incidence{5, 91}), Catch::Matchers::Contains("beta"));
+  }
+}

@@ -339,3 +339,46 @@ TEST_CASE("the loop check near its tolerance, and its tag") {
     }
   }
 }
+
+// The attitude given as a rotation (FrameAngles::T_b0): the transfers
+// through it are evaluated from it.  Expected values: mpmath at 50 digits
+// (Rodrigues' matrix of the axis (1, 2, 3) and 40 degrees, T_a0 = T_ab T_b0).
+TEST_CASE("transfer, transfer_rotation, resolve: the attitude as the rotation T_b0") {
+  FrameAngles k;
+  k.T_b0 = GivenRotation(AxisAngle{Vec3(1, 2, 3), 40});
+  k.alpha = 5;
+  k.beta = 2;
+  const double want[9] = {0.7967758077830218,  0.5692148185807862,  -0.20283688628983573,
+                          -0.5100722190311548, 0.8135191511443777,  0.27930793417653715,
+                          0.32399790663574757, -0.11908434418249093, 0.9385330444189376};
+  const Mat3 T_a0 = transfer(Frame::aero, Frame::earth, k, 1e-9);
+  const Mat3 R = transfer_rotation(Frame::aero, Frame::earth, k, 1e-9).matrix();
+  const Mat3 T_0a = transfer(Frame::earth, Frame::aero, k, 1e-9);  // through T_b0 transposed
+  for (int i = 0; i < 9; ++i) {
+    CHECK(T_a0(i / 3, i % 3) == want[i]);
+    CHECK(R(i / 3, i % 3) == want[i]);
+    CHECK(T_0a(i % 3, i / 3) == want[i]);
+  }
+  const Vec3 v = resolve(Vec3(3, -1, 2), Frame::earth, Frame::body, k, 1e-9);
+  CHECK(v.x() == 3.6176566117526474);
+  CHECK(v.y() == 0.6704566177172464);
+  CHECK(v.z() == 0.6804767176042865);
+  SECTION("transfer_turns refuses a way through it; one that does not go through it is turns") {
+    CHECK_THROWS_WITH(transfer_turns(Frame::aero, Frame::earth, k, 1e-9), Catch::Matchers::Contains("transfer_rotation"));
+    CHECK(transfer_turns(Frame::body, Frame::aero, k, 1e-9).count == 2);
+  }
+  SECTION("the attitude given twice, or in another unit") {
+    FrameAngles both = k;
+    both.attitude = Attitude{1, 2, 3};
+    CHECK_THROWS_WITH(transfer(Frame::aero, Frame::earth, both, 1e-9), Catch::Matchers::Contains("given twice"));
+    CHECK_THROWS_WITH(transfer(Frame::aero, Frame::earth, k, 1e-9, AngleUnit::radians),
+                      Catch::Matchers::Contains("T_b0 takes its angles in degrees"));
+  }
+  SECTION("the loop is checked through it") {
+    FrameAngles all = k;
+    all.path = Path{0, 0, 0};
+    CHECK_THROWS_WITH(transfer(Frame::aero, Frame::earth, all, 1e-9), Catch::Matchers::Contains("disagree"));
+    all.path = Path{35.541926874443554, 11.702901654303492, 16.57303325558382};  // mpmath: zyx of T_a0
+    CHECK_NOTHROW(transfer(Frame::aero, Frame::earth, all, 1e-9));
+  }
+}

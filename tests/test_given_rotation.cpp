@@ -126,3 +126,35 @@ TEST_CASE("GivenRotation: huge angles and large rotation vectors (the review's r
   const Mat3 U = GivenRotation(RotationVector{Vec3(0, -524989898.01524556, 936646737.8840272)}).matrix();
   CHECK(U(0, 0) == 0.4383711424869393);
 }
+
+TEST_CASE("GivenRotation::product: turns on either side of a rotation, or of its transpose") {
+  // passive elementary matrices at 90 degrees, written out: Tx(90), Ty(-90)
+  Mat3 X, Y, P;
+  X << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+  Y << 0, 0, 1, 0, 1, 0, -1, 0, 0;
+  P << 0, 0, 1, 1, 0, 0, 0, 1, 0;  // a rotation (a cyclic permutation)
+  const Turns left = axis_turns(Axis::x, 90), right = axis_turns(Axis::y, -90);
+  const Units deg{};
+  CHECK(GivenRotation::product(left, GivenRotation(P), false, right, deg).matrix() == X * P * Y);
+  CHECK(GivenRotation::product(left, GivenRotation(P), true, right, deg).matrix() == X * P.transpose() * Y);
+  // the inverse rotation as a quaternion of any size: (1, 1, 1, 1) / 2 is P^T
+  const GivenRotation q(Quaternion{2, 2, 2, 2});
+  REQUIRE(q.matrix() == P.transpose());
+  CHECK(GivenRotation::product(left, q, true, right, deg).matrix() == X * P * Y);
+  // X P^T is the half turn about (1, 1, 0): q = (0, 1, 1, 0) / sqrt 2
+  const Quaternion h = GivenRotation::product(left, q, false, Turns{}, deg).quaternion();
+  CHECK(h.q0 == 0);
+  CHECK(h.q1 == std::sqrt(0.5));
+  CHECK(h.q2 == std::sqrt(0.5));
+  CHECK(h.q3 == 0);
+  SECTION("a rotation given as turns is spliced in (reversed and negated when transposed)") {
+    const GivenRotation t(euler_turns(Sequence::parse("zyx"), 90, -90, 90));
+    CHECK(GivenRotation::product(left, t, true, right, deg).matrix() ==
+          X * matrix(euler_turns(Sequence::parse("zyx"), 90, -90, 90)).transpose() * Y);
+  }
+  SECTION("no product inside a product; no units apart") {
+    const GivenRotation inner = GivenRotation::product(left, q, false, right, deg);
+    CHECK_THROWS_WITH(GivenRotation::product(left, inner, false, right, deg), Catch::Matchers::Contains("internal"));
+    CHECK_THROWS(GivenRotation::product(left, q, false, right, Units{AngleUnit::radians, AngleUnit::radians, false}));
+  }
+}

@@ -145,3 +145,17 @@ TEST_CASE("quaternion_rates of a huge yaw: 1e40 degrees, halved exactly") {
   CHECK(d.q0dot == -0.021704152895740285);
   CHECK(d.q3dot == 0.014639635979027038);
 }
+
+// Expected values: mpmath at 50 digits, q = (cos 20, sin 20 (1, 2, 3) /
+// sqrt 14), qdot = 1/2 q (x) (0, omega).
+TEST_CASE("quaternion_rates: the attitude as a rotation in another form") {
+  const QuaternionRates d = quaternion_rates(GivenRotation(AxisAngle{Vec3(1, 2, 3), 40}), BodyRates{1, 2, 3});
+  CHECK(d.q0dot == -0.011167682912907853);
+  CHECK(d.q1dot == 0.008200365094704303);
+  CHECK(d.q2dot == 0.016400730189408606);
+  CHECK(d.q3dot == 0.02460109528411291);
+  // the canonical sign (q0 >= 0): an axis-angle of -320 degrees is the same rotation
+  const QuaternionRates e = quaternion_rates(GivenRotation(AxisAngle{Vec3(1, 2, 3), -320}), BodyRates{1, 2, 3});
+  CHECK(e.q0dot == d.q0dot);
+  CHECK(e.q3dot == d.q3dot);
+}

@@ -112,3 +112,27 @@ TEST_CASE("aero_rates_approx is a correctly rounded evaluation of its formula") 
   CHECK(aero_rates_approx(6.904594, -8.741016, 58.398007, -48.555712, {2.865319, -34.076741, -85.215219}).p ==
         -7.403787988617587);
 }
+
+// The attitude given as a rotation: theta and phi are its zyx angles,
+// unrounded.  Expected values: mpmath at 50 digits (Rodrigues' matrix of
+// the axis (1, 2, 3) and 40 degrees, its zyx angles, the rate equations).
+TEST_CASE("body_rates and euler_rates: the attitude as a rotation (T_b0)") {
+  const GivenRotation T(AxisAngle{Vec3(1, 2, 3), 40});
+  const EulerRates e = euler_rates(T, BodyRates{1, 2, 3});
+  CHECK(e.phidot == 2.0575349154112867);
+  CHECK(e.thetadot == 1.063535357245972);
+  CHECK(e.psidot == 3.6037858761587986);
+  const BodyRates b = body_rates(T, EulerRates{1, 2, 3});
+  CHECK(b.p == 0.11964671174762628);
+  CHECK(b.q == 2.733476407492343);
+  CHECK(b.r == 2.1801570625865443);
+  SECTION("at gimbal lock the Euler rates are refused, naming theta") {
+    const GivenRotation lock(AxisAngle{Vec3(0, 1, 0), 90});
+    CHECK_THROWS_WITH(euler_rates(lock, BodyRates{1, 2, 3}), Catch::Matchers::Contains("theta = 90"));
+    // and the body rates take phi = 0 (zero_last): p = phidot - psidot, q = thetadot, r = 0
+    const BodyRates at = body_rates(lock, EulerRates{1, 2, 3});
+    CHECK(at.p == -2);
+    CHECK(at.q == 2);
+    CHECK(at.r == 0);
+  }
+}

@@ -12,6 +12,7 @@
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
+#include "aeroframe/extended/forms.hpp"
 #include "aeroframe/extended/rotation.hpp"
 #include "aeroframe/extended/rounding.hpp"
 #include "aeroframe/extended/units.hpp"
@@ -329,6 +330,16 @@ void path_from(std::span<const Attitude> att, std::span<const Incidence> inc, st
   if (n > 0) four();
 }
 
+Path path_from(const GivenRotation& T_b0, const Incidence& inc, double tol, const Units& units) {
+  check(inc, units.in);
+  const auto r = extended::round_once<3>([&](auto zero) {
+    using R = decltype(zero.v);
+    return zyx_of<R>(extended::transpose(incidence_T<R>(inc, units.in)) * extended::matrix_of<R>(T_b0), tol, units);
+  });
+  const auto [chi, gamma, mu] = on_circles(r, units);
+  return {chi, gamma, mu};
+}
+
 Attitude attitude_from(const Path& path, const Incidence& inc, double tol, const Units& units) {
   // T_b0 = T_ba T_a0, with T_a0 of the same form as T_b0
   check(path, units.in);
@@ -346,11 +357,10 @@ namespace {
 
 /// alpha, beta and mu of an air velocity along the unit vector d (R0
 /// components) whose direction angles chi and gamma have the sines and
-/// cosines sc, cc, sg, cg, at the attitude att (in units.in), in units.out.
+/// cosines sc, cc, sg, cg, at the attitude T = T_b0, in units.out.
 template <class R>
-std::array<B<R>, 3> incidence_bank(const Attitude& att, const std::array<B<R>, 3>& d, const B<R>& sc, const B<R>& cc,
-                                   const B<R>& sg, const B<R>& cg, double tol, const Units& units) {
-  const extended::M3<R> T = zyx_matrix<R>(att.psi, att.theta, att.phi, units.in);  // T_b0
+std::array<B<R>, 3> incidence_bank(const extended::M3<R>& T, const std::array<B<R>, 3>& d, const B<R>& sc,
+                                   const B<R>& cc, const B<R>& sg, const B<R>& cg, double tol, const Units& units) {
   // x_a in Rb is T_b0 d, and (ca cb, sb, sa cb)
   B<R> xa[3];
   for (int i = 0; i < 3; ++i) xa[i] = (T(i, 0) * d[0] + T(i, 1) * d[1]) + T(i, 2) * d[2];
@@ -372,22 +382,36 @@ std::array<B<R>, 3> incidence_bank(const Attitude& att, const std::array<B<R>, 3
           returned(atan2d(m12, m11), units.out)};
 }
 
-}  // namespace
-
-IncidenceBank incidence_from(const Attitude& att, double chi, double gamma, double tol, const Units& units) {
-  check(att, units.in);
+/// incidence_from, T_b0_of(zero) the matrix T_b0 of the attitude in the
+/// number type of `zero` (extended::round_once's argument).
+template <class MatrixOf>
+IncidenceBank incidence_bank_of(const MatrixOf& T_b0_of, double chi, double gamma, double tol, const Units& units) {
   check_direction(chi, gamma, units.in);
   const auto r = extended::round_once<3>([&](auto zero) {
     using R = decltype(zero.v);
     B<R> sc, cc, sg, cg;
     extended::sincosd(extended::given<R>(chi, units.in), sc, cc);
     extended::sincosd(extended::given<R>(gamma, units.in), sg, cg);
-    return incidence_bank<R>(att, {cg * cc, cg * sc, -sg}, sc, cc, sg, cg, tol, units);  // x_a in R0
+    return incidence_bank<R>(T_b0_of(zero), {cg * cc, cg * sc, -sg}, sc, cc, sg, cg, tol, units);  // x_a in R0
   });
   IncidenceBank b{};
   b.incidence = {extended::on_circle(r[0], units.out), r[1] + 0.0};
   b.mu = extended::on_circle(r[2], units.out);
   return b;
+}
+
+}  // namespace
+
+IncidenceBank incidence_from(const Attitude& att, double chi, double gamma, double tol, const Units& units) {
+  check(att, units.in);
+  return incidence_bank_of(
+      [&](auto zero) { return zyx_matrix<decltype(zero.v)>(att.psi, att.theta, att.phi, units.in); }, chi, gamma, tol,
+      units);
+}
+
+IncidenceBank incidence_from(const GivenRotation& T_b0, double chi, double gamma, double tol, const Units& units) {
+  return incidence_bank_of([&](auto zero) { return extended::matrix_of<decltype(zero.v)>(T_b0); }, chi, gamma, tol,
+                           units);
 }
 
 namespace {
@@ -612,9 +636,12 @@ PathVelocity path_from_velocity(const Vec3& ground_ned, const Vec3& wind_ned, co
   return path_of(air_velocity(ground_ned, wind_ned), units);
 }
 
-AirState all_from_ground_velocity(const Attitude& att, const Vec3& ground_ned, const Vec3& wind_ned, double tol,
-                                  const Units& units) {
-  check(att, units.in);
+namespace {
+
+/// all_from_ground_velocity, T_b0_of as for incidence_bank_of.
+template <class MatrixOf>
+AirState air_state(const MatrixOf& T_b0_of, const Vec3& ground_ned, const Vec3& wind_ned, double tol,
+                   const Units& units) {
   const ExactVelocity air = air_velocity(ground_ned, wind_ned);
   const PathVelocity pv = path_of(air, units);
   const int k = air.scale({0, 1, 2}), kh = air.scale({0, 1});
@@ -626,10 +653,25 @@ AirState all_from_ground_velocity(const Attitude& att, const Vec3& ground_ned, c
     const B<R> n = air.at<R>(0, k), e = air.at<R>(1, k), d = air.at<R>(2, k);
     const B<R> V = sqrt((n * n + e * e) + d * d), h = sqrt(n * n + e * e);
     const B<R> n1 = air.at<R>(0, kh), e1 = air.at<R>(1, kh), h1 = sqrt(n1 * n1 + e1 * e1);
-    return incidence_bank<R>(att, {n / V, e / V, d / V}, e1 / h1, n1 / h1, -d / V, h / V, tol, units);
+    return incidence_bank<R>(T_b0_of(zero), {n / V, e / V, d / V}, e1 / h1, n1 / h1, -d / V, h / V, tol, units);
   });
   using extended::on_circle;
   return {pv.V, {on_circle(r[0], units.out), r[1] + 0.0}, {pv.chi, pv.gamma, on_circle(r[2], units.out)}};
+}
+
+}  // namespace
+
+AirState all_from_ground_velocity(const Attitude& att, const Vec3& ground_ned, const Vec3& wind_ned, double tol,
+                                  const Units& units) {
+  check(att, units.in);
+  return air_state([&](auto zero) { return zyx_matrix<decltype(zero.v)>(att.psi, att.theta, att.phi, units.in); },
+                   ground_ned, wind_ned, tol, units);
+}
+
+AirState all_from_ground_velocity(const GivenRotation& T_b0, const Vec3& ground_ned, const Vec3& wind_ned, double tol,
+                                  const Units& units) {
+  return air_state([&](auto zero) { return extended::matrix_of<decltype(zero.v)>(T_b0); }, ground_ned, wind_ned, tol,
+                   units);
 }
 
 namespace {

@@ -21,6 +21,7 @@
 
 #include "aeroframe/angles.hpp"
 #include "aeroframe/error.hpp"
+#include "aeroframe/given_rotation.hpp"
 #include "aeroframe/rotation.hpp"
 #include "aeroframe/units.hpp"
 
@@ -37,6 +38,15 @@ namespace aeroframe {
 ///   (-pi, pi] and [-pi/2, pi/2]).
 /// @throws Error for a non-finite angle or |theta|, |beta| > 90 degrees.
 Path path_from(const Attitude& att, const Incidence& inc, double tol = 1e-9, const Units& units = {});
+
+/// The same with the attitude given as a rotation T_b0 in any form (a
+/// quaternion, a matrix, an axis-angle, a rotation vector): evaluated from
+/// the rotation as given, not from its rounded angles, so that each path
+/// angle is the double nearest the exact one.
+/// @param T_b0 the attitude, its angles (if any) in T_b0.units().in.
+/// @param inc, tol, units as above.
+/// @throws Error for a non-finite angle or |beta| > 90 degrees.
+Path path_from(const GivenRotation& T_b0, const Incidence& inc, double tol = 1e-9, const Units& units = {});
 
 /// path_from for many rows: out[i] = path_from(att[i], inc[i], tol), the
 /// same doubles, where error[i] is left empty; where path_from would throw,
@@ -71,6 +81,9 @@ struct IncidenceBank {
 /// @throws Error where alpha is undefined (x_a along y_b), for a non-finite
 ///   angle or |theta|, |gamma| > 90 degrees.
 IncidenceBank incidence_from(const Attitude& att, double chi, double gamma, double tol = 1e-9,
+                             const Units& units = {});
+/// The same with the attitude given as a rotation (as path_from takes it).
+IncidenceBank incidence_from(const GivenRotation& T_b0, double chi, double gamma, double tol = 1e-9,
                              const Units& units = {});
 
 /// Airspeed, alpha and beta from the air velocity in body axes (u, v, w):
@@ -130,6 +143,9 @@ struct AirState {
 /// @throws Error as path_from_velocity and incidence_from do.
 AirState all_from_ground_velocity(const Attitude& att, const Vec3& ground_ned, const Vec3& wind_ned = Vec3::Zero(),
                                   double tol = 1e-9, const Units& units = {});
+/// The same with the attitude given as a rotation (as path_from takes it).
+AirState all_from_ground_velocity(const GivenRotation& T_b0, const Vec3& ground_ned,
+                                  const Vec3& wind_ned = Vec3::Zero(), double tol = 1e-9, const Units& units = {});
 
 /// The slides' small-angle forms (alpha, beta, theta small; degrees):
 ///   chi   ~ psi + beta cos phi - alpha sin phi

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "aeroframe/error.hpp"
+#include "aeroframe/extended/forms.hpp"
 #include "aeroframe/extended/rotation.hpp"
 #include "aeroframe/extended/rounding.hpp"
 #include "aeroframe/validate.hpp"
@@ -89,7 +90,7 @@ constexpr bool along(int e) { return node(frame_edges[static_cast<std::size_t>(e
 
 bool edge_known(int e, const FrameAngles& k) {
   switch (frame_edges[static_cast<std::size_t>(e)].angles) {
-    case EdgeAngles::attitude: return k.attitude.has_value();
+    case EdgeAngles::attitude: return k.attitude.has_value() || k.T_b0.has_value();
     case EdgeAngles::alpha: return k.alpha.has_value();
     case EdgeAngles::beta: return k.beta.has_value();
     default: return k.path.has_value();
@@ -145,15 +146,36 @@ void append_rotations(int e, int dir, std::vector<ElementaryRotation>& out) {
   out.insert(out.begin(), r.begin(), r.end());  // the first edge walked is rightmost
 }
 
-// The turns of a walk whose angles are known: each edge walked against its
-// (from -> to) is its transpose (factors reversed, angles negated), and the
-// first edge walked is rightmost.
-Turns walk_turns(const Walk& w, const FrameAngles& k) {
+// The turns of the edges first..last - 1 of a walk whose angles are known:
+// each edge walked against its (from -> to) is its transpose (factors
+// reversed, angles negated), and the first edge walked is rightmost.
+Turns walk_turns(const Walk& w, const FrameAngles& k, int first = 0, int last = -1) {
   std::vector<ElementaryRotation> chain;
-  for (int i = 0; i < w.count; ++i) append_rotations(w.edge[static_cast<std::size_t>(i)], w.dir, chain);
+  for (int i = first; i < (last < 0 ? w.count : last); ++i)
+    append_rotations(w.edge[static_cast<std::size_t>(i)], w.dir, chain);
   Turns t;
   for (const ElementaryRotation& r : chain) t.push(r.axis, r.sign < 0 ? -angle_of(r.angle, k) : angle_of(r.angle, k));
   return t;
+}
+
+// Where the walk goes through the attitude edge given as k.T_b0, or -1.
+int through_T_b0(const Walk& w, const FrameAngles& k) {
+  if (!k.T_b0) return -1;
+  for (int i = 0; i < w.count; ++i)
+    if (frame_edges[static_cast<std::size_t>(w.edge[static_cast<std::size_t>(i)])].angles == EdgeAngles::attitude)
+      return i;
+  return -1;
+}
+
+// The rotation of a walk: its turns, or the turns of the edges walked after
+// T_b0 (on the left), T_b0 (transposed when walked from b to 0), and the
+// turns of those walked before it (on the right).
+GivenRotation walk_rotation(const Walk& w, const FrameAngles& k, const Units& units) {
+  const int at = through_T_b0(w, k);
+  if (at < 0) return GivenRotation(walk_turns(w, k), units);
+  const int e = w.edge[static_cast<std::size_t>(at)];
+  const bool transposed = (w.dir > 0) != along(e);
+  return GivenRotation::product(walk_turns(w, k, at + 1), *k.T_b0, transposed, walk_turns(w, k, 0, at), units);
 }
 
 std::vector<std::string_view> needs_of(const Walk& w) {
@@ -167,6 +189,10 @@ std::vector<std::string_view> needs_of(const Walk& w) {
 }
 
 void check_known(const FrameAngles& k, AngleUnit u) {
+  if (k.attitude && k.T_b0) throw Error("the attitude is given twice: as psi theta phi and as the rotation T_b0");
+  if (k.T_b0 && k.T_b0->units().in != u)
+    throw Error(std::string("T_b0 takes its angles in ") + (u == AngleUnit::degrees ? "radians" : "degrees") +
+                ", the other angles are in " + (u == AngleUnit::degrees ? "degrees" : "radians"));
   if (k.attitude) {
     detail::check_finite(k.attitude->psi, "psi");
     detail::check_pitch(k.attitude->theta, "theta", u);
@@ -209,16 +235,19 @@ std::vector<ElementaryRotation> transfer_chain(Frame to, Frame from, std::option
   return chain;
 }
 
-Turns transfer_turns(Frame to, Frame from, const FrameAngles& known, double tol, AngleUnit unit) {
+namespace {
+
+// The way transfer takes, after the checks of the angles and of the loop.
+Walk transfer_way(Frame to, Frame from, const FrameAngles& known, double tol, AngleUnit unit) {
   check_known(known, unit);
-  if (to == from) return {};
   bool all = true;
   for (int e = 0; e < 4; ++e) all = all && edge_known(e, known);
-  if (all) {
+  if (to != from && all) {
     Walk loop;  // 0 -> b -> i -> a -> 0
     loop.count = 4;
     loop.edge = {0, 1, 2, 3};
-    const Mat3 loop_matrix = matrix(walk_turns(loop, known), unit);
+    const Mat3 loop_matrix =
+        known.T_b0 ? walk_rotation(loop, known, {unit, unit, false}).matrix() : matrix(walk_turns(loop, known), unit);
     const double d = (loop_matrix - Mat3::Identity()).cwiseAbs().maxCoeff();
     if (d > tol) {
       char buf[200];
@@ -229,12 +258,13 @@ Turns transfer_turns(Frame to, Frame from, const FrameAngles& known, double tol,
       throw Error(buf, Error::Parameter::tolerance);
     }
   }
+  if (to == from) return Walk{};
   // The way with fewer angles first: the one a reader of the reference
   // expects (T_a0 from the path angles, not through b).
   for (const Walk& w : ways(from, to)) {
     bool ok = true;
     for (int i = 0; i < w.count; ++i) ok = ok && edge_known(w.edge[static_cast<std::size_t>(i)], known);
-    if (ok) return walk_turns(w, known);
+    if (ok) return w;
   }
   std::string msg = "T_";
   msg.append(symbol(to)).append(symbol(from)).append(" needs ");
@@ -249,18 +279,34 @@ Turns transfer_turns(Frame to, Frame from, const FrameAngles& known, double tol,
   throw Error(msg);
 }
 
+}  // namespace
+
+Turns transfer_turns(Frame to, Frame from, const FrameAngles& known, double tol, AngleUnit unit) {
+  const Walk w = transfer_way(to, from, known, tol, unit);
+  if (through_T_b0(w, known) >= 0)
+    throw Error("internal: T_" + std::string(symbol(to)) + std::string(symbol(from)) +
+                " goes through the attitude given as a rotation, which transfer_rotation takes");
+  return walk_turns(w, known);
+}
+
+GivenRotation transfer_rotation(Frame to, Frame from, const FrameAngles& known, double tol, const Units& units) {
+  return walk_rotation(transfer_way(to, from, known, tol, units.in), known, units);
+}
+
 Mat3 transfer(Frame to, Frame from, const FrameAngles& known, double tol, AngleUnit unit) {
-  return matrix(transfer_turns(to, from, known, tol, unit), unit);
+  const Walk w = transfer_way(to, from, known, tol, unit);
+  if (through_T_b0(w, known) >= 0) return walk_rotation(w, known, {unit, unit, false}).matrix();
+  return matrix(walk_turns(w, known), unit);
 }
 
 Vec3 resolve(const Vec3& v, Frame to, Frame from, const FrameAngles& known, double tol, AngleUnit unit) {
   detail::check_finite(v.x(), "x");
   detail::check_finite(v.y(), "y");
   detail::check_finite(v.z(), "z");
-  const Turns t = transfer_turns(to, from, known, tol, unit);
+  const GivenRotation t = transfer_rotation(to, from, known, tol, {unit, unit, false});
   const auto r = extended::round_once<3>([&](auto zero) {
     using R = decltype(zero.v);
-    const extended::M3<R> M = extended::chain_matrix<R>(t, unit);
+    const extended::M3<R> M = extended::matrix_of<R>(t);
     std::array<extended::Bounded<R>, 3> out;
     for (int i = 0; i < 3; ++i)
       out[static_cast<std::size_t>(i)] =

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "aeroframe/angles.hpp"
+#include "aeroframe/given_rotation.hpp"
 #include "aeroframe/rotation.hpp"
 
 namespace aeroframe {
@@ -102,6 +103,12 @@ struct FrameAngles {
   std::optional<Path> path;
   std::optional<double> alpha;
   std::optional<double> beta;
+  /// The attitude as a rotation in another form (a quaternion, a matrix, an
+  /// axis-angle, a rotation vector), in place of `attitude`: a transfer
+  /// through it is evaluated from the rotation as it was given
+  /// (transfer_rotation), not from its rounded angles.  Last, so that
+  /// {attitude, path, alpha, beta} reads as it did.
+  std::optional<GivenRotation> T_b0;
 };
 
 /// One elementary rotation of a chain: T_axis(sign * angle).
@@ -155,7 +162,7 @@ std::vector<ElementaryRotation> transfer_chain(Frame to, Frame from, std::option
 /// on the left.
 /// @param known the angles (degrees, or `unit`): every one given must be
 ///   finite, and |theta|, |gamma|, |beta| <= 90 degrees (+1e-9), whether the
-///   way uses it or not.
+///   way uses it or not; the attitude as angles or as T_b0, not both.
 /// @param tol when every angle is known, the largest element of
 ///   T_0a T_ai T_ib T_b0 - I accepted (the sets must describe one state).
 /// @return T_{to/from}, each element the double nearest its exact value;
@@ -170,8 +177,18 @@ Mat3 transfer(Frame to, Frame from, const FrameAngles& known, double tol, AngleU
 /// its other forms (Euler angles, quaternion) evaluated from the angles.
 /// The turns hold the angles as given, in `unit` (whoever evaluates them
 /// takes that unit: matrix(t, unit), GivenRotation(t, units)).
-/// @throws Error as transfer does.
+/// @throws Error as transfer does, and when the way taken goes through
+///   known.T_b0, which is no turns (transfer_rotation takes it).
 Turns transfer_turns(Frame to, Frame from, const FrameAngles& known, double tol, AngleUnit unit = AngleUnit::degrees);
+
+/// The same rotation as transfer, as a GivenRotation: its turns, or the
+/// product of turns and known.T_b0 (T_a0 = Tz(beta) Ty(-alpha) T_b0), each
+/// of its forms evaluated from what was given and rounded once.
+/// @param units units.in: of the angles in `known`, and of known.T_b0's
+///   (T_b0.units().in must be the same); units.out: of the angles the
+///   GivenRotation's methods return.
+/// @throws Error as transfer does, and when T_b0's unit is not units.in.
+GivenRotation transfer_rotation(Frame to, Frame from, const FrameAngles& known, double tol, const Units& units = {});
 
 /// A vector resolved in another frame: v_to = T_{to/from} v_from.
 /// @param v the components in `from` (any unit; finite).

@@ -9,6 +9,7 @@
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
+#include "aeroframe/extended/forms.hpp"
 #include "aeroframe/extended/rotation.hpp"
 #include "aeroframe/extended/rounding.hpp"
 #include "aeroframe/extended/units.hpp"
@@ -67,138 +68,11 @@ AxisAngle tiny_axis_angle(const Quaternion& c, AngleUnit u) {
 constexpr double tiny_turn = 0x1p-900;
 
 // ---- the extended evaluation: every form as a unit quaternion and as a
-// matrix, for any number type of extended/rounding.hpp
+// matrix (extended/forms.hpp)
 
-// axis / |axis|, from the axis scaled by a power of two (exact).
-template <class R>
-AEROFRAME_EXT_INLINE std::array<B<R>, 3> unit_axis(const std::array<double, 3>& axis) {
-  const int k = extended::scale_of(axis);
-  std::array<B<R>, 3> x;
-  for (std::size_t i = 0; i < 3; ++i) x[i] = B<R>(extended::times_pow2(axis[i], k));
-  const B<R> n = sqrt((x[0] * x[0] + x[1] * x[1]) + x[2] * x[2]);
-  for (B<R>& v : x) v = v / n;
-  return x;
-}
-
-// (cos(a/2), sin(a/2) n) for the unit axis n and a/2 in degrees (a bounded
-// value, or a given angle: extended::AngleOf).
-template <class R, class Angle>
-  requires extended::AngleOf<Angle, R>
-AEROFRAME_EXT_INLINE Q4<R> turn_about(const std::array<B<R>, 3>& n, const Angle& half) {
-  B<R> s, c;
-  extended::sincosd(half, s, c);
-  return {c, s * n[0], s * n[1], s * n[2]};
-}
-
-// The matrix of a turn by a degrees about the unit axis n, by Rodrigues:
-// T = cos a I + (1 - cos a) n n^T - sin a [n]x (passive), with 1 - cos a
-// = 2 sin^2(a/2).  From the angle itself rather than through the
-// quaternion, whose products cancel where an element is small (at a = 90
-// the diagonal element n_i^2 would come out of 1/2 - 1/2 (1 - n_i^2)).
-template <class R, class Angle>
-  requires extended::AngleOf<Angle, R>
-AEROFRAME_EXT_INLINE extended::M3<R> rodrigues(const std::array<B<R>, 3>& n, const Angle& angle, const Angle& half) {
-  B<R> s, c, sh, ch;
-  extended::sincosd(angle, s, c);
-  extended::sincosd(half, sh, ch);
-  const B<R> k = B<R>(2.0) * (sh * sh);
-  extended::M3<R> T;
-  for (int i = 0; i < 3; ++i) T(i, i) = c + k * (n[i] * n[i]);
-  const B<R> k01 = k * (n[0] * n[1]), k02 = k * (n[0] * n[2]), k12 = k * (n[1] * n[2]);
-  T(0, 1) = k01 + s * n[2];
-  T(1, 0) = k01 - s * n[2];
-  T(0, 2) = k02 - s * n[1];
-  T(2, 0) = k02 + s * n[1];
-  T(1, 2) = k12 + s * n[0];
-  T(2, 1) = k12 - s * n[0];
-  return T;
-}
-
-// The angle of a rotation vector, |r|, and its unit axis, from r scaled
-// by 2^k and back (exact).
-template <class R>
-AEROFRAME_EXT_INLINE void angle_and_axis(const RotationVector& rv, B<R>& angle, std::array<B<R>, 3>& n) {
-  const std::array<double, 3> r = {rv.r.x(), rv.r.y(), rv.r.z()};
-  const int k = extended::scale_of(r);
-  for (std::size_t i = 0; i < 3; ++i) n[i] = B<R>(extended::times_pow2(r[i], k));
-  const B<R> norm = sqrt((n[0] * n[0] + n[1] * n[1]) + n[2] * n[2]);
-  angle = extended::times_pow2(norm, -k);
-  for (B<R>& v : n) v = v / norm;
-}
-
-// quat2dcm of a quaternion that is unit in exact arithmetic.
-template <class R>
-AEROFRAME_EXT_INLINE extended::M3<R> matrix_of(const Q4<R>& q) {
-  const B<R> &a = q[0], &b = q[1], &c = q[2], &d = q[3];
-  const B<R> aa = a * a, bb = b * b, cc = c * c, dd = d * d, two(2.0);
-  extended::M3<R> T;
-  T(0, 0) = (aa + bb) - (cc + dd);
-  T(0, 1) = two * (b * c + a * d);
-  T(0, 2) = two * (b * d - a * c);
-  T(1, 0) = two * (b * c - a * d);
-  T(1, 1) = (aa - bb) + (cc - dd);
-  T(1, 2) = two * (c * d + a * b);
-  T(2, 0) = two * (b * d + a * c);
-  T(2, 1) = two * (c * d - a * b);
-  T(2, 2) = (aa - bb) - (cc - dd);
-  return T;
-}
-
-// The quaternion of what was given (not yet canonical: q0 may be < 0), its
-// angles in `in`.
-template <class R>
-struct QuaternionOf {
-  AngleUnit in;
-  AEROFRAME_EXT_INLINE Q4<R> operator()(const Turns& t) const {
-    return extended::quaternion(extended::chain_matrix<R>(t, in));
-  }
-  AEROFRAME_EXT_INLINE Q4<R> operator()(const Mat3& T) const { return extended::quaternion(extended::exact<R>(T)); }
-  AEROFRAME_EXT_INLINE Q4<R> operator()(const Quaternion& q) const { return extended::unit_quaternion<R>({q.q0, q.q1, q.q2, q.q3}); }
-  AEROFRAME_EXT_INLINE Q4<R> operator()(const AxisAngle& aa) const {
-    return turn_about<R>(unit_axis<R>({aa.axis.x(), aa.axis.y(), aa.axis.z()}),
-                         extended::halved(extended::given<R>(aa.angle, in)));
-  }
-  AEROFRAME_EXT_INLINE Q4<R> operator()(const RotationVector& rv) const {
-    B<R> angle;
-    std::array<B<R>, 3> n;
-    angle_and_axis<R>(rv, angle, n);
-    return turn_about<R>(n, extended::halved(extended::given(angle, in)));
-  }
-};
-
-// The matrix of what was given, its angles in `in`.
-template <class R>
-struct MatrixOf {
-  AngleUnit in;
-  AEROFRAME_EXT_INLINE extended::M3<R> operator()(const Turns& t) const { return extended::chain_matrix<R>(t, in); }
-  AEROFRAME_EXT_INLINE extended::M3<R> operator()(const Mat3& T) const { return extended::exact<R>(T); }
-  AEROFRAME_EXT_INLINE extended::M3<R> operator()(const Quaternion& q) const { return matrix_of<R>(extended::unit_quaternion<R>({q.q0, q.q1, q.q2, q.q3})); }
-  AEROFRAME_EXT_INLINE extended::M3<R> operator()(const AxisAngle& aa) const {
-    const auto angle = extended::given<R>(aa.angle, in);
-    return rodrigues<R>(unit_axis<R>({aa.axis.x(), aa.axis.y(), aa.axis.z()}), angle, extended::halved(angle));
-  }
-  AEROFRAME_EXT_INLINE extended::M3<R> operator()(const RotationVector& rv) const {
-    B<R> r;
-    std::array<B<R>, 3> n;
-    angle_and_axis<R>(rv, r, n);
-    const auto angle = extended::given(r, in);
-    return rodrigues<R>(n, angle, extended::halved(angle));
-  }
-};
-
-// std::visit by a switch: direct calls, which the first tier's flatten
-// compiles into it (std::visit's table of pointers would leave them out of
-// line, at the baseline, with calls to fma)
-template <class F>
-AEROFRAME_EXT_INLINE auto visit_form(const F& f, const GivenRotation::Form& form) {
-  switch (form.index()) {
-    case 0: return f(*std::get_if<0>(&form));
-    case 1: return f(*std::get_if<1>(&form));
-    case 2: return f(*std::get_if<2>(&form));
-    case 3: return f(*std::get_if<3>(&form));
-    default: return f(*std::get_if<4>(&form));
-  }
-}
+using extended::MatrixOf;
+using extended::QuaternionOf;
+using extended::visit_form;
 
 // Whether canonical() negates q (on rounded components): the sign of its
 // largest component against canonical's.
@@ -252,6 +126,40 @@ GivenRotation::GivenRotation(const RotationVector& rv, const Units& units) : giv
   // from the exact ones (README, Accuracy)
   if (a < tiny_turn || a > 0x1p50)
     given_ = double_quaternion(units.in == AngleUnit::radians ? RotationVector{rv.r * to_degrees(1.0)} : rv);
+}
+
+namespace {
+
+// The turns of T given as turns, or of T^T (reversed, each angle negated).
+void append_turns(Turns& to, const Turns& t, bool transposed) {
+  for (int k = 0; k < t.count; ++k) {
+    const Turn& x = t.turn[static_cast<std::size_t>(transposed ? t.count - 1 - k : k)];
+    to.push(x.axis, transposed ? -x.angle : x.angle);
+  }
+}
+
+}  // namespace
+
+GivenRotation GivenRotation::product(const Turns& left, const GivenRotation& T, bool transposed, const Turns& right,
+                                     const Units& units) {
+  if (T.units_.in != units.in) throw Error("internal: a product of rotations whose angles are in different units");
+  const Form& g = T.given_;
+  if (const Turns* t = std::get_if<Turns>(&g)) {
+    Turns all;
+    append_turns(all, left, false);
+    append_turns(all, *t, transposed);
+    append_turns(all, right, false);
+    return GivenRotation(all, units);
+  }
+  Product p{left, Mat3::Identity(), transposed, right};
+  switch (g.index()) {
+    case 1: p.middle = std::get<Mat3>(g); break;
+    case 2: p.middle = std::get<Quaternion>(g); break;
+    case 3: p.middle = std::get<AxisAngle>(g); break;
+    case 4: p.middle = std::get<RotationVector>(g); break;
+    default: throw Error("internal: a product of rotations inside another product");
+  }
+  return GivenRotation(Form(std::move(p)), units);
 }
 
 // Each method dispatches on the form first and then rounds: one small
@@ -381,5 +289,13 @@ EulerAngles GivenRotation::euler_angles(Sequence seq, GimbalPolicy policy, doubl
   if (const Turns* t = std::get_if<Turns>(&given_)) return aeroframe::euler_angles(*t, seq, policy, tol, units_);
   return visit_form([&](const auto& form) { return rounded_euler_angles(form, seq, policy, tol, units_); }, given_);
 }
+
+namespace extended {
+
+bool canonical_flip(const GivenRotation& g) {
+  return visit_form([&](const auto& form) { return flips(rounded_quaternion(form, g.units().in)); }, g.given());
+}
+
+}  // namespace extended
 
 }  // namespace aeroframe

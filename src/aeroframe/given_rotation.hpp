@@ -12,6 +12,7 @@
 // passive transfers, scalar-first quaternions, canonical forms.
 #pragma once
 
+#include <utility>
 #include <variant>
 
 #include "aeroframe/representations.hpp"
@@ -47,6 +48,30 @@ class GivenRotation {
   /// @throws Error as quaternion(RotationVector) does.
   explicit GivenRotation(const RotationVector& rv, const Units& units = {});
 
+  /// A rotation given in a form other than turns, inside a product.
+  using Middle = std::variant<Mat3, Quaternion, AxisAngle, RotationVector>;
+  /// left * T * right, or left * T^T * right with `transposed`: a chain of
+  /// turns through a rotation T given in another form.  This is a transfer
+  /// through the attitude T_b0 given as a quaternion, matrix, axis-angle or
+  /// rotation vector (frames.hpp, transfer_rotation): T_a0 = T_ab T_b0.
+  struct Product {
+    Turns left;
+    Middle middle;
+    bool transposed = false;
+    Turns right;
+  };
+  /// The product left * T * right (T^T with `transposed`), evaluated as a
+  /// whole and rounded once by each method.  A T given as turns is spliced
+  /// into the chain.
+  /// @param left, right turns whose angles are in units.in.
+  /// @param T any rotation that is not itself a product, its angles in
+  ///   units.in too (T.units().in == units.in).
+  /// @param units of the product, as the constructors take them.
+  /// @throws Error when T is a product or its unit is not units.in, or when
+  ///   the turns of all three are more than nine.
+  static GivenRotation product(const Turns& left, const GivenRotation& T, bool transposed, const Turns& right,
+                               const Units& units);
+
   /// Each element the double nearest the exact element (a matrix as given
   /// comes back as it is).
   Mat3 matrix() const;
@@ -66,11 +91,12 @@ class GivenRotation {
   EulerAngles euler_angles(Sequence seq, GimbalPolicy policy, double tol) const;
 
   /// What was given.
-  using Form = std::variant<Turns, Mat3, Quaternion, AxisAngle, RotationVector>;
+  using Form = std::variant<Turns, Mat3, Quaternion, AxisAngle, RotationVector, Product>;
   const Form& given() const { return given_; }
   const Units& units() const { return units_; }
 
  private:
+  GivenRotation(Form f, const Units& units) : given_(std::move(f)), units_(units) {}
   Form given_;
   Units units_;
 };

@@ -8,6 +8,7 @@
 
 #include "aeroframe/degrees.hpp"
 #include "aeroframe/error.hpp"
+#include "aeroframe/extended/forms.hpp"
 #include "aeroframe/extended/rotation.hpp"
 #include "aeroframe/extended/rounding.hpp"
 #include "aeroframe/extended/units.hpp"
@@ -156,6 +157,15 @@ QuaternionRates quaternion_rates(const Attitude& att, const BodyRates& body, con
   return rates_of(extended::round_once<4>([&](auto zero) {
     using R = decltype(zero.v);
     return derivative<R>(zyx_quaternion<R>(att, flip, units.in), body, units.in);
+  }));
+}
+
+QuaternionRates quaternion_rates(const GivenRotation& T_b0, const BodyRates& body, const Units& units) {
+  check(body);
+  const bool flip = extended::canonical_flip(T_b0);
+  return rates_of(extended::round_once<4>([&](auto zero) {
+    using R = decltype(zero.v);
+    return derivative<R>(extended::canonical_quaternion_of<R>(T_b0, flip), body, units.in);
   }));
 }
 

@@ -13,6 +13,7 @@
 #pragma once
 
 #include "aeroframe/angles.hpp"
+#include "aeroframe/given_rotation.hpp"
 #include "aeroframe/rates.hpp"
 #include "aeroframe/representations.hpp"
 #include "aeroframe/units.hpp"
@@ -45,6 +46,13 @@ QuaternionRates quaternion_rates(const Quaternion& q, const BodyRates& body, dou
 /// angles with q' rather than rounded first.
 /// @throws Error for a non-finite input.
 QuaternionRates quaternion_rates(const Attitude& att, const BodyRates& body, const Units& units = {});
+/// The same for the attitude given as a rotation in any form (a matrix, an
+/// axis-angle...): q is its canonical quaternion (GivenRotation::quaternion),
+/// evaluated from what was given with q' rather than rounded first.
+/// @param T_b0 the attitude, its angles (if any) in T_b0.units().in.
+/// @param units units.in is the unit of body (per second).
+/// @throws Error for a non-finite rate.
+QuaternionRates quaternion_rates(const GivenRotation& T_b0, const BodyRates& body, const Units& units = {});
 
 /// omega = 2 q* (x) q' (its vector part): the body rates of a quaternion
 /// and its derivative.  Every result of this file is the double nearest its

@@ -12,6 +12,7 @@
 // Omega_ab = beta' z_a - alpha' y_b and Omega_a0 = Omega_ab + Omega_b0.
 #pragma once
 
+#include "aeroframe/given_rotation.hpp"
 #include "aeroframe/units.hpp"
 
 namespace aeroframe {
@@ -51,6 +52,16 @@ inline constexpr EulerNames path_euler_names{"mu", "gamma", "chi", "pa", "qa", "
 BodyRates body_rates(double phi, double theta, const EulerRates& rates, const EulerNames& names = attitude_euler_names,
                      const Units& units = {});
 
+/// body_rates with the attitude given as a rotation T_b0 in any form (a
+/// quaternion, a matrix...): theta and phi are T_b0's zyx angles, taken
+/// unrounded, as euler_angles(zyx, policy, tol) defines them (at gimbal
+/// lock, where cos theta <= tol, phi is 0 with zero_last).
+/// @param T_b0 the attitude, its angles (if any) in T_b0.units().in.
+/// @param rates, units as for body_rates (units.in: of the rates only).
+/// @throws Error for a non-finite rate.
+BodyRates body_rates(const GivenRotation& T_b0, const EulerRates& rates, double tol = 1e-9,
+                     GimbalPolicy policy = GimbalPolicy::zero_last, const Units& units = {});
+
 /// The inverse: psi' cos theta = q sin phi + r cos phi; theta' = q cos phi -
 /// r sin phi; phi' = p + psi' sin theta.  Singular at cos theta = 0 (gimbal
 /// lock), where psi' and phi' are not defined by the body rates.
@@ -64,6 +75,11 @@ BodyRates body_rates(double phi, double theta, const EulerRates& rates, const Eu
 ///   non-finite input or |theta| > 90 degrees.
 EulerRates euler_rates(double phi, double theta, const BodyRates& body, double tol, const EulerNames& names,
                        const Units& units = {});
+/// euler_rates with the attitude given as a rotation (as body_rates takes
+/// it): theta and phi are T_b0's zyx angles, unrounded.
+/// @throws Error (Parameter::tolerance) when |cos theta| <= tol; Error for a
+///   non-finite rate.
+EulerRates euler_rates(const GivenRotation& T_b0, const BodyRates& body, double tol = 1e-9, const Units& units = {});
 /// The same, naming the pitch angle only: "gamma" selects path_euler_names, any
 /// other name attitude_euler_names with that pitch name.  Kept for existing callers.
 EulerRates euler_rates(double phi, double theta, const BodyRates& body, double tol = 1e-9,

@@ -30,13 +30,15 @@ io::Spec to_path(const io::Known& known, Approximation mode, double tol) {
     const IncidenceIn inc(s);
     if (io::all_known(path_names, known)) {  // over-determined: checked, and the given path carried once
       const PathIn path(s);
-      s.kernel = [=](io::RowRef r) { check_loop(att(r), path(r), inc(r), tol, r.units().in); };
+      s.kernel = [=](io::RowRef r) {
+        att.visit(r, [&](const auto& a) { check_loop(a, path(r), inc(r), tol, r.units().in); });
+      };
       s.units_inside = true;
       return s;
     }
     const PathOut out(s);
     io::Spec spec = approximated(
-        s, [=](io::RowRef r) { out(r, path_from(att(r), inc(r), tol, r.units())); },
+        s, [=](io::RowRef r) { out(r, att.visit(r, [&](const auto& a) { return path_from(a, inc(r), tol, r.units()); })); },
         [=](io::RowRef r) { out(r, path_from_approx(att(r), inc(r), r.units())); }, mode);
     spec.units_inside = true;
     if (mode == Approximation::exact) {
@@ -88,7 +90,9 @@ io::Spec to_attitude(const io::Known& known, Approximation mode, double tol) {
   const IncidenceIn inc(s);
   if (io::all_known(attitude_names, known)) {  // over-determined: checked, given once
     const AttitudeIn att(s);
-    s.kernel = [=](io::RowRef r) { check_loop(att(r), path(r), inc(r), tol, r.units().in); };
+    s.kernel = [=](io::RowRef r) {
+      att.visit(r, [&](const auto& a) { check_loop(a, path(r), inc(r), tol, r.units().in); });
+    };
     s.units_inside = true;
     return s;
   }
@@ -116,14 +120,16 @@ io::Spec to_incidence(const io::Known& known, Approximation mode, double tol) {
         s,
         [=](io::RowRef r) {
           const Units& u = r.units();
-          const IncidenceBank ib = incidence_from(att(r), r[chi], r[gamma], tol, u);
-          if (mu) {  // the loop checked with the incidence in the unit of the given angles
-            const Units same{u.in, u.in, false};
-            const bool differ = u.out != u.in || u.heading360;
-            check_loop(att(r), {r[chi], r[gamma], r[*mu]},
-                       differ ? incidence_from(att(r), r[chi], r[gamma], tol, same).incidence : ib.incidence, tol, u.in);
-          }
-          write(r, ib);
+          att.visit(r, [&](const auto& a) {
+            const IncidenceBank ib = incidence_from(a, r[chi], r[gamma], tol, u);
+            if (mu) {  // the loop checked with the incidence in the unit of the given angles
+              const Units same{u.in, u.in, false};
+              const bool differ = u.out != u.in || u.heading360;
+              check_loop(a, {r[chi], r[gamma], r[*mu]},
+                         differ ? incidence_from(a, r[chi], r[gamma], tol, same).incidence : ib.incidence, tol, u.in);
+            }
+            write(r, ib);
+          });
         },
         [=](io::RowRef r) { write(r, incidence_from_approx(att(r), r[chi], r[gamma], r.units())); }, mode);
   }
@@ -156,7 +162,9 @@ io::Spec to_all(const io::Known& known, Approximation mode, double tol) {
   const io::Out V = s.output(io::plain("V")), alpha = s.output(angle_out("alpha")), beta = s.output(angle_out("beta"));
   const PathOut path(s);
   s.kernel = [=](io::RowRef r) {
-    const AirState a = all_from_ground_velocity(att(r), ground(r), w ? air_wind(r) : Vec3::Zero(), tol, r.units());
+    const AirState a = att.visit(r, [&](const auto& T_b0) {
+      return all_from_ground_velocity(T_b0, ground(r), w ? air_wind(r) : Vec3::Zero(), tol, r.units());
+    });
     r[V] = a.V, r[alpha] = a.incidence.alpha, r[beta] = a.incidence.beta;
     path(r, a.path);
   };

@@ -88,7 +88,11 @@ void FramePath::declare(io::Spec& spec) {
 
 FrameAngles FramePath::read(io::RowRef r) const {
   FrameAngles fa;
-  if (in_[0]) fa.attitude = Attitude{r[*in_[0]], r[*in_[1]], r[*in_[2]]};
+  if (in_[0] && r.T_b0()) {
+    fa.T_b0 = *r.T_b0();  // the attitude as the row gave it, not its rounded angles
+  } else if (in_[0]) {
+    fa.attitude = Attitude{r[*in_[0]], r[*in_[1]], r[*in_[2]]};
+  }
   if (in_[3]) fa.path = Path{r[*in_[3]], r[*in_[4]], r[*in_[5]]};
   if (in_[6]) fa.alpha = r[*in_[6]];
   if (in_[7]) fa.beta = r[*in_[7]];

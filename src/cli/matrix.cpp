@@ -82,7 +82,7 @@ io::Planner planner(const Matrix& m, const Globals& g) {
           case MatrixSubject::Kind::axis: return GivenRotation(axis_turns(subject.axis, in[0]), u);
           case MatrixSubject::Kind::sequence: return GivenRotation(euler_turns(seq, in[0], in[1], in[2]), u);
           case MatrixSubject::Kind::none: return r->read(in, tol, normalize, u);
-          default: return GivenRotation(transfer_turns(to, from, frames.read(row), tol, u.in), u);
+          default: return transfer_rotation(to, from, frames.read(row), tol, u);
         }
       };
       write_representations(reps, given(), policy, tol, &row[out]);

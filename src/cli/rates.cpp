@@ -34,13 +34,17 @@ struct RatesOut {
 
 // The Euler-rate relations, for the attitude (phi theta; p q r) or the path
 // set (mu gamma; pa qa ra): from the two angles and the three rates in.
-io::Spec euler_to_body(const Names& angles, const Names& in, const Names& out, const EulerNames& names) {
+// An attitude given as a rotation (RowRef::T_b0) is taken as it is, unrounded.
+io::Spec euler_to_body(const Names& angles, const Names& in, const Names& out, const EulerNames& names, double tol,
+                       GimbalPolicy policy) {
   io::Spec s;
   const io::In roll = s.input(angle_in(angles[0])), pitch = s.input(angle_in(angles[1]));
   const RatesIn e(s, in);
   const RatesOut o(s, out);
   s.kernel = [=](io::RowRef r) {
-    const BodyRates b = body_rates(r[roll], r[pitch], {r[e.a], r[e.b], r[e.c]}, names, r.units());
+    const EulerRates rates{r[e.a], r[e.b], r[e.c]};
+    const BodyRates b = r.T_b0() ? body_rates(*r.T_b0(), rates, tol, policy, r.units())
+                                 : body_rates(r[roll], r[pitch], rates, names, r.units());
     o(r, b.p, b.q, b.r);
   };
   s.units_inside = true;
@@ -53,7 +57,9 @@ io::Spec body_to_euler(const Names& angles, const Names& in, const Names& out, c
   const RatesIn b(s, in);
   const RatesOut o(s, out);
   s.kernel = [=](io::RowRef r) {
-    const EulerRates e = euler_rates(r[roll], r[pitch], {r[b.a], r[b.b], r[b.c]}, tol, names, r.units());
+    const BodyRates body{r[b.a], r[b.b], r[b.c]};
+    const EulerRates e = r.T_b0() ? euler_rates(*r.T_b0(), body, tol, r.units())
+                                  : euler_rates(r[roll], r[pitch], body, tol, names, r.units());
     o(r, e.phidot, e.thetadot, e.psidot);
   };
   s.units_inside = true;
@@ -87,8 +93,9 @@ io::Spec quaternion_to_rates(const io::Known& known, double tol, bool normalize)
   for (const auto& n : quatdot_names) out.push_back(s.output(io::plain(n)));
   s.kernel = [=](io::RowRef r) {
     const BodyRates body{r[w.a], r[w.b], r[w.c]};
-    const QuaternionRates d = att.given ? quaternion_rates(att.quaternion(r), body, tol, att.size, r.units())
-                                        : quaternion_rates(att.angles(r), body, r.units());
+    const QuaternionRates d = att.given  ? quaternion_rates(att.quaternion(r), body, tol, att.size, r.units())
+                              : r.T_b0() ? quaternion_rates(*r.T_b0(), body, r.units())
+                                         : quaternion_rates(att.angles(r), body, r.units());
     r[out[0]] = d.q0dot, r[out[1]] = d.q1dot, r[out[2]] = d.q2dot, r[out[3]] = d.q3dot;
   };
   s.units_inside = true;
@@ -114,6 +121,7 @@ io::Planner planner(const Rates& rt, const Globals& g) {
   const Approximation mode = approximation(rt.approx, rt.compare);
   const double tol = g.tol;
   const bool normalize = g.normalize;
+  const GimbalPolicy policy = gimbal_policy(g);
   const std::string to = rt.to;
   return [=](const io::Known& known) -> io::Spec {
     auto exact_only = [&] {
@@ -159,7 +167,8 @@ io::Planner planner(const Rates& rt, const Globals& g) {
     if (to == "body") {
       require("rates --to body", {"phi", "theta", "phidot", "thetadot", "psidot"});
       exact_only();
-      return euler_to_body({"phi", "theta"}, {"phidot", "thetadot", "psidot"}, {"p", "q", "r"}, attitude_euler_names);
+      return euler_to_body({"phi", "theta"}, {"phidot", "thetadot", "psidot"}, {"p", "q", "r"}, attitude_euler_names,
+                           tol, policy);
     }
     if (to == "euler") {
       require("rates --to euler", {"phi", "theta", "p", "q", "r"});
@@ -176,7 +185,8 @@ io::Planner planner(const Rates& rt, const Globals& g) {
     const Names from_path = {"mu", "gamma", "mudot", "gammadot", "chidot"};
     if (io::all_known(from_path, known) && !io::all_known(from_body, known)) {
       exact_only();
-      return euler_to_body({"mu", "gamma"}, {"mudot", "gammadot", "chidot"}, {"pa", "qa", "ra"}, path_euler_names);
+      return euler_to_body({"mu", "gamma"}, {"mudot", "gammadot", "chidot"}, {"pa", "qa", "ra"}, path_euler_names, tol,
+                           policy);
     }
     if (!io::all_known(from_body, known)) io::throw_missing("rates --to aero", {from_body, from_path}, known);
     io::Spec s;

@@ -160,13 +160,21 @@ io::Spec with_attitude_forms(const io::Known& known, const io::Planner& inner, d
   const io::Kernel kernel = in.kernel;
   const RotationInput r = *rot;
   const std::uint32_t first = rotation->slot;
+  // The inner kernel gets the rotation itself (RowRef::T_b0), which the
+  // library's conversions, rates and transfers evaluate unrounded, and its
+  // zyx angles rounded in the attitude's slots, for what takes angles (the
+  // small-angle formulas, a picture).  Both in the unit of the row's
+  // angles: the rotation's fields are read as the inner spec reads angles.
+  spec.units_inside = in.units_inside;
   spec.kernel = [=](io::RowRef row) {
     static const Sequence zyx = Sequence::parse("zyx");
-    const EulerAngles e = r.read(row.inputs() + first, tol, normalize).euler_angles(zyx, policy, tol);
+    const Units same{row.units().in, row.units().in, false};
+    const GivenRotation T_b0 = r.read(row.inputs() + first, tol, normalize, same);
+    const EulerAngles e = T_b0.euler_angles(zyx, policy, tol);
     const double att[3] = {e.angle1, e.angle2, e.angle3};
     double buf[32];
     for (std::size_t k = 0; k < n; ++k) buf[k] = from[k] >= 0 ? row.inputs()[from[k]] : att[-1 - from[k]];
-    kernel(io::RowRef(buf, row.outputs()));
+    kernel(row.with_inputs(buf, &T_b0));
   };
   return spec;
 }

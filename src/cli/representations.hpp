@@ -50,9 +50,10 @@ std::optional<RotationInput> plan_rotation(const std::vector<std::string>& known
 void add_rotation_options(Command& c, const std::string& subject);
 
 /// Plans `inner` with the attitude given as any rotation form instead of
-/// psi theta phi: T_b0 of the row is read as its zyx angles (at theta = ±90
-/// the free angle follows `policy`), which `inner`'s kernel then sees as
-/// psi, theta and phi.  Without a rotation form, inner(known) as it is.
+/// psi theta phi: `inner`'s kernel sees the rotation as RowRef::T_b0, which
+/// the library takes unrounded (AttitudeIn::visit), and its zyx angles,
+/// each rounded, as psi, theta and phi (at theta = ±90 the free angle
+/// follows `policy`).  Without a rotation form, inner(known) as it is.
 io::Spec with_attitude_forms(const io::Known& known, const io::Planner& inner, double tol, GimbalPolicy policy,
                              bool normalize);
 

@@ -33,6 +33,12 @@ inline void check_loop(const Attitude& a, const Path& p, const Incidence& i, dou
   FrameAngles k{a, p, i.alpha, i.beta};
   (void)transfer(Frame::aero, Frame::earth, k, tol, unit);
 }
+/// The same with the attitude as a rotation (RowRef::T_b0).
+inline void check_loop(const GivenRotation& T_b0, const Path& p, const Incidence& i, double tol,
+                       AngleUnit unit = AngleUnit::degrees) {
+  FrameAngles k{std::nullopt, p, i.alpha, i.beta, T_b0};
+  (void)transfer(Frame::aero, Frame::earth, k, tol, unit);
+}
 
 /// Any of --wn --we --wd: the wind, the components not given being zero.
 inline bool wind_given(const io::Known& known) {
@@ -50,7 +56,15 @@ struct AttitudeIn {
   io::In psi, theta, phi;
   explicit AttitudeIn(io::Spec& s)
       : psi(s.input(angle_in("psi"))), theta(s.input(angle_in("theta"))), phi(s.input(angle_in("phi"))) {}
+  /// The angles (rounded, where the row gave the attitude as a rotation).
   Attitude operator()(io::RowRef r) const { return {r[psi], r[theta], r[phi]}; }
+  /// f(the attitude as the library takes it): the rotation where the row
+  /// gave one (RowRef::T_b0, unrounded), else the angles.
+  template <class F>
+  decltype(auto) visit(io::RowRef r, F&& f) const {
+    if (const GivenRotation* T_b0 = r.T_b0()) return f(*T_b0);
+    return f((*this)(r));
+  }
 };
 
 struct PathIn {

@@ -86,10 +86,13 @@ def zyx(T):
     (cos theta <= 1e-9, the tool's --tol) the first and third are not
     compared (None): only their sum or difference is defined."""
     # theta = asin(-T02), as atan2 of its sine and cosine (a 50-digit T02 may
-    # exceed 1 by 1e-50 where theta is 90)
-    angles = [deg(atan2(T[0][1], T[0][0])), deg(atan2(-T[0][2], sqrt(T[0][0] ** 2 + T[0][1] ** 2))),
-              deg(atan2(T[1][2], T[2][2]))]
-    if sqrt(T[1][2] ** 2 + T[2][2] ** 2) <= mpf(1e-9):  # --tol 1e-9 as the tool has it: a double
+    # exceed 1 by 1e-50 where theta is 90); the cosine from column 2, the
+    # lock measure, as the tool takes it: for a matrix given as doubles
+    # (--dcm), orthonormal only within an ulp, row 0 would give another
+    # theta in the last digit
+    cos_theta = sqrt(T[1][2] ** 2 + T[2][2] ** 2)
+    angles = [deg(atan2(T[0][1], T[0][0])), deg(atan2(-T[0][2], cos_theta)), deg(atan2(T[1][2], T[2][2]))]
+    if cos_theta <= mpf(1e-9):  # --tol 1e-9 as the tool has it: a double
         angles[0] = angles[2] = None
     return angles
 
@@ -170,9 +173,8 @@ def ref_attitude(r):
     return zyx(mul(T_ba(alpha, beta), T_b0(chi, gamma, mu)))
 
 
-def ref_incidence(r):
-    psi, theta, phi, chi, gamma = r
-    T = T_b0(psi, theta, phi)
+def ref_incidence_T(T, chi, gamma):
+    """alpha, beta, mu of the attitude T = T_b0 and the air velocity along (chi, gamma)."""
     d = [cos(rad(gamma)) * cos(rad(chi)), cos(rad(gamma)) * sin(rad(chi)), -sin(rad(gamma))]
     xa = [sum(T[i][k] * d[k] for k in range(3)) for i in range(3)]
     alpha = atan2(xa[2], xa[0])
@@ -180,6 +182,11 @@ def ref_incidence(r):
     # Tx(mu) = T_ab T_b0 (Ty(gamma) Tz(chi))^T
     M = mul(mul(tr(T_ba(deg(alpha), deg(beta))), T), tr(mul(Ty(gamma), Tz(chi))))
     return [deg(alpha), deg(beta), deg(atan2(M[1][2], M[1][1]))]
+
+
+def ref_incidence(r):
+    psi, theta, phi, chi, gamma = r
+    return ref_incidence_T(T_b0(psi, theta, phi), chi, gamma)
 
 
 def ref_euler_rates(r):
@@ -259,9 +266,12 @@ def ref_path_velocity(r):
 
 
 def ref_all(r):
-    psi, theta, phi = r[:3]
-    V, chi, gamma = ref_path_velocity(r[3:])
-    alpha, beta, mu = ref_incidence([psi, theta, phi, chi, gamma])
+    return ref_all_T(T_b0(*r[:3]), r[3:])
+
+
+def ref_all_T(T, r):
+    V, chi, gamma = ref_path_velocity(r)
+    alpha, beta, mu = ref_incidence_T(T, chi, gamma)
     return [V, alpha, beta, chi, gamma, mu]
 
 
@@ -591,6 +601,13 @@ RATE_COLUMNS = {"p", "q", "r", "phidot", "thetadot", "psidot", "pa", "qa", "ra",
 HEADINGS = {"psi", "chi", "angle1"}  # angle1 of euler:zyx, a first turn about z
 
 
+class Reference(list):
+    """A reference's outputs, with what the row does not show: whether the
+    attitude it gives as a rotation is within 1e-4 degrees of a pitch
+    singularity."""
+    singular = False
+
+
 def in_units(entry, flags):
     """The command of `entry` run with `flags` (--units rad, --input-units
     rad, --output-units rad, --heading 360): its angle inputs are the
@@ -601,7 +618,7 @@ def in_units(entry, flags):
     rad_in = "--units rad" in flags or "--input-units rad" in flags
     rad_out = "--units rad" in flags or "--output-units rad" in flags
     units = {"in": "rad" if rad_in else "deg", "out": "rad" if rad_out else "deg", "h360": "--heading 360" in flags,
-             "base": name}
+             "base": name, "form": entry[7].get("form") if len(entry) > 7 else None}
     idx = [i for i, c in enumerate(columns) if c in ANGLE_COLUMNS | RATE_COLUMNS]
     rates_out = [i for i, c in enumerate(outputs) if c in RATE_COLUMNS]
 
@@ -611,7 +628,9 @@ def in_units(entry, flags):
 
     def ref_u(r):
         out = ref([deg(v) if rad_in and i in idx else v for i, v in enumerate(r)])
-        return [rad(x) if rad_out and i in rates_out and x is not None else x for i, x in enumerate(out)]
+        converted = Reference(rad(x) if rad_out and i in rates_out and x is not None else x for i, x in enumerate(out))
+        converted.singular = getattr(out, "singular", False)
+        return converted
 
     return (f"{name} {flags}", argv + flags.split(), columns, outputs, angular, make_u, ref_u, units)
 
@@ -658,6 +677,132 @@ COMMANDS += [in_units(c, flags) for c in COMMANDS
              for flags in ("--units rad", "--input-units rad", "--output-units rad")]
 
 
+# ---- the attitude given as a rotation form (--quat, --dcm, --axis-angle,
+# --rotvec) to the commands that take psi theta phi: the reference takes the
+# exact T_b0 of what was given (quat2dcm(q) / |q|^2, the matrix's doubles,
+# Rodrigues' formula), not its rounded angles
+
+
+def theta_phi_of(T):
+    """sin and cos of phi and theta, the zyx angles of T (as zyx takes them,
+    which for a matrix given as doubles is not T's elements themselves)."""
+    _, theta, phi = zyx(T)
+    if phi is None:  # gimbal lock: phi = 0, as --gimbal zero-last (the default) sets it
+        phi = mpf(0)
+    return sin(rad(phi)), cos(rad(phi)), sin(rad(theta)), cos(rad(theta))
+
+
+def q_of_matrix(T):
+    """The canonical unit quaternion of a rotation matrix (passive, as q_matrix)."""
+    t = T[0][0] + T[1][1] + T[2][2]
+    cands = [(t, 0), (T[0][0], 1), (T[1][1], 2), (T[2][2], 3)]
+    _, best = max(cands, key=lambda c: c[0])
+    if best == 0:
+        r = 2 * sqrt(1 + t)
+        q = [r / 4, (T[1][2] - T[2][1]) / r, (T[2][0] - T[0][2]) / r, (T[0][1] - T[1][0]) / r]
+    elif best == 1:
+        r = 2 * sqrt(1 + 2 * T[0][0] - t)
+        q = [(T[1][2] - T[2][1]) / r, r / 4, (T[0][1] + T[1][0]) / r, (T[0][2] + T[2][0]) / r]
+    elif best == 2:
+        r = 2 * sqrt(1 + 2 * T[1][1] - t)
+        q = [(T[2][0] - T[0][2]) / r, (T[0][1] + T[1][0]) / r, r / 4, (T[1][2] + T[2][1]) / r]
+    else:
+        r = 2 * sqrt(1 + 2 * T[2][2] - t)
+        q = [(T[0][1] - T[1][0]) / r, (T[0][2] + T[2][0]) / r, (T[1][2] + T[2][1]) / r, r / 4]
+    n = sqrt(sum(x * x for x in q))
+    return canonical_q([x / n for x in q])
+
+
+def ref_euler_rates_T(T, r):
+    p, q, rr = r
+    sp, cp, st, ct = theta_phi_of(T)
+    return [p + (q * sp + rr * cp) * st / ct, q * cp - rr * sp, (q * sp + rr * cp) / ct]
+
+
+def ref_body_rates_T(T, r):
+    phidot, thetadot, psidot = r
+    sp, cp, st, ct = theta_phi_of(T)
+    return [phidot - psidot * st, thetadot * cp + psidot * sp * ct, psidot * cp * ct - thetadot * sp]
+
+
+# the base command, how many attitude columns lead its rows, and its
+# reference from T_b0 and the rest of the row
+ATTITUDE_USERS = {
+    "angles --to path": (3, lambda T, r: zyx(mul(tr(T_ba(*r)), T))),
+    "angles --to incidence": (3, lambda T, r: ref_incidence_T(T, *r)),
+    "angles --to all": (3, lambda T, r: ref_all_T(T, r)),
+    "matrix a/0 (through b)": (3, lambda T, r: [x for row in mul(tr(T_ba(*r)), T) for x in row]),
+    "rates --to euler": (2, ref_euler_rates_T),
+    "rates --to body": (2, ref_body_rates_T),
+    "rates --to quatdot (psi theta phi)": (3, lambda T, r: [x / 2 for x in hamilton(q_of_matrix(T),
+                                                                                    [0] + [rad(w) for w in r])]),
+}
+
+
+def form_values(form, kind, rng, clamp):
+    a = make_attitude(kind, rng)
+    if clamp and abs(a[1]) > 90 - 1e-6:  # the Euler rates are singular at ±90 (as make_rates)
+        a[1] = math.copysign(90 - 1e-6, a[1])
+    if form == "quat":  # within 1e-15 of unit size, either sign
+        q = [float(x) for x in quat(*[mpf(v) for v in a])]
+        return [-x for x in q] if rng.random() < 0.3 else q
+    if form == "dcm":  # the doubles nearest T_b0: a rotation within the tool's --tol
+        return [float(x) for row in T_b0(*[mpf(v) for v in a]) for x in row]
+    if not clamp and rng.random() < 0.5:  # any axis and angle
+        return make_axis_angle(kind, rng) if form == "axis-angle" else make_rotvec(kind, rng)
+    # or the attitude's: the axis as the doubles of q's vector part, any length
+    q = quat(*[mpf(v) for v in a])
+    v = sqrt(q[1] ** 2 + q[2] ** 2 + q[3] ** 2)
+    angle = 2 * deg(atan2(v, q[0]))
+    if v == 0:
+        return [1.0, 0.0, 0.0, 0.0] if form == "axis-angle" else [0.0, 0.0, 0.0]
+    if form == "axis-angle":
+        return [float(q[1]), float(q[2]), float(q[3]), float(angle)]
+    return [float(angle * q[k] / v) for k in (1, 2, 3)]
+
+
+def form_matrix(form, v):
+    v = [mpf(x) for x in v]
+    if form == "quat":
+        n2 = sum(x * x for x in v)
+        return [[x / n2 for x in row] for row in q_matrix(v)]
+    if form == "dcm":
+        return [v[0:3], v[3:6], v[6:9]]
+    if form == "axis-angle":
+        return rodrigues(v[:3], v[3])
+    n = sqrt(sum(x * x for x in v))
+    return rodrigues(v, n) if n else [[mpf(int(i == j)) for j in range(3)] for i in range(3)]
+
+
+FORM_COLUMNS = {"quat": ["q0", "q1", "q2", "q3"], "dcm": ["m11", "m12", "m13", "m21", "m22", "m23", "m31", "m32", "m33"],
+                "axis-angle": ["ax", "ay", "az", "angle"], "rotvec": ["rx", "ry", "rz"]}
+
+
+def with_attitude_form(entry, form):
+    name, argv, columns, outputs, angular, make, ref, units = entry
+    lead, ref_T = ATTITUDE_USERS[name]
+    k = len(FORM_COLUMNS[form])
+
+    def make_f(kind, rng):
+        return form_values(form, kind, rng, name == "rates --to euler") + make(kind, rng)[lead:]
+
+    def ref_f(r):
+        T = form_matrix(form, r[:k])
+        out = Reference(ref_T(T, r[k:]))
+        # theta within 1e-4 degrees of ±90, which the row does not show (singular)
+        out.singular = abs(abs(deg(atan2(-T[0][2], sqrt(T[1][2] ** 2 + T[2][2] ** 2)))) - 90) <= mpf("1e-4")
+        return out
+
+    return (f"{name} --{form}", argv, FORM_COLUMNS[form] + columns[lead:], outputs, angular, make_f, ref_f,
+            dict(units, base=f"{name} --{form}", form=form))
+
+
+COMMANDS += [with_attitude_form(c, form) for c in list(COMMANDS) if c[0] in ATTITUDE_USERS
+             for form in ("quat", "dcm", "axis-angle", "rotvec")
+             if not (c[0] == "rates --to quatdot (psi theta phi)" and form == "quat")]  # --quat keeps its sign there
+COMMANDS += [in_units(c, "--units rad") for c in COMMANDS
+             if c[0] in ("angles --to path --axis-angle", "angles --to path --rotvec", "rates --to euler --axis-angle")]
+
 # commands whose tiny results are true values (a velocity's small component),
 # not cancellations: their references are not taken as 0 below 1e-40
 EXACT_ZEROS_ONLY = {"angles --to incidence (u v w)", "angles --to path (velocities)", "fin",
@@ -668,12 +813,13 @@ NO_SNAP = EXACT_ZEROS_ONLY | {"matrix --axis-angle --as matrix,quat,rotvec,euler
                               "matrix --rotvec --as matrix,quat,axis-angle,euler:zyx"}
 
 
-def singular(name, row, units=DEGREES):
-    """Whether a row is within 1e-6 degrees of a pitch singularity (theta,
-    gamma or beta at ±90), where results lie on a steep slope."""
+def singular(name, row, units=DEGREES, within=1e-6):
+    """Whether a row is within 1e-6 degrees (or `within`) of a pitch
+    singularity (theta, gamma or beta at ±90), where results lie on a steep
+    slope."""
     def degrees(v):
         return float(deg(mpf(v))) if units["in"] == "rad" else float(v)
-    return any(k in row and row[k] != "" and abs(abs(degrees(row[k])) - 90) <= 1e-6 for k in ("theta", "gamma", "beta"))
+    return any(k in row and row[k] != "" and abs(abs(degrees(row[k])) - 90) <= within for k in ("theta", "gamma", "beta"))
 
 
 def nearest_double(x):
@@ -807,10 +953,12 @@ def main():
                     if args.show_deep and deep <= 10:
                         print(f"  deep (branch cut): {name}: {dict(zip(columns, r))} {col} = {g[col]}, exact {mp.nstr(x, 25)}")
                     continue
-                at_90 = singular(name, dict(zip(columns, r)), units) or \
-                    singular(name, {c: g[c] for c in outputs}, {"in": units["out"]})
+                # with the attitude given as a rotation, 1e-4 degrees (below)
+                within = 1e-4 if units.get("form") else 1e-6
+                at_90 = singular(name, dict(zip(columns, r)), units, within) or getattr(exact, "singular", False) or \
+                    singular(name, {c: g[c] for c in outputs}, {"in": units["out"]}, within)
                 if (err <= mpf("0.5000001") * ulp(want) and (at_90 or near_midpoint(x))) or \
-                        (err <= ulp(want) and at_90 and units["in"] == "rad"):
+                        (err <= ulp(want) and at_90 and units["in"] == "rad") or (at_90 and units.get("form")):
                     # the neighbour of a result within 1e-7 ulp of a midpoint, at the
                     # pitch singularity, or within 1e-28 of one anywhere (a difference
                     # of two doubles that is a midpoint, moved by a term of 1e-32):
@@ -818,7 +966,13 @@ def main():
                     # Accuracy: a third tier's case); and with angles given in
                     # radians (irrational in degrees, so every element carries a
                     # bound of 1e-30) a result 1 ulp off within 1e-6 degrees of ±90,
-                    # where 1 / cos amplifies that bound past an ulp; counted apart
+                    # where 1 / cos amplifies that bound past an ulp; and with the
+                    # attitude given as a rotation (a form variant), any row within
+                    # 1e-4 degrees of ±90 (the attitude's theta, or beta, gamma):
+                    # phi (or alpha) is then the angle of two elements below 2e-6
+                    # that cancel from terms near 1, known to 1e-32 absolute only,
+                    # so that the error can reach several ulps (the table gives
+                    # the largest); counted apart
                     near += 1
                     print(f"  near-midpoint: {name}: {dict(zip(columns, r))} {col} = {g[col]}, correctly rounded {want!r}")
                     worst_ulp = max(worst_ulp, float(err / ulp(want)))

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "aeroframe/error.hpp"
+#include "aeroframe/given_rotation.hpp"
 #include "aeroframe/units.hpp"
 
 namespace aeroframe::io {
@@ -84,7 +85,23 @@ class RowRef {
     if (notes_) notes_->emplace_back(text);
   }
   /// The same row with the outputs from `out` on (the second half of --compare).
-  RowRef shifted(std::size_t by) const { return RowRef(in_, out_ + by, notes_, units_); }
+  RowRef shifted(std::size_t by) const {
+    RowRef r(in_, out_ + by, notes_, units_);
+    r.T_b0_ = T_b0_;
+    return r;
+  }
+  /// The same row with other inputs, and the attitude as the rotation T_b0
+  /// (a command's attitude forms: representations.hpp in the CLI).
+  RowRef with_inputs(const double* in, const GivenRotation* T_b0) const {
+    RowRef r(in, out_, notes_, units_);
+    r.T_b0_ = T_b0;
+    return r;
+  }
+  /// The attitude as the row gave it in another form (a quaternion, a
+  /// matrix...), or null.  Where it is set, the inputs psi theta phi hold
+  /// its zyx angles, rounded, for what takes angles; what takes the
+  /// attitude as a rotation takes this, unrounded.
+  const GivenRotation* T_b0() const { return T_b0_; }
   /// The units of the row's angles and rates, for the library's functions
   /// that take Units: the run's for a spec with `units_inside`, else
   /// degrees (the engine converts).
@@ -96,6 +113,7 @@ class RowRef {
   double* out_;
   std::vector<std::string>* notes_;
   const Units* units_;
+  const GivenRotation* T_b0_ = nullptr;
 };
 
 /// Throws Error for a row that has no result; the message is shown as it is.
