@@ -50,8 +50,32 @@ constexpr const char* prefix = "state_";
 constexpr const char* drawn_field = "state_drawn";
 const Names state_names = {"psi", "theta", "phi", "alpha", "beta", "chi", "gamma", "mu"};
 
+// An input carried into the record, which is in units.out: as given where
+// the units agree (the legend prints the input as given, the picture takes
+// its direction), else the first angle of a single turn by it, which the
+// library returns correctly rounded in units.out and wrapped as `angles`
+// prints it (a heading by zyx, with --heading; a pitch, within ±90, by yxz
+// as it is; any other by xyz, in (-180, 180]).
+double carried(const std::string& name, double v, const Units& u) {
+  if (u.in == u.out) return v;
+  const io::Wrap w = angle_out(name).wrap;
+  const Axis axis = w == io::Wrap::heading ? Axis::z : w == io::Wrap::none ? Axis::y : Axis::x;
+  static const Sequence heading = Sequence::parse("zyx"), pitch = Sequence::parse("yxz"), other = Sequence::parse("xyz");
+  const Sequence& seq = w == io::Wrap::heading ? heading : w == io::Wrap::none ? pitch : other;
+  return GivenRotation(axis_turns(axis, v), u).euler_angles(seq, GimbalPolicy::zero_last, 1e-9).angle1;
+}
+Attitude carried(const Attitude& a, const Units& u) {
+  return {carried("psi", a.psi, u), carried("theta", a.theta, u), carried("phi", a.phi, u)};
+}
+Incidence carried(const Incidence& i, const Units& u) { return {carried("alpha", i.alpha, u), carried("beta", i.beta, u)}; }
+Path carried(const Path& p, const Units& u) {
+  return {carried("chi", p.chi, u), carried("gamma", p.gamma, u), carried("mu", p.mu, u)};
+}
+
 // The spec: inputs as `angles` takes them, the state completed by the same
-// conversions.
+// conversions, in the units of the run (units_inside: a computed angle is
+// rounded once, in the output unit), the attitude given as a rotation
+// taken as given (AttitudeIn::visit).
 io::Spec state(const io::Known& known, double tol) {
   const bool att = io::all_known(attitude_names, known), inc = io::all_known(incidence_names, known),
              path = io::all_known(path_names, known);
@@ -63,25 +87,39 @@ io::Spec state(const io::Known& known, double tol) {
     if (path) {  // over-determined: checked
       const PathIn p(s);
       compute = [=](io::RowRef r) {
-        check_loop(a(r), p(r), i(r), tol);
-        return State{a(r), i(r), p(r)};
+        const Units& u = r.units();
+        a.visit(r, [&](const auto& T) { check_loop(T, p(r), i(r), tol, u.in); });
+        return State{carried(a(r), u), carried(i(r), u), carried(p(r), u)};
       };
     } else {
-      compute = [=](io::RowRef r) { return State{a(r), i(r), path_from(a(r), i(r), tol)}; };
+      compute = [=](io::RowRef r) {
+        const Units& u = r.units();
+        const Path p = a.visit(r, [&](const auto& T) { return path_from(T, i(r), tol, u); });
+        return State{carried(a(r), u), carried(i(r), u), p};
+      };
     }
   } else if (path && inc) {
     const PathIn p(s);
     const IncidenceIn i(s);
-    compute = [=](io::RowRef r) { return State{attitude_from(p(r), i(r), tol), i(r), p(r)}; };
+    compute = [=](io::RowRef r) {
+      const Units& u = r.units();
+      return State{attitude_from(p(r), i(r), tol, u), carried(i(r), u), carried(p(r), u)};
+    };
   } else if (att && io::all_known(direction_names, known)) {
     const AttitudeIn a(s);
     const io::In chi = s.input(angle_in("chi")), gamma = s.input(angle_in("gamma"));
     // with mu given the row is over-determined: checked (as angles --to incidence)
     const std::optional<io::In> mu = io::has(known, "mu") ? std::optional(s.input(angle_in("mu"))) : std::nullopt;
     compute = [=](io::RowRef r) {
-      const IncidenceBank b = incidence_from(a(r), r[chi], r[gamma], tol);
-      if (mu) check_loop(a(r), {r[chi], r[gamma], r[*mu]}, b.incidence, tol);
-      return State{a(r), b.incidence, Path{r[chi], r[gamma], b.mu}};
+      const Units& u = r.units();
+      return a.visit(r, [&](const auto& T) {
+        const IncidenceBank b = incidence_from(T, r[chi], r[gamma], tol, u);
+        if (mu) {  // the loop in the unit of the given angles
+          const Incidence i = u.in == u.out ? b.incidence : incidence_from(T, r[chi], r[gamma], tol, {u.in, u.in, false}).incidence;
+          check_loop(T, {r[chi], r[gamma], r[*mu]}, i, tol, u.in);
+        }
+        return State{carried(a(r), u), b.incidence, Path{carried("chi", r[chi], u), carried("gamma", r[gamma], u), b.mu}};
+      });
     };
   } else if (att && io::all_known(ned_velocity, known)) {
     const AttitudeIn a(s);
@@ -89,21 +127,29 @@ io::Spec state(const io::Known& known, double tol) {
     const bool w = wind_given(known);
     const VectorIn air_wind(s, wind, &known);
     compute = [=](io::RowRef r) {
-      const AirState st = all_from_ground_velocity(a(r), ground(r), w ? air_wind(r) : Vec3::Zero(), tol);
-      return State{a(r), st.incidence, st.path};
+      const Units& u = r.units();
+      const AirState st = a.visit(
+          r, [&](const auto& T) { return all_from_ground_velocity(T, ground(r), w ? air_wind(r) : Vec3::Zero(), tol, u); });
+      return State{carried(a(r), u), st.incidence, st.path};
     };
   } else if (att && io::all_known(body_velocity, known)) {
     const AttitudeIn a(s);
     const VectorIn uvw(s, body_velocity);
     compute = [=](io::RowRef r) {
-      const AirData d = air_data(uvw(r));
-      return State{a(r), d.incidence, path_from(a(r), d.incidence, tol)};
+      const Units& u = r.units();
+      // the incidence printed in units.out; path_from takes it in units.in
+      const AirData d = air_data(uvw(r), u), d_in = u.in == u.out ? d : air_data(uvw(r), {u.in, u.in, false});
+      const Path p = a.visit(r, [&](const auto& T) { return path_from(T, d_in.incidence, tol, u); });
+      return State{carried(a(r), u), d.incidence, p};
     };
   } else if (att) {
     const AttitudeIn a(s);
     compute = [=](io::RowRef r) {
-      (void)T_b0(a(r));  // the checks of the attitude, and their messages
-      return State{a(r), {}, {}};
+      const Units& u = r.units();
+      FrameAngles k;
+      k.attitude = a(r);
+      (void)transfer(Frame::body, Frame::earth, k, 0, u.in);  // the checks of the attitude, and their messages
+      return State{carried(a(r), u), {}, {}};
     };
   } else {
     io::throw_missing("draw", {{"psi", "theta", "phi"}, {"chi", "gamma", "mu", "alpha", "beta"}}, known,
@@ -127,6 +173,7 @@ io::Spec state(const io::Known& known, double tol) {
     for (std::size_t k = 0; k < out.size(); ++k) r[out[k]] = v[k];
     r[drawn] = 1;
   };
+  s.units_inside = true;
   return s;
 }
 

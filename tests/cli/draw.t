@@ -92,10 +92,23 @@ $ aeroframe draw --psi 0 --theta 0 --phi 0 --frames ''
 2> aeroframe: --frames: name at least one of 0 b a i
 [2]
 
-# an attitude alone is checked as T_b0 checks it (no internal names)
-$ aeroframe --input-units rad draw --psi 1e308 --theta 0 --phi 0
-2> aeroframe: psi is not a finite number
+# an attitude alone is checked (no internal names)
+$ aeroframe draw --psi 0 --theta 91 --phi 0
+2> aeroframe: theta: 91 is out of range: |theta| must be at most 90 degrees
 [1]
+
+# angles in radians enter the evaluation as `angles` takes them (1e308 rad is an angle, 153.038... degrees
+# as mpmath reduces it), and the legend's numbers are those `angles` prints: a result rounded once in the
+# output unit, an input in another unit converted once and wrapped
+$ aeroframe --input-units rad draw --psi 1e308 --theta 0.3 --phi -3 --alpha 0.1 --beta 0.02 | grep -o 'psi [^;]*' | head -1
+psi 153.0381910181348°, theta 17.188733853924695°, phi -171.88733853924697°
+
+$ aeroframe --input-units rad angles --to path --psi 1e308 --theta 0.3 --phi -3 --alpha 0.1 --beta 0.02 --fields chi,gamma,mu -f csv
+chi,gamma,mu
+152.68254092840397,23.02186337569556,-172.06709641540914
+
+$ aeroframe --input-units rad draw --psi 1e308 --theta 0.3 --phi -3 --alpha 0.1 --beta 0.02 | grep -o 'chi [^.]*\.[0-9]*°, gamma [^,]*, mu [^.]*\.[0-9]*°' | head -1
+chi 152.68254092840397°, gamma 23.02186337569556°, mu -172.06709641540914°
 
 $ aeroframe draw --theta 0 --phi 0
 2> aeroframe: draw needs --psi --theta --phi (missing psi); or --chi --gamma --mu --alpha --beta (missing chi, gamma, mu, alpha, beta) [--alpha --beta | --chi --gamma | --u --v --w | --vn --ve --vd] (and standard input has no rows)
