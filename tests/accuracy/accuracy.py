@@ -928,7 +928,12 @@ def main():
                     right += 1
                     continue
                 err = abs(mpf(have) - x)
-                if abs(x) < mpf("1e-6") and err <= mpf("1e-28") and base not in EXACT_ZEROS_ONLY:
+                # with the attitude as a rotation, 1e-24: its elements are evaluated, not
+                # exact doubles, and one that cancels (1e-17 from terms near 1, known
+                # to 1e-32) may be divided by a cos beta of 5e-4 (alpha of 3e-12 at
+                # beta = 89.97: three such rows in 10000 of angles --to incidence)
+                deep_within = mpf("1e-24") if units.get("form") else mpf("1e-28")
+                if abs(x) < mpf("1e-6") and err <= deep_within and base not in EXACT_ZEROS_ONLY:
                     # a cancellation far below its terms (T_b0 m21 of 1e-18 at theta =
                     # 89.9999999 from terms of 0.5): double-double's 106 bits are the
                     # last tier; within 2^-100 of the terms, counted apart
