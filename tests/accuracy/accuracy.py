@@ -963,7 +963,8 @@ def main():
                 at_90 = singular(name, dict(zip(columns, r)), units, within) or getattr(exact, "singular", False) or \
                     singular(name, {c: g[c] for c in outputs}, {"in": units["out"]}, within)
                 if (err <= mpf("0.5000001") * ulp(want) and (at_90 or near_midpoint(x))) or \
-                        (err <= ulp(want) and at_90 and units["in"] == "rad") or (at_90 and units.get("form")):
+                        (err <= ulp(want) and at_90 and units["in"] == "rad") or \
+                        (at_90 and units.get("form") and err <= mpf("1e-18") * max(1, abs(x))):
                     # the neighbour of a result within 1e-7 ulp of a midpoint, at the
                     # pitch singularity, or within 1e-28 of one anywhere (a difference
                     # of two doubles that is a midpoint, moved by a term of 1e-32):
@@ -976,8 +977,11 @@ def main():
                     # 1e-4 degrees of ±90 (the attitude's theta, or beta, gamma):
                     # phi (or alpha) is then the angle of two elements below 2e-6
                     # that cancel from terms near 1, known to 1e-32 absolute only,
-                    # so that the error can reach several ulps (the table gives
-                    # the largest); counted apart
+                    # so that the error can reach many ulps (the table gives the
+                    # largest), but no more than 1e-18 of the result or 1e-18
+                    # absolute (1e-32 over a cos theta above the --tol of 1e-9,
+                    # times rates of 100): a wrong sign or a swapped element is
+                    # still caught there; counted apart
                     near += 1
                     print(f"  near-midpoint: {name}: {dict(zip(columns, r))} {col} = {g[col]}, correctly rounded {want!r}")
                     worst_ulp = max(worst_ulp, float(err / ulp(want)))
