@@ -108,7 +108,7 @@ struct FrameAngles {
   /// through it is evaluated from the rotation as it was given
   /// (transfer_rotation), not from its rounded angles.  Last, so that
   /// {attitude, path, alpha, beta} reads as it did.
-  std::optional<GivenRotation> T_b0;
+  std::optional<GivenRotation> T_b0{};
 };
 
 /// One elementary rotation of a chain: T_axis(sign * angle).

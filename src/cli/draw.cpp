@@ -50,14 +50,13 @@ constexpr const char* prefix = "state_";
 constexpr const char* drawn_field = "state_drawn";
 const Names state_names = {"psi", "theta", "phi", "alpha", "beta", "chi", "gamma", "mu"};
 
-// An input carried into the record, which is in units.out: as given where
-// the units agree (the legend prints the input as given, the picture takes
-// its direction), else the first angle of a single turn by it, which the
-// library returns correctly rounded in units.out and wrapped as `angles`
-// prints it (a heading by zyx, with --heading; a pitch, within ±90, by yxz
-// as it is; any other by xyz, in (-180, 180]).
+// An input carried into the record, which is in units.out: the first angle
+// of a single turn by it, which the library returns correctly rounded in
+// units.out and wrapped as `angles` prints it (a heading by zyx, with
+// --heading; a pitch, within ±90, by yxz as it is; any other by xyz, in
+// (-180, 180]).  The picture takes it; the legend prints an input as it was
+// given where the units agree.
 double carried(const std::string& name, double v, const Units& u) {
-  if (u.in == u.out) return v;
   const io::Wrap w = angle_out(name).wrap;
   const Axis axis = w == io::Wrap::heading ? Axis::z : w == io::Wrap::none ? Axis::y : Axis::x;
   static const Sequence heading = Sequence::parse("zyx"), pitch = Sequence::parse("yxz"), other = Sequence::parse("xyz");
@@ -66,6 +65,16 @@ double carried(const std::string& name, double v, const Units& u) {
 }
 Attitude carried(const Attitude& a, const Units& u) {
   return {carried("psi", a.psi, u), carried("theta", a.theta, u), carried("phi", a.phi, u)};
+}
+// The attitude of a row in units.out: given as a rotation, its zyx angles
+// rounded once from it (the attitude's slots hold them in units.in); else
+// the angles carried.
+Attitude attitude_of(const AttitudeIn& a, io::RowRef r, double tol, GimbalPolicy policy) {
+  const Units& u = r.units();
+  if (!r.T_b0()) return carried(a(r), u);
+  static const Sequence zyx = Sequence::parse("zyx");
+  const EulerAngles e = GivenRotation::product(Turns{}, *r.T_b0(), false, Turns{}, u).euler_angles(zyx, policy, tol);
+  return {e.angle1, e.angle2, e.angle3};
 }
 Incidence carried(const Incidence& i, const Units& u) { return {carried("alpha", i.alpha, u), carried("beta", i.beta, u)}; }
 Path carried(const Path& p, const Units& u) {
@@ -76,7 +85,7 @@ Path carried(const Path& p, const Units& u) {
 // conversions, in the units of the run (units_inside: a computed angle is
 // rounded once, in the output unit), the attitude given as a rotation
 // taken as given (AttitudeIn::visit).
-io::Spec state(const io::Known& known, double tol) {
+io::Spec state(const io::Known& known, double tol, GimbalPolicy policy) {
   const bool att = io::all_known(attitude_names, known), inc = io::all_known(incidence_names, known),
              path = io::all_known(path_names, known);
   io::Spec s;
@@ -89,13 +98,13 @@ io::Spec state(const io::Known& known, double tol) {
       compute = [=](io::RowRef r) {
         const Units& u = r.units();
         a.visit(r, [&](const auto& T) { check_loop(T, p(r), i(r), tol, u.in); });
-        return State{carried(a(r), u), carried(i(r), u), carried(p(r), u)};
+        return State{attitude_of(a, r, tol, policy), carried(i(r), u), carried(p(r), u)};
       };
     } else {
       compute = [=](io::RowRef r) {
         const Units& u = r.units();
         const Path p = a.visit(r, [&](const auto& T) { return path_from(T, i(r), tol, u); });
-        return State{carried(a(r), u), carried(i(r), u), p};
+        return State{attitude_of(a, r, tol, policy), carried(i(r), u), p};
       };
     }
   } else if (path && inc) {
@@ -118,7 +127,10 @@ io::Spec state(const io::Known& known, double tol) {
           const Incidence i = u.in == u.out ? b.incidence : incidence_from(T, r[chi], r[gamma], tol, {u.in, u.in, false}).incidence;
           check_loop(T, {r[chi], r[gamma], r[*mu]}, i, tol, u.in);
         }
-        return State{carried(a(r), u), b.incidence, Path{carried("chi", r[chi], u), carried("gamma", r[gamma], u), b.mu}};
+        // a given mu shown as given (converted where the units differ), as the other inputs
+        const double mu_shown = mu ? carried("mu", r[*mu], u) : b.mu;
+        return State{attitude_of(a, r, tol, policy), b.incidence,
+                     Path{carried("chi", r[chi], u), carried("gamma", r[gamma], u), mu_shown}};
       });
     };
   } else if (att && io::all_known(ned_velocity, known)) {
@@ -130,7 +142,7 @@ io::Spec state(const io::Known& known, double tol) {
       const Units& u = r.units();
       const AirState st = a.visit(
           r, [&](const auto& T) { return all_from_ground_velocity(T, ground(r), w ? air_wind(r) : Vec3::Zero(), tol, u); });
-      return State{carried(a(r), u), st.incidence, st.path};
+      return State{attitude_of(a, r, tol, policy), st.incidence, st.path};
     };
   } else if (att && io::all_known(body_velocity, known)) {
     const AttitudeIn a(s);
@@ -140,7 +152,7 @@ io::Spec state(const io::Known& known, double tol) {
       // the incidence printed in units.out; path_from takes it in units.in
       const AirData d = air_data(uvw(r), u), d_in = u.in == u.out ? d : air_data(uvw(r), {u.in, u.in, false});
       const Path p = a.visit(r, [&](const auto& T) { return path_from(T, d_in.incidence, tol, u); });
-      return State{carried(a(r), u), d.incidence, p};
+      return State{attitude_of(a, r, tol, policy), d.incidence, p};
     };
   } else if (att) {
     const AttitudeIn a(s);
@@ -149,7 +161,7 @@ io::Spec state(const io::Known& known, double tol) {
       FrameAngles k;
       k.attitude = a(r);
       (void)transfer(Frame::body, Frame::earth, k, 0, u.in);  // the checks of the attitude, and their messages
-      return State{carried(a(r), u), {}, {}};
+      return State{attitude_of(a, r, tol, policy), {}, {}};
     };
   } else {
     io::throw_missing("draw", {{"psi", "theta", "phi"}, {"chi", "gamma", "mu", "alpha", "beta"}}, known,
@@ -250,9 +262,9 @@ struct Legend {
   bool heading360 = false, radians = false;
   bool same_units = true;  ///< --input-units = --output-units: an input is printed as given
   std::string text(const std::string& name, double v, bool input) const {
-    if (!input && !radians) {
+    if (!input) {  // in range, and kept there by the rounding to --precision (6.3 for 2 pi - 0.001 at 2 digits: 0)
       const io::Wrap w = angle_out(name).wrap;
-      v = io::rounded_in_range(v, w == io::Wrap::heading && !heading360 ? io::Wrap::pm180 : w, precision);
+      v = io::rounded_in_range(v, w == io::Wrap::heading && !heading360 ? io::Wrap::pm180 : w, precision, radians);
     }
     char buf[io::max_number_chars + 8];
     return std::string(buf, io::format_number(buf, v, precision));
@@ -433,7 +445,7 @@ Examples:
   };
   d.planner = [](const Globals& g) {
     const double tol = g.tol;
-    return with_attitude_forms([tol](const io::Known& k) { return state(k, tol); }, g);
+    return with_attitude_forms([tol, policy = gimbal_policy(g)](const io::Known& k) { return state(k, tol, policy); }, g);
   };
   return d;
 }

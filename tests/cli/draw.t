@@ -137,3 +137,30 @@ $ aeroframe draw --psi 0 --theta 0 --phi 0 --output old.svg && aeroframe draw --
 $ aeroframe draw --psi 0 --theta 0 --phi 0 --output no/such/dir/x.svg
 2> aeroframe: --output no/such/dir/x.svg: no such directory no/such/dir
 [2]
+
+# the picture takes an input wrapped as `angles` prints it (phi 200 is the arc of -160, not the long way
+# round), while the legend prints it as given
+$ diff <(aeroframe draw --psi 0 --theta 0 --phi 200 | grep -o '<path id="arc-phi"[^>]*>') <(aeroframe draw --psi 0 --theta 0 --phi -160 | grep -o '<path id="arc-phi"[^>]*>') && echo same arc
+same arc
+
+$ aeroframe draw --psi 0 --theta 0 --phi 200 | grep -o 'phi [^<]*' | head -1
+phi 200°
+
+# a radian input beyond the doubles' degrees is an angle, in the picture too (no nan)
+$ aeroframe --units rad draw --psi 0 --theta 0 --phi 0 --chi 1e308 --gamma 0 | grep -c nan || true
+0
+
+# --heading 360 for a psi from a rotation form, rounded once (matrix --as euler:zyx gives 350)
+$ aeroframe --heading 360 draw --quat=-0.10633735751203427,-0.956622512997462,0.10633735751203421,-0.2495157318109145 | grep -o 'psi [^<]*' | head -1
+psi 350°, theta -29.999999999999996°, phi 170°
+
+# degrees in, radians out: the attitude from the rotation rounded once in radians (as matrix --as euler:zyx
+# --output-units rad), a given mu shown as given, converted; radians at --precision kept in range
+$ aeroframe --input-units deg --output-units rad draw --quat 0.1630679002838959,-0.9772678907512883,-0.06727934995990142,0.11760024945765332 | grep -o 'psi [^<]*' | head -1
+psi 0.17453292519943253 rad, theta 0.2094395102393196 rad, phi -2.7925268031909276 rad
+
+$ aeroframe --input-units deg --output-units rad draw --psi -10 --theta -30 --phi -190 --chi -143.06160701391636 --gamma 27.229308641155285 --mu 38.824711331459014 | grep -o 'mu [0-9.]*' | head -1
+mu 0.6776190438703114
+
+$ aeroframe --units rad --heading 360 --precision 2 draw --psi -0.001 --theta 0 --phi 0 --alpha 0 --beta 0 | grep -o 'chi [^,]*' | head -1
+chi 0 rad
