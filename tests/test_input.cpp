@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,25 @@ Parsed parse(const std::string& text, InputFormat f = InputFormat::automatic, st
 }
 
 }  // namespace
+
+TEST_CASE("count_newlines: every length and alignment, a run of newlines past the lane counters' 255") {
+  std::mt19937 rng(7);
+  std::string text(9000, 'x');
+  for (char& ch : text) ch = rng() % 5 == 0 ? '\n' : static_cast<char>('a' + rng() % 26);
+  const std::string lines(10000, '\n');  // every byte: a lane counter would wrap after 255 blocks
+  auto plain = [](const char* p, std::size_t n) {
+    std::uint64_t k = 0;
+    for (std::size_t i = 0; i < n; ++i) k += p[i] == '\n';
+    return k;
+  };
+  for (std::size_t start = 0; start < 17; ++start)
+    for (std::size_t n : {0, 1, 15, 16, 17, 31, 32, 33, 4079, 4080, 4081, 4096, 8191, 8983}) {
+      CHECK(count_newlines(text.data() + start, n) == plain(text.data() + start, n));
+      CHECK(count_newlines(lines.data() + start, n) == n);
+    }
+  CHECK(count_newlines(lines.data(), lines.size()) == 10000);
+  CHECK(count_newlines("a\nb\n\r\n", 6) == 3);
+}
 
 TEST_CASE("next_lines: whole lines across reads, a last line without newline, long lines") {
   TempFile in("abc\r\ndefghijklmnopqrstuvwxyz0123456789\n\nlast");

@@ -228,7 +228,7 @@ PartOfFile part_of_lines(int fd, std::uint64_t data, std::uint64_t size, std::ui
   part.lo = line_start_from(fd, split_point(data, size, k, n), data, size);
   part.hi = k + 1 == n ? size : line_start_from(fd, split_point(data, size, k + 1, n), data, size);
   scan_file(fd, data, part.lo, [&](const char* p, std::size_t len, std::uint64_t) {
-    part.newlines_before += static_cast<std::uint64_t>(std::count(p, p + len, '\n'));
+    part.newlines_before += count_newlines(p, len);
     return true;
   });
   return part;

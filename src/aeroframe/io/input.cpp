@@ -9,6 +9,9 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "aeroframe/error.hpp"
 
@@ -18,6 +21,26 @@ namespace {
 constexpr std::size_t max_line = std::size_t{64} << 20;  // a longer line (or element) is an error
 constexpr std::size_t padding = simdjson::SIMDJSON_PADDING;
 }  // namespace
+
+std::uint64_t count_newlines(const char* p, std::size_t n) {
+  std::uint64_t total = 0;
+#if defined(__SSE2__)
+  // each byte lane counts its matches (cmpeq gives -1) up to 255 of them,
+  // then psadbw sums the lanes
+  const __m128i nl = _mm_set1_epi8('\n');
+  while (n >= 16) {
+    const std::size_t blocks = std::min<std::size_t>(n / 16, 255);
+    __m128i lanes = _mm_setzero_si128();
+    for (std::size_t k = 0; k < blocks; ++k, p += 16)
+      lanes = _mm_sub_epi8(lanes, _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)), nl));
+    const __m128i sums = _mm_sad_epu8(lanes, _mm_setzero_si128());
+    total += static_cast<std::uint64_t>(_mm_cvtsi128_si32(sums)) + static_cast<std::uint64_t>(_mm_extract_epi16(sums, 4));
+    n -= blocks * 16;
+  }
+#endif
+  for (; n > 0; --n) total += *p++ == '\n' ? 1 : 0;
+  return total;
+}
 
 InputReader::InputReader(int fd, std::size_t chunk) : fd_(fd), chunk_(chunk) {
   struct stat st {};
@@ -178,7 +201,7 @@ bool InputReader::next_lines(Chunk& c, bool count_lines) {
     if (take && offset() + take > stop_at_) take = static_cast<std::size_t>(stop_at_ - offset());
     if (take) {
       c.first_line = line_;
-      if (count_lines) line_ += static_cast<std::uint64_t>(std::count(b, b + take, '\n')) + (b[take - 1] == '\n' ? 0 : 1);
+      if (count_lines) line_ += count_newlines(b, take) + (b[take - 1] == '\n' ? 0 : 1);
       // the chunk takes the buffer as it is (no copy of its lines); what
       // follows them moves to the chunk's old buffer, the next pending one
       const std::size_t cut = begin_ + take, rest = end_ - cut;

@@ -138,6 +138,11 @@ inline bool next_line(std::string_view text, std::size_t& pos, std::string_view&
   return true;
 }
 
+/// The number of '\n' in the n bytes at p: sixteen bytes a step, where
+/// std::count takes one (the reader counts every line of every chunk, and
+/// it is the pipeline's serial part).
+std::uint64_t count_newlines(const char* p, std::size_t n);
+
 /// Whether a CSV line ends inside a quoted field, given whether it began
 /// in one.  RFC 4180: a quote opens a field only at the field's start (after
 /// blanks), and inside a quoted field "" is a quote.
