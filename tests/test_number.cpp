@@ -116,6 +116,17 @@ TEST_CASE("format_shortest writes what fmt's {} writes, byte for byte") {
       same(-v);
     }
   }
+  for (int n = 1; n <= 17; ++n) {  // significands of every length, each digit place 0 and 9 somewhere
+    const double lo = std::pow(10.0, n - 1), hi = std::pow(10.0, n);
+    std::uniform_real_distribution<double> digits(lo, hi);
+    for (int k = 0; k < 2000; ++k) {
+      const double i = std::floor(digits(gen));
+      for (double scale : {1.0, 1e-3, 1e-9, 1e-20, 1e20, 1e300})
+        same(i * scale);
+    }
+    same(hi - 1);  // 99...9
+    same(lo + 1);  // 10...01
+  }
   for (double v : {0.0, 1.0, -1.0, 0.5, 100000.0, 1e15, 1e16, 123456789012345678.0, 0.0001, 0.00001,
                    9.999999999999999e-5, 5e-324, 2.2250738585072014e-308, 1.7976931348623157e308, 0.1, 1.0 / 3})
     same(v);

@@ -2,6 +2,8 @@
 // Copyright (c) 2026 the aeroframe authors
 #include "aeroframe/io/number.hpp"
 
+#include <array>
+#include <bit>
 #include <cstdint>
 #include <cstring>
 
@@ -101,34 +103,43 @@ constexpr char digit_pairs[] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
-// The decimal digits of u, written backwards ending at `end`; returns their
-// start.  Two at a time, as fmt does.
+// The eight decimal digits of v < 10^8, leading zeros included, as the
+// eight bytes of a little-endian word (the first digit in the lowest byte):
+// the halves, quarters and digits are split side by side in the lanes of
+// one 64-bit word, so the eight digits cost three steps, not eight
+// dependent divisions.  A lane's quotient is a multiply and a shift: x / 100
+// = (x * 10486) >> 20 for x < 10^4, x / 10 = (x * 103) >> 10 for x < 100.
+inline std::uint64_t eight_digits(std::uint32_t v) {
+  const std::uint64_t halves = v / 10000 | static_cast<std::uint64_t>(v % 10000) << 32;  // two 4-digit lanes
+  const std::uint64_t hundreds = (halves * 10486 >> 20) & 0x0000007F0000007F;
+  const std::uint64_t quarters = hundreds | (halves - hundreds * 100) << 16;  // four 2-digit lanes
+  const std::uint64_t tens = (quarters * 103 >> 10) & 0x000F000F000F000F;
+  const std::uint64_t digits = tens | (quarters - tens * 10) << 8;  // eight 1-digit lanes
+  return digits + 0x3030303030303030;  // '0' in each
+}
+
+// The decimal digits of 0 < v < 10^17 (a double's shortest significand has
+// at most 17), written to end before `end`; returns their start.  The 17
+// places are written whole, leading zeros included, and the start skips them.
 inline char* digits_before(char* end, std::uint64_t v) {
-  std::uint32_t u;
-  if (v >= 100000000) {  // the low eight digits in 32-bit arithmetic, unrolled
-    auto lo = static_cast<std::uint32_t>(v % 100000000);
-    u = static_cast<std::uint32_t>(v / 100000000);  // < 10^9: a significand has at most 17 digits
-    for (int k = 0; k < 4; ++k) {
-      end -= 2;
-      std::memcpy(end, digit_pairs + 2 * (lo % 100), 2);
-      lo /= 100;
-    }
-  } else {
-    u = static_cast<std::uint32_t>(v);
-  }
-  while (u >= 100) {
-    const auto r = u % 100;
-    u /= 100;
-    end -= 2;
-    std::memcpy(end, digit_pairs + 2 * r, 2);
-  }
-  if (u >= 10) {
-    end -= 2;
-    std::memcpy(end, digit_pairs + 2 * u, 2);
-  } else {
-    *--end = static_cast<char>('0' + u);
-  }
-  return end;
+  const std::uint64_t high = v / 100000000;  // < 10^9
+  const auto top = static_cast<std::uint32_t>(high / 100000000);  // < 10
+  const std::uint64_t low8 = eight_digits(static_cast<std::uint32_t>(v - high * 100000000));
+  const std::uint64_t mid8 = eight_digits(static_cast<std::uint32_t>(high - std::uint64_t{top} * 100000000));
+  static_assert(std::endian::native == std::endian::little, "the digits are laid out as little-endian words");
+  std::memcpy(end - 8, &low8, 8);
+  std::memcpy(end - 16, &mid8, 8);
+  end[-17] = static_cast<char>('0' + top);
+  // the number of digits: log10 from the bit length, then one comparison
+  static constexpr auto pow10 = [] {
+    std::array<std::uint64_t, 18> p{1};
+    for (std::size_t k = 1; k < p.size(); ++k) p[k] = p[k - 1] * 10;
+    return p;
+  }();
+  const int bits = 64 - __builtin_clzll(v);
+  const int t = bits * 1233 >> 12;  // 1233 / 4096 ~ log10(2), never above it
+  const int n = t + 1 - (v < pow10[static_cast<std::size_t>(t)] ? 1 : 0);
+  return end - n;
 }
 
 }  // namespace
