@@ -133,9 +133,24 @@ TEST_CASE("run_pipeline: every worker thread takes chunks", "[pipeline]") {
   Seen seen;
   run_pipeline(std::make_shared<Numbers>(2000), handlers(seen, {}), threads, {out.fd(), err.fd(), 0, {}}, threads);
   CHECK(out.read() == lines(0, 2000));
-  // the first chunk on this thread, the others on the workers
+  // reads that cannot block (a file): this thread handles chunks between its
+  // writes, beside threads - 1 workers
   CHECK(seen.threads.count(std::this_thread::get_id()) == 1);
-  CHECK(seen.threads.size() == static_cast<std::size_t>(threads) + 1);
+  CHECK(seen.threads.size() == static_cast<std::size_t>(threads));
+  // reads that may block (a pipe): this thread only writes after the first
+  // chunk, and `threads` workers handle the others
+  int fds[2];
+  REQUIRE(::pipe(fds) == 0);
+  auto piped = std::make_shared<Numbers>(2000);
+  piped->block_fd = fds[0];  // may_block, never read: block_at is not reached
+  Seen seen_piped;
+  TempFile out_piped;
+  run_pipeline(piped, handlers(seen_piped, {}), threads, {out_piped.fd(), err.fd(), 0, {}}, threads);
+  ::close(fds[0]);
+  ::close(fds[1]);
+  CHECK(out_piped.read() == lines(0, 2000));
+  CHECK(seen_piped.threads.count(std::this_thread::get_id()) == 1);
+  CHECK(seen_piped.threads.size() == static_cast<std::size_t>(threads) + 1);
   // one thread: this one only
   Seen one;
   TempFile out1;

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <condition_variable>
 #include <csignal>
-#include <deque>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -57,74 +56,96 @@ class OrderedWriter {
   std::vector<std::string> said_;
 };
 
-// The chunks in flight and the queues between the threads.  Shared with
-// the threads, so that a reader left blocked in read(2) keeps it alive.
+// The chunks in flight and what the threads wait for.  Shared with the
+// threads, so that a worker left blocked in read(2) keeps it alive.  A
+// thread that needs work cuts the next chunk itself, one at a time
+// (order_m), and numbers it (pipeline.hpp says why there is no reader).
 struct Shared {
   std::shared_ptr<ChunkSource> source;
   std::vector<std::unique_ptr<Chunk>> chunks;
-  std::mutex m;
-  // one condition each, so that a change wakes only the threads it concerns
-  // (on two cores, waking all of them at every chunk cost 15% with four workers)
-  std::condition_variable free_cv;  // the reader waits for a free chunk
-  std::condition_variable work_cv;  // the workers wait for a cut one
+  std::mutex m;       // everything below but the source
+  std::mutex order_m; // held while a chunk is cut: the source is read by one thread at a time
+  std::condition_variable free_cv;  // the workers wait for a free chunk
   std::condition_variable done_cv;  // the writer waits for the next in order
   std::vector<Chunk*> free;
-  std::deque<Chunk*> work;
   std::vector<Chunk*> done;  // done[seq % size], null until then
+  std::vector<char> cutting;  // cutting[k]: worker k is in cut() (it may wait in read(2))
   std::uint64_t next_seq = 0;
   bool input_over = false, stop = false;
-  std::exception_ptr failure;  // from the reader
+  std::exception_ptr failure;  // from the source (a read error)
   std::uint64_t last_seq = UINT64_MAX;  // the sequence number after the last chunk, once known
 
-  void reader() {
-    try {
-      for (;;) {
-        Chunk* c;
-        {
-          std::unique_lock<std::mutex> lock(m);
-          free_cv.wait(lock, [&] { return stop || !free.empty(); });
-          if (stop) return;
-          c = free.back();
-          free.pop_back();
-        }
-        const bool got = source->next(*c, true);
-        std::lock_guard<std::mutex> lock(m);
-        if (!got) {
-          free.push_back(c);
-          last_seq = next_seq;
-          input_over = true;
-          work_cv.notify_all();
-          done_cv.notify_one();
-          return;
-        }
-        c->seq = next_seq++;
-        work.push_back(c);
-        work_cv.notify_one();
-      }
-    } catch (...) {
+  // Cuts the next chunk into c and numbers it; null at the end of the input,
+  // after a read error, or when the run stopped (c is then free again).
+  // `k`: the worker cutting (-1: the writer's thread).
+  Chunk* cut(Chunk* c, int k) {
+    {
       std::lock_guard<std::mutex> lock(m);
-      failure = std::current_exception();
+      if (stop || input_over) {
+        free.push_back(c);
+        return nullptr;
+      }
+      if (k >= 0) cutting[static_cast<std::size_t>(k)] = 1;
+    }
+    bool got = false;
+    std::exception_ptr error;
+    {
+      std::lock_guard<std::mutex> order(order_m);
+      bool go;
+      {
+        std::lock_guard<std::mutex> lock(m);
+        go = !stop && !input_over;
+      }
+      try {
+        if (go) got = source->next(*c, true);
+      } catch (...) {
+        error = std::current_exception();
+      }
+      std::lock_guard<std::mutex> lock(m);
+      if (k >= 0) cutting[static_cast<std::size_t>(k)] = 0;
+      // a run stopped while this thread read: it touches nothing else (its
+      // worker may be left behind, its handler's data gone)
+      if (stop || !go) {
+        free.push_back(c);
+        return nullptr;
+      }
+      if (got) {
+        c->seq = next_seq++;
+        return c;
+      }
+      free.push_back(c);
+      failure = error;
       last_seq = next_seq;
       input_over = true;
-      work_cv.notify_all();
-      done_cv.notify_one();
     }
+    done_cv.notify_one();
+    free_cv.notify_all();
+    return nullptr;
   }
 
-  void worker(ChunkHandler handle) {
+  // Cuts a chunk into c, handles it and hands it to the writer.
+  void take(Chunk* c, int k, ChunkHandler& handle) {
+    c = cut(c, k);
+    if (!c) return;
+    if (!handle(*c)) c->stop = true;
+    {
+      std::lock_guard<std::mutex> lock(m);
+      done[c->seq % done.size()] = c;
+    }
+    done_cv.notify_one();
+  }
+
+  void worker(int k, ChunkHandler handle) {
     for (;;) {
       Chunk* c;
       {
         std::unique_lock<std::mutex> lock(m);
-        work_cv.wait(lock, [&] { return stop || !work.empty() || input_over; });
-        if (stop || work.empty()) return;
-        c = work.front();
-        work.pop_front();
+        free_cv.wait(lock, [&] { return stop || input_over || !free.empty(); });
+        if (stop || input_over) return;
+        c = free.back();
+        free.pop_back();
       }
-      if (!handle(*c)) c->stop = true;
-      std::lock_guard<std::mutex> lock(m);
-      done[c->seq % done.size()] = c;
-      done_cv.notify_one();
+      take(c, k, handle);
     }
   }
 };
@@ -149,8 +170,8 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
   if (!here(*first)) first->stop = true;
   source->handled(*first);
   if (!writer.write(*first, result)) return result;
-  // more workers than cores would only take the cores from each other and
-  // from the reader (measured: --threads 4 on two cores 15% slower than 2)
+  // more threads than cores would only take the cores from each other
+  // (measured with a reader thread: --threads 4 on two cores 15% slower than 2)
   threads = std::min(threads, cores > 0 ? cores : available_cores());
   if (threads <= 1) {
     while (source->next(*first, false)) {
@@ -163,56 +184,77 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
 
   auto s = std::make_shared<Shared>();
   s->source = source;
-  const std::size_t n = static_cast<std::size_t>(threads) + 2;  // one a worker, one being cut, one being written
+  // this thread handles chunks between its writes unless a read may wait
+  // (a pipe, a terminal): a written chunk must not wait for the next read
+  const bool help = !source->may_block();
+  const int started = help ? threads - 1 : threads;
+  const std::size_t n = static_cast<std::size_t>(threads) + 2;  // one a handler, one cut, one being written
   s->chunks.push_back(std::move(first));
   for (std::size_t k = 1; k < n; ++k) s->chunks.push_back(std::make_unique<Chunk>());
   for (auto& c : s->chunks) s->free.push_back(c.get());
   s->done.assign(n, nullptr);
+  s->cutting.assign(static_cast<std::size_t>(started), 0);
   // The stop signals go to this thread only, which holds them while it
-  // writes (write_all): a worker or the reader that took SIGINT would end the
-  // process in the middle of a write, leaving half a line.  Threads inherit
-  // the mask they are started with.
+  // writes (write_all): a worker that took SIGINT would end the process in
+  // the middle of a write, leaving half a line.  Threads inherit the mask
+  // they are started with.
   sigset_t stop, old;
   stop_signals(stop);
   pthread_sigmask(SIG_BLOCK, &stop, &old);
-  std::thread reader([s] { s->reader(); });
   std::vector<std::thread> workers;
-  for (int k = 0; k < threads; ++k) workers.emplace_back([s, h = make_handler()] { s->worker(h); });
+  for (int k = 0; k < started; ++k) workers.emplace_back([s, k, h = make_handler()]() mutable { s->worker(k, h); });
   pthread_sigmask(SIG_SETMASK, &old, nullptr);
 
-  std::uint64_t seq = 0;
-  bool go_on = true;
-  while (go_on) {
-    Chunk* c = nullptr;
+  std::uint64_t seq = 0;  // the next chunk to write
+  for (;;) {
+    Chunk* ready = nullptr;
+    Chunk* mine = nullptr;
     {
       std::unique_lock<std::mutex> lock(s->m);
-      s->done_cv.wait(lock, [&] { return s->done[seq % n] != nullptr || seq == s->last_seq; });
-      if (seq == s->last_seq) break;
-      c = s->done[seq % n];
-      s->done[seq % n] = nullptr;
+      for (;;) {
+        if (s->done[seq % n]) {
+          ready = s->done[seq % n];
+          s->done[seq % n] = nullptr;
+          break;
+        }
+        if (seq == s->last_seq) break;
+        if (help && !s->input_over && !s->free.empty()) {
+          mine = s->free.back();
+          s->free.pop_back();
+          break;
+        }
+        s->done_cv.wait(lock);
+      }
     }
-    go_on = writer.write(*c, result);
+    if (mine) {
+      s->take(mine, -1, here);
+      continue;
+    }
+    if (!ready) break;  // all written
+    const bool go_on = writer.write(*ready, result);
     ++seq;
-    std::lock_guard<std::mutex> lock(s->m);
-    s->free.push_back(c);
+    {
+      std::lock_guard<std::mutex> lock(s->m);
+      s->free.push_back(ready);
+    }
     s->free_cv.notify_one();
+    if (!go_on) break;
   }
+  // A worker blocked in read(2) of a pipe or a terminal may never come back:
+  // it keeps the shared state alive and is left to the process's exit.  The
+  // others are joined (their handlers use the caller's data).
+  std::vector<char> left;
   {
     std::lock_guard<std::mutex> lock(s->m);
     s->stop = true;
+    left = s->cutting;
+    if (s->input_over || !source->may_block()) left.assign(left.size(), 0);
   }
   s->free_cv.notify_all();
-  s->work_cv.notify_all();
-  for (auto& w : workers) w.join();
-  // A reader blocked in read(2) of a pipe or a terminal may never come back:
-  // it keeps the shared state alive and is left to the process's exit.
-  bool finished;
-  {
-    std::lock_guard<std::mutex> lock(s->m);
-    finished = s->input_over;
+  for (std::size_t k = 0; k < workers.size(); ++k) {
+    if (left[k]) workers[k].detach();
+    else workers[k].join();
   }
-  if (finished || !source->may_block()) reader.join();
-  else reader.detach();
   if (s->failure) std::rethrow_exception(s->failure);
   return result;
 }

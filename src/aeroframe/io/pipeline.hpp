@@ -1,20 +1,26 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the aeroframe authors
-// The ordered pipeline: one reader cuts the input into chunks, workers turn
-// each chunk into output bytes, and the caller's thread writes the chunks in
-// input order as soon as each one and all before it are done.
+// The ordered pipeline: chunks of the input are cut one at a time, in
+// order, by whichever thread needs work; handlers turn each chunk into
+// output bytes on their threads; and the caller's thread writes the chunks
+// in input order as soon as each one and all before it are done.
 //
-//   reader thread:  cut chunk k (whole lines, whole JSON elements, or a
-//                   range of sweep rows) -> work queue
-//   N workers:      parse, compute, format chunk k into its own buffers
-//   this thread:    write chunk k's records to stdout, its messages to
-//                   stderr, then chunk k+1 ...
+//   N handler threads: cut chunk k (whole lines, whole JSON elements, or a
+//                      range of sweep rows; one thread at a time), then
+//                      parse, compute, format it into its own buffers
+//   this thread:       write chunk k's records to stdout, its messages to
+//                      stderr, then chunk k+1 ...; between writes it is
+//                      one of the N, unless a read may wait (a pipe, a
+//                      terminal: a done chunk must not wait for input)
 //
-// A fixed set of chunks circulates (N + 2), so memory stays flat whatever
-// the row count.  The first chunk is handled on this thread alone: an input
-// that fits in one chunk (a one-liner, a few rows) starts no thread.  With
-// --on-error abort the first bad row in input order ends the output: later
-// chunks, done or not, are dropped.
+// There is no reader thread: on two cores, a reader and a writer of their
+// own woke and preempted the workers at every chunk (1800 context
+// switches per 1M rows, 35 without them).  A fixed set of chunks
+// circulates (N + 2), so memory stays flat whatever the row count.  The
+// first chunk is handled on this thread alone: an input that fits in one
+// chunk (a one-liner, a few rows) starts no thread.  With --on-error abort
+// the first bad row in input order ends the output: later chunks, done or
+// not, are dropped.
 #pragma once
 
 #include <functional>
@@ -34,8 +40,9 @@ class ChunkSource {
   virtual bool next(Chunk& c, bool threaded) = 0;
   /// After this thread handled chunk c itself (no threads yet).
   virtual void handled(const Chunk&) {}
-  /// True when the next read may block forever (a pipe, a terminal): a
-  /// reader stopped early is then left behind, not joined.
+  /// True when the next read may block forever (a pipe, a terminal): the
+  /// caller's thread then only writes, and a thread stopped in a read is
+  /// left behind, not joined.
   virtual bool may_block() const { return false; }
 };
 
@@ -59,10 +66,10 @@ struct PipelineResult {
 int available_cores();
 
 /// Runs every chunk of `source` through a handler made by `make_handler`
-/// (one per thread) and writes them in order, with `threads` workers but no
-/// more than `cores` (default available_cores()): more would only take the
-/// cores from each other and from the reader.  One worker: all on this
-/// thread.  Throws WriteError, or Error from the source (a read error).
+/// (one per thread) and writes them in order, with `threads` handler
+/// threads but no more than `cores` (default available_cores()): more would
+/// only take the cores from each other.  One: all on this thread.  Throws
+/// WriteError, or Error from the source (a read error).
 PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source,
                             const std::function<ChunkHandler()>& make_handler, int threads,
                             const PipelineOutput& output, int cores = 0);
