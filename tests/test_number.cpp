@@ -10,6 +10,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
 
 using namespace aeroframe::io;
 
@@ -175,6 +176,31 @@ TEST_CASE("parse_plain_decimal gives the double from_chars gives, or leaves the 
   for (const std::string s : {"9007199254740993", "30.000000000000004", "12345678901234567890", "0.00000000000000000000001", "5.", ".",
                               "-", "", "1e5", "+1", "x"})
     if (const char* e = parse_plain_decimal(s.data(), s.data() + s.size(), v)) CHECK(e != s.data() + s.size());
+  // every length of the whole part and of the fraction (0 to 9 digits: the
+  // eight-byte steps and their fall-back), at a text's end or before a
+  // delimiter, in buffers of exactly the text's size (the sanitizer build
+  // sees any byte read beyond them)
+  for (int whole = 0; whole <= 9; ++whole)
+    for (int fraction = -1; fraction <= 9; ++fraction)  // -1: no point
+      for (const char* after : {"", ",", ",-1.5,2", "x"}) {
+        std::string number = rng() % 2 ? "-" : "";
+        for (int k = 0; k < whole; ++k) number += static_cast<char>('0' + (k == 0 ? 1 + rng() % 9 : rng() % 10));
+        if (fraction >= 0) number += '.';
+        for (int k = 0; k < fraction; ++k) number += static_cast<char>('0' + rng() % 10);
+        const std::string text = number + after;
+        const std::vector<char> exact(text.begin(), text.end());
+        INFO(text);
+        double got = -7;
+        const char* stop = parse_plain_decimal(exact.data(), exact.data() + exact.size(), got);
+        const bool plain = whole + std::max(fraction, 0) > 0 && fraction != 0;  // not "", "-", "5." or "."
+        if (!plain) {
+          CHECK((stop == nullptr || stop != exact.data() + number.size()));
+          continue;
+        }
+        if (!stop) continue;  // left to from_chars (9 digits a part may be)
+        CHECK(stop == exact.data() + number.size());
+        CHECK(same_bits(got, from_chars(number)));
+      }
   // the caller sees where it stopped
   const std::string field = "12.5,3";
   CHECK(parse_plain_decimal(field.data(), field.data() + field.size(), v) == field.data() + 4);
