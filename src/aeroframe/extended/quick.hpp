@@ -118,7 +118,9 @@ AEROFRAME_EXT_INLINE bool operator>(Quick<Fma> a, Quick<Fma> b) { return b < a; 
 /// for four rows at a time (conversions.cpp's batch path_from).  Only the
 /// FMA tier uses it (the lanes are compiled for AVX2 there).
 struct Quick4 {
-  lanes::V4 hi{}, lo{};
+  // no default member initializers: path_lanes declares arrays of these and
+  // fills every one, and zeroing them first was 4% of its time (rep stos)
+  lanes::V4 hi, lo;
 };
 AEROFRAME_EXT_INLINE Quick4 operator-(Quick4 a) { return {-a.hi, -a.lo}; }
 AEROFRAME_EXT_INLINE Quick4 operator+(Quick4 a, Quick4 b) {
