@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 #include <simdjson.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -17,6 +18,7 @@
 #include <mutex>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <atomic>
 #include <string>
 #include <thread>
@@ -70,6 +72,7 @@ struct Options {
   std::uint64_t empty_below = 0;         // chunks before this hold no record
   bool json = false;                     // records as a JSON array's: ",\n{...}"
   int max_sleep_us = 20;
+  std::size_t pad = 0;                   // bytes of '#' after each record
 };
 
 std::function<ChunkHandler()> handlers(Seen& seen, const Options& o) {
@@ -86,6 +89,7 @@ std::function<ChunkHandler()> handlers(Seen& seen, const Options& o) {
       }
       if (k >= o.empty_below) {
         c.out.put(o.json ? fmt::format(",\n{{\"n\":{}}}", k) : fmt::format("{}\n", k));
+        if (o.pad) c.out.put(std::string(o.pad, '#') + "\n");
         c.records = true;
       }
       if (k % 10 == 3) c.err.put(fmt::format("message {}\n", k));
@@ -236,6 +240,48 @@ TEST_CASE("run_pipeline: a failing source throws after the chunks before it", "[
                       Equals("read error: the disk is gone"));
     CHECK(out.read() == lines(0, at));
   }
+}
+
+TEST_CASE("run_pipeline: a write error after threads started is thrown, the threads stopped", "[pipeline]") {
+  // a full pipe written without blocking fails with EAGAIN, like a full
+  // disk: not on the first chunk (no thread yet) but on a later one
+  const int threads = GENERATE(2, 3, 8);
+  INFO(threads << " threads");
+  int fds[2];
+  REQUIRE(::pipe(fds) == 0);
+  REQUIRE(::fcntl(fds[1], F_SETFL, O_NONBLOCK) == 0);
+  TempFile err;
+  Seen seen;
+  Options o;
+  o.max_sleep_us = 0;
+  o.pad = 4096;  // each chunk's record is 4 KiB: the 64 KiB pipe is full after a few
+  CHECK_THROWS_AS(run_pipeline(std::make_shared<Numbers>(2000), handlers(seen, o), threads, {fds[1], err.fd(), 0, {}}, threads),
+                  WriteError);
+  ::close(fds[0]);
+  ::close(fds[1]);
+  CHECK(seen.chunks > 1);
+}
+
+TEST_CASE("run_pipeline: a handler's exception on a worker thread is thrown by the caller", "[pipeline]") {
+  const int threads = GENERATE(2, 3, 8);
+  INFO(threads << " threads");
+  std::atomic<bool> thrown{false};
+  auto make = [&] {
+    return ChunkHandler([&](Chunk& c) {
+      // the first chunk (on the caller's thread, before any worker) goes
+      // through; a later one throws on whichever thread takes it
+      if (c.sweep_begin == 40 && !thrown.exchange(true)) throw std::runtime_error("out of memory, say");
+      c.out.put(fmt::format("{}\n", c.sweep_begin));
+      c.records = true;
+      return true;
+    });
+  };
+  TempFile out, err;
+  CHECK_THROWS_WITH(run_pipeline(std::make_shared<Numbers>(500), make, threads, {out.fd(), err.fd(), 0, {}}, threads),
+                    Equals("out of memory, say"));
+  const std::string written = out.read();
+  CHECK(written == lines(0, 40).substr(0, written.size()));  // chunks in order, none from 40 on
+  CHECK(written.size() <= lines(0, 40).size());
 }
 
 TEST_CASE("run_pipeline: failed and any_record", "[pipeline]") {

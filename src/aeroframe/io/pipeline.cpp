@@ -73,6 +73,7 @@ struct Shared {
   std::uint64_t next_seq = 0;
   bool input_over = false, stop = false;
   std::exception_ptr failure;  // from the source (a read error)
+  std::exception_ptr thrown;   // from a worker's handler (out of memory): the run stops
   std::uint64_t last_seq = UINT64_MAX;  // the sequence number after the last chunk, once known
 
   // Cuts the next chunk into c and numbers it; null at the end of the input,
@@ -136,19 +137,71 @@ struct Shared {
   }
 
   void worker(int k, ChunkHandler handle) {
-    for (;;) {
-      Chunk* c;
-      {
-        std::unique_lock<std::mutex> lock(m);
-        free_cv.wait(lock, [&] { return stop || input_over || !free.empty(); });
-        if (stop || input_over) return;
-        c = free.back();
-        free.pop_back();
+    try {
+      for (;;) {
+        Chunk* c;
+        {
+          std::unique_lock<std::mutex> lock(m);
+          free_cv.wait(lock, [&] { return stop || input_over || !free.empty(); });
+          if (stop || input_over) return;
+          c = free.back();
+          free.pop_back();
+        }
+        take(c, k, handle);
       }
-      take(c, k, handle);
+    } catch (...) {  // out of a thread it would end the process: the writer rethrows it
+      {
+        std::lock_guard<std::mutex> lock(m);
+        if (!thrown) thrown = std::current_exception();
+        stop = true;
+      }
+      done_cv.notify_one();
+      free_cv.notify_all();
     }
   }
 };
+
+// The caller's part: writes the chunks in order as they are done, and
+// between writes handles chunks itself when `help`.  Returns when all are
+// written, or the run stops (abort, a closed pipe, a worker's exception).
+void write_in_order(Shared& s, bool help, ChunkHandler& here, OrderedWriter& writer, PipelineResult& result) {
+  const std::size_t n = s.done.size();
+  std::uint64_t seq = 0;  // the next chunk to write
+  for (;;) {
+    Chunk* ready = nullptr;
+    Chunk* mine = nullptr;
+    {
+      std::unique_lock<std::mutex> lock(s.m);
+      for (;;) {
+        if (s.done[seq % n]) {
+          ready = s.done[seq % n];
+          s.done[seq % n] = nullptr;
+          break;
+        }
+        if (seq == s.last_seq || s.thrown) break;
+        if (help && !s.input_over && !s.free.empty()) {
+          mine = s.free.back();
+          s.free.pop_back();
+          break;
+        }
+        s.done_cv.wait(lock);
+      }
+    }
+    if (mine) {
+      s.take(mine, -1, here);
+      continue;
+    }
+    if (!ready) return;  // all written, or a worker threw
+    const bool go_on = writer.write(*ready, result);
+    ++seq;
+    {
+      std::lock_guard<std::mutex> lock(s.m);
+      s.free.push_back(ready);
+    }
+    s.free_cv.notify_one();
+    if (!go_on) return;
+  }
+}
 
 }  // namespace
 
@@ -194,51 +247,29 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
   for (auto& c : s->chunks) s->free.push_back(c.get());
   s->done.assign(n, nullptr);
   s->cutting.assign(static_cast<std::size_t>(started), 0);
-  // The stop signals go to this thread only, which holds them while it
-  // writes (write_all): a worker that took SIGINT would end the process in
-  // the middle of a write, leaving half a line.  Threads inherit the mask
-  // they are started with.
-  sigset_t stop, old;
-  stop_signals(stop);
-  pthread_sigmask(SIG_BLOCK, &stop, &old);
   std::vector<std::thread> workers;
-  for (int k = 0; k < started; ++k) workers.emplace_back([s, k, h = make_handler()]() mutable { s->worker(k, h); });
-  pthread_sigmask(SIG_SETMASK, &old, nullptr);
-
-  std::uint64_t seq = 0;  // the next chunk to write
-  for (;;) {
-    Chunk* ready = nullptr;
-    Chunk* mine = nullptr;
-    {
-      std::unique_lock<std::mutex> lock(s->m);
-      for (;;) {
-        if (s->done[seq % n]) {
-          ready = s->done[seq % n];
-          s->done[seq % n] = nullptr;
-          break;
-        }
-        if (seq == s->last_seq) break;
-        if (help && !s->input_over && !s->free.empty()) {
-          mine = s->free.back();
-          s->free.pop_back();
-          break;
-        }
-        s->done_cv.wait(lock);
-      }
+  // A write error (a full disk), or an exception from this thread's handler
+  // or from starting a thread, is thrown once the threads are stopped: a
+  // joinable std::thread left behind would end the process (std::terminate).
+  std::exception_ptr thrown;
+  try {
+    // The stop signals go to this thread only, which holds them while it
+    // writes (write_all): a worker that took SIGINT would end the process in
+    // the middle of a write, leaving half a line.  Threads inherit the mask
+    // they are started with.
+    sigset_t stop, old;
+    stop_signals(stop);
+    pthread_sigmask(SIG_BLOCK, &stop, &old);
+    try {
+      for (int k = 0; k < started; ++k) workers.emplace_back([s, k, h = make_handler()]() mutable { s->worker(k, h); });
+    } catch (...) {
+      pthread_sigmask(SIG_SETMASK, &old, nullptr);
+      throw;
     }
-    if (mine) {
-      s->take(mine, -1, here);
-      continue;
-    }
-    if (!ready) break;  // all written
-    const bool go_on = writer.write(*ready, result);
-    ++seq;
-    {
-      std::lock_guard<std::mutex> lock(s->m);
-      s->free.push_back(ready);
-    }
-    s->free_cv.notify_one();
-    if (!go_on) break;
+    pthread_sigmask(SIG_SETMASK, &old, nullptr);
+    write_in_order(*s, help, here, writer, result);
+  } catch (...) {
+    thrown = std::current_exception();
   }
   // A worker blocked in read(2) of a pipe or a terminal may never come back:
   // it keeps the shared state alive and is left to the process's exit.  The
@@ -249,12 +280,14 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
     s->stop = true;
     left = s->cutting;
     if (s->input_over || !source->may_block()) left.assign(left.size(), 0);
+    if (!thrown) thrown = s->thrown;
   }
   s->free_cv.notify_all();
   for (std::size_t k = 0; k < workers.size(); ++k) {
     if (left[k]) workers[k].detach();
     else workers[k].join();
   }
+  if (thrown) std::rethrow_exception(thrown);
   if (s->failure) std::rethrow_exception(s->failure);
   return result;
 }
