@@ -241,7 +241,11 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
   // (a pipe, a terminal): a written chunk must not wait for the next read
   const bool help = !source->may_block();
   const int started = help ? threads - 1 : threads;
-  const std::size_t n = static_cast<std::size_t>(threads) + 2;  // one a handler, one cut, one being written
+  // the chunks: one a handler and two more (one done, one being written);
+  // when this thread handles one, the workers go on with as many again
+  // until it writes, so that none waits for a free chunk (with 64 threads,
+  // 63 would wait for its chunk to end)
+  const std::size_t n = static_cast<std::size_t>(help ? 2 * threads : threads) + 2;
   s->chunks.push_back(std::move(first));
   for (std::size_t k = 1; k < n; ++k) s->chunks.push_back(std::make_unique<Chunk>());
   for (auto& c : s->chunks) s->free.push_back(c.get());

@@ -16,7 +16,8 @@
 // There is no reader thread: on two cores, a reader and a writer of their
 // own woke and preempted the workers at every chunk (1800 context
 // switches per 1M rows, 35 without them).  A fixed set of chunks
-// circulates (N + 2), so memory stays flat whatever the row count.  The
+// circulates (2 N + 2 for a file, N + 2 for a pipe), so memory stays flat
+// whatever the row count.  The
 // first chunk is handled on this thread alone: an input that fits in one
 // chunk (a one-liner, a few rows) starts no thread.  With --on-error abort
 // the first bad row in input order ends the output: later chunks, done or
