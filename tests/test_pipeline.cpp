@@ -284,6 +284,26 @@ TEST_CASE("run_pipeline: a handler's exception on a worker thread is thrown by t
   CHECK(written.size() <= lines(0, 40).size());
 }
 
+TEST_CASE("run_pipeline: a read error after the run stopped is not thrown, whatever the threads", "[pipeline]") {
+  // threads ahead of the writer may read past a chunk that stops the run:
+  // what they met there is not the run's (with 2 or more threads it was
+  // thrown in up to all of 100 runs)
+  const int threads = GENERATE(1, 2, 3, 8);
+  INFO(threads << " threads");
+  for (int run = 0; run < 20; ++run) {
+    TempFile out, err;
+    Seen seen;
+    auto src = std::make_shared<Numbers>(500);
+    src->throw_at = 5;
+    Options o;
+    o.stop_at = 3;
+    o.max_sleep_us = 0;
+    PipelineResult r;
+    CHECK_NOTHROW(r = run_pipeline(src, handlers(seen, o), threads, {out.fd(), err.fd(), 0, {}}, threads));
+    CHECK(out.read() == lines(0, 4));
+  }
+}
+
 TEST_CASE("run_pipeline: failed and any_record", "[pipeline]") {
   const int threads = GENERATE(1, 3);
   TempFile out, err;

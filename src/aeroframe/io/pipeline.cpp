@@ -66,7 +66,7 @@ struct Shared {
   std::mutex m;       // everything below but the source
   std::mutex order_m; // held while a chunk is cut: the source is read by one thread at a time
   std::condition_variable free_cv;  // the workers wait for a free chunk
-  std::condition_variable done_cv;  // the writer waits for the next in order
+  std::condition_variable done_cv;  // the writer waits for the next in order (or a free chunk to handle)
   std::vector<Chunk*> free;
   std::vector<Chunk*> done;  // done[seq % size], null until then
   std::vector<char> cutting;  // cutting[k]: worker k is in cut() (it may wait in read(2))
@@ -104,8 +104,9 @@ struct Shared {
       }
       std::lock_guard<std::mutex> lock(m);
       if (k >= 0) cutting[static_cast<std::size_t>(k)] = 0;
-      // a run stopped while this thread read: it touches nothing else (its
-      // worker may be left behind, its handler's data gone)
+      // the run stopped while this thread read, or the input ended: the
+      // chunk is not handled (a worker left behind must not touch its
+      // handler, whose data is gone)
       if (stop || !go) {
         free.push_back(c);
         return nullptr;
@@ -136,7 +137,9 @@ struct Shared {
     done_cv.notify_one();
   }
 
-  void worker(int k, ChunkHandler handle) {
+  // `handle` belongs to run_pipeline's frame: a worker left behind in a
+  // read never calls it (cut gives null once stop is set)
+  void worker(int k, ChunkHandler* handle) {
     try {
       for (;;) {
         Chunk* c;
@@ -147,7 +150,7 @@ struct Shared {
           c = free.back();
           free.pop_back();
         }
-        take(c, k, handle);
+        take(c, k, *handle);
       }
     } catch (...) {  // out of a thread it would end the process: the writer rethrows it
       {
@@ -162,9 +165,10 @@ struct Shared {
 };
 
 // The caller's part: writes the chunks in order as they are done, and
-// between writes handles chunks itself when `help`.  Returns when all are
-// written, or the run stops (abort, a closed pipe, a worker's exception).
-void write_in_order(Shared& s, bool help, ChunkHandler& here, OrderedWriter& writer, PipelineResult& result) {
+// between writes handles chunks itself when `help`.  Returns true when every
+// chunk the source gave is written, false when the run stopped before
+// (abort, a broken input, a closed pipe, a worker's exception).
+bool write_in_order(Shared& s, bool help, ChunkHandler& here, OrderedWriter& writer, PipelineResult& result) {
   const std::size_t n = s.done.size();
   std::uint64_t seq = 0;  // the next chunk to write
   for (;;) {
@@ -178,7 +182,8 @@ void write_in_order(Shared& s, bool help, ChunkHandler& here, OrderedWriter& wri
           s.done[seq % n] = nullptr;
           break;
         }
-        if (seq == s.last_seq || s.thrown) break;
+        if (seq == s.last_seq) return true;
+        if (s.thrown) return false;
         if (help && !s.input_over && !s.free.empty()) {
           mine = s.free.back();
           s.free.pop_back();
@@ -191,7 +196,6 @@ void write_in_order(Shared& s, bool help, ChunkHandler& here, OrderedWriter& wri
       s.take(mine, -1, here);
       continue;
     }
-    if (!ready) return;  // all written, or a worker threw
     const bool go_on = writer.write(*ready, result);
     ++seq;
     {
@@ -199,7 +203,7 @@ void write_in_order(Shared& s, bool help, ChunkHandler& here, OrderedWriter& wri
       s.free.push_back(ready);
     }
     s.free_cv.notify_one();
-    if (!go_on) return;
+    if (!go_on) return false;
   }
 }
 
@@ -252,6 +256,8 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
   s->done.assign(n, nullptr);
   s->cutting.assign(static_cast<std::size_t>(started), 0);
   std::vector<std::thread> workers;
+  std::vector<std::unique_ptr<ChunkHandler>> handlers;  // the workers', destroyed here, not by a thread left behind
+  bool all_written = false;
   // A write error (a full disk), or an exception from this thread's handler
   // or from starting a thread, is thrown once the threads are stopped: a
   // joinable std::thread left behind would end the process (std::terminate).
@@ -265,13 +271,16 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
     stop_signals(stop);
     pthread_sigmask(SIG_BLOCK, &stop, &old);
     try {
-      for (int k = 0; k < started; ++k) workers.emplace_back([s, k, h = make_handler()]() mutable { s->worker(k, h); });
+      for (int k = 0; k < started; ++k) {
+        handlers.push_back(std::make_unique<ChunkHandler>(make_handler()));
+        workers.emplace_back([s, k, h = handlers.back().get()] { s->worker(k, h); });
+      }
     } catch (...) {
       pthread_sigmask(SIG_SETMASK, &old, nullptr);
       throw;
     }
     pthread_sigmask(SIG_SETMASK, &old, nullptr);
-    write_in_order(*s, help, here, writer, result);
+    all_written = write_in_order(*s, help, here, writer, result);
   } catch (...) {
     thrown = std::current_exception();
   }
@@ -292,7 +301,9 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
     else workers[k].join();
   }
   if (thrown) std::rethrow_exception(thrown);
-  if (s->failure) std::rethrow_exception(s->failure);
+  // a read error after the chunks before it; not when the run stopped
+  // earlier (abort, a closed pipe), which threads ahead may have read past
+  if (s->failure && all_written) std::rethrow_exception(s->failure);
   return result;
 }
 

@@ -70,7 +70,9 @@ int available_cores();
 /// (one per thread) and writes them in order, with `threads` handler
 /// threads but no more than `cores` (default available_cores()): more would
 /// only take the cores from each other.  One: all on this thread.  Throws
-/// WriteError, or Error from the source (a read error).
+/// WriteError, an exception of a handler, or Error from the source (a read
+/// error, once the chunks before it are written; not when the run stopped
+/// before it), each after every thread is stopped.
 PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source,
                             const std::function<ChunkHandler()>& make_handler, int threads,
                             const PipelineOutput& output, int cores = 0);
