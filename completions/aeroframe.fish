@@ -25,7 +25,7 @@ complete -c aeroframe -l columns -x -d 'names of the columns of a headerless inp
 complete -c aeroframe -l map -x -d 'take input NAME from COLUMN: NAME=COLUMN (a header name as written, a JSON key, or #N); repeatable'
 complete -c aeroframe -l map-file -x -d 'NAME = COLUMN lines from FILE, or a shipped map by name (nesc, nesc-si)'
 complete -c aeroframe -l keep -x -d 'copy input columns to the output as they are: COLUMNS (first), or all (the row, then the results)'
-complete -c aeroframe -l threads -x -d 'worker threads for batch input and sweeps (default: the cores available)'
+complete -c aeroframe -l threads -x -d 'threads for batch input and sweeps (default: the cores available)'
 complete -c aeroframe -l chunk -x -d 'K/N: only the K-th of N parts of --input FILE (0 <= K < N), cut at record starts; the N outputs concatenated are one run\'s'
 complete -c aeroframe -l line-offset -x -d 'add N to the line numbers of messages (a chunk\'s place in its file)'
 complete -c aeroframe -l on-error -x -a 'record skip abort' -d 'record|skip|abort: what a bad row does (default record)'

@@ -468,7 +468,7 @@ int run(int argc, const char* const* argv) {
   root.add_option("--map-file", g.map_file, "NAME = COLUMN lines from FILE, or a shipped map by name (nesc, nesc-si)")->group(batch_g);
   root.add_option("--keep", g.keep, "copy input columns to the output as they are: COLUMNS (first), or all (the row, then the results)")
       ->group(batch_g);
-  root.add_option("--threads", g.threads, "worker threads for batch input and sweeps (default: the cores available)")
+  root.add_option("--threads", g.threads, "threads for batch input and sweeps (default: the cores available)")
       ->transform(number_in(threads_range))
       ->group(batch_g);
   root.add_option("--chunk", g.chunk, "K/N: only the K-th of N parts of --input FILE (0 <= K < N), cut at record starts; "
