@@ -11,6 +11,7 @@
 // such as 0e-400 is zero).  Subnormal values are accepted as they are.
 #pragma once
 
+#include <bit>
 #include <cfloat>
 #include <charconv>
 #include <cstdint>
@@ -58,6 +59,7 @@ inline const char* plain_decimal_digitwise(const char* p, const char* end, doubl
 /// shifted when fewer than 8 are left, so no byte outside [begin, end) is
 /// read.  False when [begin, end) is shorter than 8 bytes.
 inline bool load_eight(const char* begin, const char* q, const char* end, std::uint64_t& word) {
+  static_assert(std::endian::native == std::endian::little, "the bytes of text are read as little-endian words");
   const std::ptrdiff_t left = end - q;
   if (left >= 8) {
     std::memcpy(&word, q, 8);
