@@ -9,8 +9,8 @@ CSV, TSV, NDJSON and JSON-array inputs of N rows (default 200000) with bad
 rows sprinkled over them (not numbers, out of range, wrong field counts,
 wrong JSON types, missing keys; in CSV also notes quoted over two lines and
 a bad first record), each in every --on-error mode, and a sweep of 10^5
-values partly out of range: every thread count gives the bytes of
---threads 1.  The row count of the record mode is checked against the input
+values partly out of range, and CSV and NDJSON through a pipe: every
+thread count gives the bytes of --threads 1.  The row count of the record mode is checked against the input
 (one record per row), so that a run that lost rows everywhere alike would
 not pass either.
 """
@@ -78,8 +78,10 @@ def write_inputs(d, n, late, notes=True):
     return paths
 
 
-def run(binary, args, cwd):
-    p = subprocess.run([binary] + args, cwd=cwd, capture_output=True)
+def run(binary, args, cwd, stdin=None):
+    """stdin: bytes given through a pipe (the pipeline's other arrangement:
+    the writer's thread only writes, N threads handle the chunks)."""
+    p = subprocess.run([binary] + args, cwd=cwd, capture_output=True, input=stdin)
     return p.returncode, p.stdout, p.stderr
 
 
@@ -101,12 +103,18 @@ def main():
                 path = inputs[mode == "abort"][fmt]
                 keep = ["--keep", "note"] if fmt == "csv" else []
                 cases.append((f"{fmt} --on-error {mode}",
-                              ["angles", "--to", "path", "--input", path, "--on-error", mode] + keep, fmt, mode))
+                              ["angles", "--to", "path", "--input", path, "--on-error", mode] + keep, fmt, mode, None))
+        for fmt in ("csv", "ndjson"):
+            for mode in ("record", "abort"):
+                with open(inputs[mode == "abort"][fmt], "rb") as f:
+                    piped = f.read()
+                cases.append((f"{fmt} --on-error {mode}, from a pipe",
+                              ["angles", "--to", "path", "--input", "-", "--on-error", mode], fmt, mode, piped))
         sweep_args = ["angles", "--to", "path", "--psi", "30", "--theta", "-100:99.998:0.002", "--phi", "20",
                       "--alpha", "5", "--beta", "2", "-f", "csv"]
-        cases.append(("a sweep of 100000 theta values", sweep_args, None, "record"))
-        for label, cmd, fmt, mode in cases:
-            base = run(binary, cmd + ["--threads", str(counts[0])], d)
+        cases.append(("a sweep of 100000 theta values", sweep_args, None, "record", None))
+        for label, cmd, fmt, mode, stdin in cases:
+            base = run(binary, cmd + ["--threads", str(counts[0])], d, stdin)
             problems = []
             if mode in ("record", "abort"):
                 out = base[1].decode()
@@ -118,7 +126,7 @@ def main():
             if base[0] != 1 or not base[2]:
                 problems.append(f"status {base[0]}, {len(base[2])} bytes of messages: bad rows must be said")
             for t in counts[1:]:
-                got = run(binary, cmd + ["--threads", str(t)], d)
+                got = run(binary, cmd + ["--threads", str(t)], d, stdin)
                 for what, a, b in (("status", base[0], got[0]), ("stdout", base[1], got[1]), ("stderr", base[2], got[2])):
                     if a != b:
                         problems.append(f"--threads {t}: {what} differs from --threads {counts[0]}")
