@@ -145,8 +145,7 @@ QuotedRecord extend_csv_record(std::string_view text, std::size_t& pos, std::str
   }
   // the text ends inside the field: the record is all of it (less a final line break)
   std::string_view rest(line.data(), static_cast<std::size_t>(text.data() + text.size() - line.data()));
-  added = static_cast<std::uint64_t>(std::count(text.begin() + static_cast<std::ptrdiff_t>(pos), text.end(), '\n')) +
-          (pos < text.size() && text.back() != '\n' ? 1 : 0);
+  added = count_newlines(text.data() + pos, text.size() - pos) + (pos < text.size() && text.back() != '\n' ? 1 : 0);
   if (rest.back() == '\n') rest.remove_suffix(1);
   if (!rest.empty() && rest.back() == '\r') rest.remove_suffix(1);
   line = rest;
