@@ -205,6 +205,7 @@ Command& add_angles(CLI::App& root, Globals&, Commands& all) {
 --to all:       --psi --theta --phi --vn --ve --vd [--wn --we --wd] -> V alpha beta chi gamma mu
 Example:
   aeroframe angles --to path --psi 30 --theta 10 --phi 20 --alpha 5 --beta 2 --compare)");
+  if (a.bare) return a;
   CLI::App* app = a.app;
   app->add_option("--to", a.to, "path|attitude|incidence|all: what is wanted")
       ->required()

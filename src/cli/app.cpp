@@ -379,6 +379,43 @@ std::string parse_message(const CLI::ParseError& e) {
   return m;
 }
 
+// Where the command word is: the first word that is neither a global option
+// nor the value of one.
+struct CommandWord {
+  enum class Kind {
+    word,             ///< args[at] is the command word
+    help_or_version,  ///< --help, -h or --version came first (CLI11 answers it)
+    unknown_option,   ///< args[at] is an option that is not a global one
+    none              ///< no word before the end or "--"
+  } kind = Kind::none;
+  std::size_t at = 0;
+};
+
+CommandWord find_command_word(const CLI::App& root, const std::vector<std::string>& args) {
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const std::string& t = args[k];
+    if (t == "--") break;
+    if (t.size() > 1 && t[0] == '-') {
+      if (t == "--help" || t == "-h" || t == "--version") return {CommandWord::Kind::help_or_version, k};
+      const CLI::Option* o = root.get_option_no_throw(t.substr(0, t.find('=')));
+      if (!o) return {CommandWord::Kind::unknown_option, k};
+      if (t.find('=') == std::string::npos && o->get_items_expected_max() > 0) ++k;  // its value
+      continue;
+    }
+    return {CommandWord::Kind::word, k};
+  }
+  return {};
+}
+
+// The command whose options are to be built (see Commands): the command
+// word, the word after "help", or all of them for "completion".
+void choose_built(const CLI::App& root, const std::vector<std::string>& args, Commands& commands) {
+  const CommandWord w = find_command_word(root, args);
+  if (w.kind != CommandWord::Kind::word) return;
+  commands.built = args[w.at] == "help" && w.at + 1 < args.size() ? args[w.at + 1] : args[w.at];
+  commands.build_all = commands.built == "completion";
+}
+
 // The command word: none, "help [COMMAND]", or a misspelt one are answered
 // here, before CLI11 (which says "A subcommand is required" for all of them).
 // An exit status, or nothing to go on.
@@ -389,41 +426,37 @@ std::optional<int> command_word_problem(CLI::App& root, const std::vector<std::s
     std::fprintf(stderr, "aeroframe: %s\n", msg.c_str());
     return 2;
   };
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string& t = args[k];
-    if (t == "--") break;
-    if (t.size() > 1 && t[0] == '-') {
-      if (t == "--help" || t == "-h" || t == "--version") return std::nullopt;
-      const std::string name = t.substr(0, t.find('='));
-      const CLI::Option* o = root.get_option_no_throw(name);
-      if (!o)
-        return say(fmt::format("unknown option {} before the command (aeroframe --help lists the options; a "
-                               "command's own options go after it)",
-                               name));
-      if (t.find('=') == std::string::npos && o->get_items_expected_max() > 0) ++k;  // its value
-      continue;
-    }
-    if (std::find(names.begin(), names.end(), t) != names.end()) return std::nullopt;
-    if (t == "help") {  // aeroframe help [COMMAND]
-      const std::string which = k + 1 < args.size() ? args[k + 1] : "";
-      if (which.empty()) return write_stdout(root.help()) ? 0 : 1;
-      for (CLI::App* c : root.get_subcommands({}))
-        if (c->get_name() == which) return write_stdout(c->help(root.get_name())) ? 0 : 1;
-      return say(fmt::format("unknown command \"{}\" (one of {})", which, fmt::join(names, ", ")));
-    }
-    std::string best;
-    std::size_t best_d = 3;
-    for (const auto& n : names)
-      if (const std::size_t d = io::edit_distance(t, n); d < best_d || (n.rfind(t, 0) == 0 && !t.empty())) {
-        best_d = std::min(d, best_d);
-        best = n;
-      }
-    return say(best.empty() ? fmt::format("unknown command \"{}\" (one of {}; aeroframe help COMMAND)", t,
-                                          fmt::join(names, ", "))
-                            : fmt::format("unknown command \"{}\"; did you mean \"{}\"?", t, best));
+  const CommandWord w = find_command_word(root, args);
+  switch (w.kind) {
+    case CommandWord::Kind::help_or_version: return std::nullopt;
+    case CommandWord::Kind::unknown_option:
+      return say(fmt::format("unknown option {} before the command (aeroframe --help lists the options; a "
+                             "command's own options go after it)",
+                             args[w.at].substr(0, args[w.at].find('='))));
+    case CommandWord::Kind::none:
+      return say(fmt::format("a command is needed: one of {} (aeroframe --help, or aeroframe help COMMAND)",
+                             fmt::join(names, ", ")));
+    case CommandWord::Kind::word: break;
   }
-  return say(fmt::format("a command is needed: one of {} (aeroframe --help, or aeroframe help COMMAND)",
-                         fmt::join(names, ", ")));
+  const std::string& t = args[w.at];
+  if (std::find(names.begin(), names.end(), t) != names.end()) return std::nullopt;
+  if (t == "help") {  // aeroframe help [COMMAND]
+    const std::string which = w.at + 1 < args.size() ? args[w.at + 1] : "";
+    if (which.empty()) return write_stdout(root.help()) ? 0 : 1;
+    for (CLI::App* c : root.get_subcommands({}))
+      if (c->get_name() == which) return write_stdout(c->help(root.get_name())) ? 0 : 1;
+    return say(fmt::format("unknown command \"{}\" (one of {})", which, fmt::join(names, ", ")));
+  }
+  std::string best;
+  std::size_t best_d = 3;
+  for (const auto& n : names)
+    if (const std::size_t d = io::edit_distance(t, n); d < best_d || (n.rfind(t, 0) == 0 && !t.empty())) {
+      best_d = std::min(d, best_d);
+      best = n;
+    }
+  return say(best.empty() ? fmt::format("unknown command \"{}\" (one of {}; aeroframe help COMMAND)", t,
+                                        fmt::join(names, ", "))
+                          : fmt::format("unknown command \"{}\"; did you mean \"{}\"?", t, best));
 }
 
 }  // namespace
@@ -498,14 +531,16 @@ int run(int argc, const char* const* argv) {
       ->transform(CLI::IsMember({"zero-last", "zero-first"}, CLI::ignore_case))
       ->group(conv_g);
 
+  std::vector<std::string> args(argv + 1, argv + argc);
   Commands commands;
+  choose_built(root, args, commands);
   add_matrix(root, g, commands);
   add_angles(root, g, commands);
   add_rates(root, g, commands);
   add_resolve(root, g, commands);
   add_fin(root, g, commands);
   add_draw(root, g, commands);
-  for (auto& c : commands) {
+  for (auto& c : commands.list) {
     c->app->fallthrough();
     finish_help(*c->app);
   }
@@ -514,7 +549,6 @@ int run(int argc, const char* const* argv) {
   completion->add_option("shell", shell, "bash|zsh|fish")->required()->transform(CLI::IsMember({"bash", "zsh", "fish"}, CLI::ignore_case));
   completion->footer("Example:\n  aeroframe completion bash > ~/.local/share/bash-completion/completions/aeroframe");
 
-  std::vector<std::string> args(argv + 1, argv + argc);
   std::string command_line;  // the title of a plot: what made it, without the --plot options
   for (std::size_t k = 0; k < args.size(); ++k) {
     const std::string& a = args[k];
@@ -544,7 +578,7 @@ int run(int argc, const char* const* argv) {
   if (completion->parsed()) {
     return write_stdout(completion_script(root, shell)) ? 0 : 1;
   }
-  for (auto& c : commands) {
+  for (auto& c : commands.list) {
     if (!c->app->parsed()) continue;
     try {
       std::vector<std::pair<std::string, std::string>> values;

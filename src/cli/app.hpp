@@ -72,12 +72,26 @@ struct Command {
       run_instead;
   /// Builds the planner once the command line is parsed.
   std::function<io::Planner(const Globals&)> planner;
+  /// Only the name and the description: the command line asks for another
+  /// command (see Commands).
+  bool bare = false;
 };
 
-using Commands = std::vector<std::unique_ptr<Command>>;
+/// The commands, and which of them get their options.  A run needs the
+/// options of its own command only; the others need just their name and
+/// description (the list of commands, the messages about the command word).
+/// Building every command's options was a third of the start-up of a
+/// one-liner.
+struct Commands {
+  std::vector<std::unique_ptr<Command>> list;
+  std::string built;        ///< the command whose options are built
+  bool build_all = false;   ///< all of them (the completion scripts list them all)
+  bool builds(const std::string& name) const { return build_all || name == built; }
+};
 
 /// A command of type C (derived from Command), kept in `all`; `footer`
-/// ends its help (what it converts, an example).
+/// ends its help (what it converts, an example).  Its add_ function returns
+/// at once, before adding options, when `bare` is set.
 template <class C>
 C& new_command(CLI::App& root, Commands& all, const std::string& name, const std::string& description,
                const std::string& footer) {
@@ -85,7 +99,8 @@ C& new_command(CLI::App& root, Commands& all, const std::string& name, const std
   C& ref = *c;
   ref.app = root.add_subcommand(name, description);
   ref.app->footer(footer);
-  all.push_back(std::move(c));
+  ref.bare = !all.builds(name);
+  all.list.push_back(std::move(c));
   return ref;
 }
 

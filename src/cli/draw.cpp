@@ -432,6 +432,7 @@ batch input): --output with {n}, the row's number from 1.
 Examples:
   aeroframe draw --psi 30 --theta 12 --phi 25 --alpha 6 --beta 4 --output turn.svg
   aeroframe draw --psi 0 --theta 0 --phi 0 --alpha 0 --beta 10 --aircraft --output fin.png)");
+  if (d.bare) return d;
   add_state_values(d);
   CLI::App* app = d.app;
   d.frames_option = app->add_option("--frames", d.frames, "the frames drawn, of 0 b a i (default 0,b,a)")->group("Output");

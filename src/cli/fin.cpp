@@ -50,6 +50,7 @@ the discriminant, the body components fx_b fy_b, and the other root (absent when
 The source model has alpha = 0 only.  A negative discriminant is an error for that row.
 Example:
   aeroframe fin --cy-beta -1.5 --cx0 0.3 --k 0.2 --beta -10:10:1)");
+  if (f.bare) return f;
   add_value(f, "cy-beta", "lateral force slope dCy/dbeta (per radian; see --cy-beta-per)");
   add_value(f, "cx0", "drag at zero lateral lift");
   add_value(f, "k", "induced drag factor: Cx = Cx0 + k Cy_a^2");

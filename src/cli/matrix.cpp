@@ -105,6 +105,7 @@ Command& add_matrix(CLI::App& root, Globals&, Commands& all) {
   aeroframe matrix --dcm "1 0 0 0 0 1 0 -1 0" --as euler:zyx
   aeroframe matrix --quat 0.5,0.5,0.5,0.5 --as axis-angle,rotvec
   aeroframe matrix b/0 --symbolic                    T_b0 as formulas)");
+  if (m.bare) return m;
   CLI::App* app = m.app;
   CLI::Option* what =
       app->add_option("what", m.what, "x|y|z, a sequence (zyx, zxz, ...), or frames TO/FROM of 0 b a i")->group("Inputs");

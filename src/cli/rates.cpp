@@ -221,6 +221,7 @@ Command& add_rates(CLI::App& root, Globals&, Commands& all) {
 Rates are in the angle unit per second (deg/s, or rad/s with --units rad).
 Example:
   aeroframe rates --to body --phi 30 --theta 10 --phidot 1 --thetadot 2 --psidot 3)");
+  if (r.bare) return r;
   CLI::App* app = r.app;
   app->add_option("--to", r.to, "body|euler|aero|path|quatdot: what is wanted")
       ->required()

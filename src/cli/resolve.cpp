@@ -98,6 +98,7 @@ A moment resolves as a vector: give its components with --x --y --z.
 Examples:
   aeroframe resolve --from wind --to body --alpha 5 --beta 2 --cd 0.03 --cy-a 0.1 --cl 0.5
   aeroframe resolve --from 0 --to b --psi 0 --theta 10 --phi 20 --x 0 --y 0 --z 1)");
+  if (r.bare) return r;
   CLI::App* app = r.app;
   const std::vector<std::string> frames = frame_choices();
   add_completion_choices(

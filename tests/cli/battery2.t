@@ -206,6 +206,20 @@ $ aeroframe help fin | head -2
 fin in sideslip (alpha = 0 only): lateral lift Cy_a and drag Cx
 Usage: aeroframe fin [OPTIONS]
 
+# only the command asked for gets its options built (start-up): it is found
+# behind global options and their values, and "help COMMAND" builds it too;
+# cos 1 = 0.5403, sin 1 = 0.8415
+$ aeroframe --precision 3 -f csv --fields angle,m22,m23 --units=rad matrix x 1
+angle,m22,m23
+1,0.54,0.841
+
+$ aeroframe help rates > /tmp/af-help.txt; aeroframe rates --help | cmp - /tmp/af-help.txt && grep -c -- "--thetadot" /tmp/af-help.txt; rm /tmp/af-help.txt
+3
+
+$ aeroframe --fields angles matrix x 30
+2> aeroframe: --fields: unknown field "angles" (available: angle,m11,m12,m13,m21,m22,m23,m31,m32,m33)
+[2]
+
 $ aeroframe matrix x 30 --bogus1 --bogus2
 2> aeroframe: unknown option or extra arguments: --bogus1 --bogus2 (the command's --help lists its options)
 2> Run 'aeroframe --help' or 'aeroframe COMMAND --help' for more.
