@@ -35,6 +35,12 @@ add_executable(unit_tests
 target_link_libraries(unit_tests PRIVATE aeroframe_io Catch2::Catch2)
 aeroframe_warnings(unit_tests)
 catch_discover_tests(unit_tests)
+# The pipeline's tests alone, for the ThreadSanitizer build (.ci/run): the
+# threaded code without compiling the other test files under TSan.
+if(AEROFRAME_TSAN)
+  add_executable(pipeline_tests main.cpp test_pipeline.cpp)
+  target_link_libraries(pipeline_tests PRIVATE aeroframe_io Catch2::Catch2)
+endif()
 # catch_discover_tests makes the test list a CMake list: a ';' in a test
 # case's name splits it, and a '[' or ']' starts or ends a bracketed
 # element that swallows the names after it; either way ctest gets tests
@@ -94,8 +100,14 @@ add_test(NAME threads.identity
 
 # --chunk K/N: the parts concatenated are one run, for every input format
 # and every concatenable output, in 1, 2, 3, 7, 64 parts and more parts than rows.
+# The sanitizer pass (CI's second run of the suite) takes 2 and 7 parts only:
+# each part is a process, and a sanitized process takes some 0.2 s to start
+# and to check for leaks at its exit; the parts of 64 took 5 minutes there.
+if(AEROFRAME_SANITIZE)
+  set(chunk_parts --parts 2,7)
+endif()
 add_test(NAME chunk.identity
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/chunk_identity.py $<TARGET_FILE:aeroframe_cli>)
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/chunk_identity.py $<TARGET_FILE:aeroframe_cli> ${chunk_parts})
 
 # Scale-out: GNU parallel --pipe over chunks gives the bytes of one run.
 add_test(NAME scaleout.parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scaleout.sh $<TARGET_FILE:aeroframe_cli>)
@@ -124,9 +136,14 @@ set_tests_properties(draw.pixels PROPERTIES SKIP_RETURN_CODE 77)
 # Every printed digit: each command's outputs against mpmath at 50 digits,
 # 3000 rows a command (tests/accuracy/accuracy.py; skipped without
 # python3-mpmath).  Fails on any output that is not correctly rounded but
-# for the documented classes it counts apart.
+# for the documented classes it counts apart.  The sanitizer pass takes 1000
+# rows: its time is mpmath's, the same in both passes.
+set(accuracy_rows 3000)
+if(AEROFRAME_SANITIZE)
+  set(accuracy_rows 1000)
+endif()
 add_test(NAME accuracy.mpmath
-  COMMAND ${AEROFRAME_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/accuracy.py $<TARGET_FILE:aeroframe_cli> --rows 3000)
+  COMMAND ${AEROFRAME_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/accuracy.py $<TARGET_FILE:aeroframe_cli> --rows ${accuracy_rows})
 set_tests_properties(accuracy.mpmath PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # The LaTeX of matrix --symbolic compiles (skipped without pdflatex).

@@ -3,11 +3,13 @@
 # Copyright (c) 2026 the aeroframe authors
 """--chunk K/N: the N parts, concatenated in order, are one run, byte for byte.
 
-    chunk_identity.py BINARY [--rows N]
+    chunk_identity.py BINARY [--rows N] [--parts 1,2,3,7,64]
 
 CSV, TSV, NDJSON and JSON-array inputs of N rows (default 200000) with bad
 rows sprinkled over them (threads_identity.py's), each written as CSV, TSV
-and NDJSON, split into 1, 2, 3, 7 and 64 parts: stdout and stderr
+and NDJSON, split into 1, 2, 3, 7 and 64 parts (or the --parts given: the
+sanitizer pass of CI takes fewer, as each part is a process start and a
+sanitized start costs some 50 times more): stdout and stderr
 concatenated equal one run's, and the worst status of the parts is one run's
 status.  Also a CSV whose kept notes are quoted over two lines (a part starts
 at a record start, not inside a field), one with a quote never closed (the
@@ -55,18 +57,19 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("binary")
     ap.add_argument("--rows", type=int, default=200000)
+    ap.add_argument("--parts", default="1,2,3,7,64", help="the part counts of the big inputs")
     args = ap.parse_args()
+    parts = [int(n) for n in args.parts.split(",")]
     binary = os.path.abspath(args.binary)
     results = []
     with tempfile.TemporaryDirectory() as d:
         inputs = write_inputs(d, args.rows, False, notes=False)
         for fmt, path in inputs.items():
             for out in ("csv", "tsv", "ndjson"):
-                results.append(compare(binary, f"{fmt} -> {out}", ["angles", "--to", "path", "--input", path, "-f", out],
-                                       [1, 2, 3, 7, 64]))
+                results.append(compare(binary, f"{fmt} -> {out}", ["angles", "--to", "path", "--input", path, "-f", out], parts))
         quoted = write_inputs(d, args.rows // 4, False, notes=True)["csv"]
         results.append(compare(binary, "csv with notes quoted over two lines, kept",
-                               ["angles", "--to", "path", "--input", quoted, "--keep", "note", "-f", "csv"], [1, 2, 3, 7, 64]))
+                               ["angles", "--to", "path", "--input", quoted, "--keep", "note", "-f", "csv"], parts))
         unbalanced = os.path.join(d, "unbalanced.csv")  # a quote never closed: its first line alone is the bad record
         with open(unbalanced, "w") as f:
             f.write("psi,theta,phi,alpha,beta,note\n1,2,3,4,5,a\n4,5,6,1,1,\"open\n")
@@ -86,7 +89,7 @@ def main():
             text = f.read()
             o.write(text[: len(text) * 2 // 3])  # cut inside an element
         results.append(compare(binary, "a JSON array that breaks off",
-                               ["angles", "--to", "path", "--input", broken, "-f", "ndjson"], [1, 2, 3, 7, 64]))
+                               ["angles", "--to", "path", "--input", broken, "-f", "ndjson"], parts))
     failed = results.count(False)
     print(f"{len(results) - failed} passed, {failed} failed")
     return 1 if failed else 0
