@@ -136,14 +136,11 @@ set_tests_properties(draw.pixels PROPERTIES SKIP_RETURN_CODE 77)
 # Every printed digit: each command's outputs against mpmath at 50 digits,
 # 3000 rows a command (tests/accuracy/accuracy.py; skipped without
 # python3-mpmath).  Fails on any output that is not correctly rounded but
-# for the documented classes it counts apart.  The sanitizer pass takes 1000
-# rows: its time is mpmath's, the same in both passes.
-set(accuracy_rows 3000)
-if(AEROFRAME_SANITIZE)
-  set(accuracy_rows 1000)
-endif()
+# for the documented classes it counts apart.  (Not fewer rows in the
+# sanitizer pass: at 1000 the sample of one command held more than the 1 %
+# of rows outside its domain that the script allows.)
 add_test(NAME accuracy.mpmath
-  COMMAND ${AEROFRAME_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/accuracy.py $<TARGET_FILE:aeroframe_cli> --rows ${accuracy_rows})
+  COMMAND ${AEROFRAME_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/accuracy.py $<TARGET_FILE:aeroframe_cli> --rows 3000)
 set_tests_properties(accuracy.mpmath PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # The LaTeX of matrix --symbolic compiles (skipped without pdflatex).
