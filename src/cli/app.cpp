@@ -408,25 +408,22 @@ CommandWord find_command_word(const CLI::App& root, const std::vector<std::strin
 }
 
 // The command whose options are to be built (see Commands): the command
-// word, the word after "help", or all of them for "completion".
-void choose_built(const CLI::App& root, const std::vector<std::string>& args, Commands& commands) {
-  const CommandWord w = find_command_word(root, args);
-  if (w.kind != CommandWord::Kind::word) return;
-  commands.built = args[w.at] == "help" && w.at + 1 < args.size() ? args[w.at + 1] : args[w.at];
-  commands.build_all = commands.built == "completion";
+// word, or the word after "help"; none when there is no command word.
+std::string command_to_build(const CommandWord& w, const std::vector<std::string>& args) {
+  if (w.kind != CommandWord::Kind::word) return {};
+  return args[w.at] == "help" && w.at + 1 < args.size() ? args[w.at + 1] : args[w.at];
 }
 
 // The command word: none, "help [COMMAND]", or a misspelt one are answered
 // here, before CLI11 (which says "A subcommand is required" for all of them).
 // An exit status, or nothing to go on.
-std::optional<int> command_word_problem(CLI::App& root, const std::vector<std::string>& args) {
+std::optional<int> command_word_problem(CLI::App& root, const std::vector<std::string>& args, const CommandWord& w) {
   std::vector<std::string> names;
   for (const CLI::App* c : root.get_subcommands({})) names.push_back(c->get_name());
   auto say = [](const std::string& msg) {
     std::fprintf(stderr, "aeroframe: %s\n", msg.c_str());
     return 2;
   };
-  const CommandWord w = find_command_word(root, args);
   switch (w.kind) {
     case CommandWord::Kind::help_or_version: return std::nullopt;
     case CommandWord::Kind::unknown_option:
@@ -532,8 +529,9 @@ int run(int argc, const char* const* argv) {
       ->group(conv_g);
 
   std::vector<std::string> args(argv + 1, argv + argc);
+  const CommandWord word = find_command_word(root, args);  // after the global options: they tell which words are values
   Commands commands;
-  choose_built(root, args, commands);
+  commands.built = command_to_build(word, args);
   add_matrix(root, g, commands);
   add_angles(root, g, commands);
   add_rates(root, g, commands);
@@ -559,7 +557,7 @@ int run(int argc, const char* const* argv) {
     if (a.rfind("--plot", 0) == 0 && a.find('=') != std::string::npos) continue;
     command_line += (command_line.empty() ? "" : " ") + a;
   }
-  if (const auto early = command_word_problem(root, args)) return *early;
+  if (const auto early = command_word_problem(root, args, word)) return *early;
   try {
     args = rearrange(root, args);
     std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed

@@ -84,9 +84,8 @@ struct Command {
 /// one-liner.
 struct Commands {
   std::vector<std::unique_ptr<Command>> list;
-  std::string built;        ///< the command whose options are built
-  bool build_all = false;   ///< all of them (the completion scripts list them all)
-  bool builds(const std::string& name) const { return build_all || name == built; }
+  std::string built;  ///< the command whose options are built; "completion": all (its scripts list them all)
+  bool builds(const std::string& name) const { return built == "completion" || name == built; }
 };
 
 /// A command of type C (derived from Command), kept in `all`; `footer`
