@@ -7,6 +7,7 @@
 #include "aeroframe/io/input.hpp"
 
 #include <catch2/catch.hpp>
+#include <unistd.h>
 
 #include <cstdio>
 #include <memory>
@@ -140,6 +141,29 @@ TEST_CASE("next_lines: whole lines across reads, a last line without newline, lo
   REQUIRE(next_line("abc\r\nx", pos, l));
   CHECK(l == "x");
   CHECK_FALSE(next_line("abc\r\nx", pos, l));
+}
+
+TEST_CASE("next_lines: lines that grow past the reads, each chunk readable past its text by simdjson's padding") {
+  std::string text;
+  for (int k = 1; k <= 40; ++k) text += std::string(static_cast<std::size_t>(k), static_cast<char>('a' + k % 26)) + "\n";
+  text += "end";  // no newline
+  TempFile in(text);
+  InputReader r(in.fd(), 16);  // the line left over grows past a read: the buffers grow under the chunks
+  Chunk c;
+  std::string all;
+  std::size_t chunks = 0;
+  while (r.next_lines(c, true)) {
+    ++chunks;
+    REQUIRE(c.bytes.size() >= c.offset + c.size + simdjson::SIMDJSON_PADDING);
+    all += c.text();
+    if (all == text) {  // the last chunk ends where the input does: what follows its text is zeros
+      const std::string_view after(c.bytes.data() + c.offset + c.size, simdjson::SIMDJSON_PADDING);
+      CHECK(after == std::string(simdjson::SIMDJSON_PADDING, '\0'));
+    }
+  }
+  CHECK(all == text);
+  CHECK(chunks >= 20);
+  CHECK(r.line() == 42);  // 41 lines read
 }
 
 TEST_CASE("CSV with comments, blank lines, BOM, CRLF, quotes and blanks") {

@@ -117,6 +117,32 @@ std::vector<OutColumn> numbers_layout() {
 
 }  // namespace
 
+TEST_CASE("Buffer: the bytes written survive every growth, truncate and clear") {
+  Buffer b(4);  // grows many times below
+  std::string expected;
+  for (int k = 0; k < 2000; ++k) {
+    const std::string piece = std::to_string(k * 7919) + (k % 3 ? "," : "\n");
+    b.put(piece);
+    expected += piece;
+    if (k % 10 == 0) {
+      char* p = b.reserve(40);  // room reserved ahead, only 2 bytes committed
+      p[0] = 'r';
+      p[1] = ';';
+      b.commit(p + 2);
+      expected += "r;";
+    }
+  }
+  CHECK(b.view() == expected);
+  CHECK(b.size() == expected.size());
+  b.truncate(10);
+  b.put(std::string(5000, 'z'));  // a growth after a truncation keeps the 10 bytes, not the old ones past them
+  CHECK(b.view() == expected.substr(0, 10) + std::string(5000, 'z'));
+  b.clear();
+  CHECK(b.empty());
+  b.put('q');
+  CHECK(b.view() == "q");
+}
+
 TEST_CASE("CSV and TSV: the header row", "[sink]") {
   auto csv = make_sink(OutputFormat::csv, layout(), {});
   CHECK(begin_of(*csv) == "name,psi,theta,chi,ok,opt\n");

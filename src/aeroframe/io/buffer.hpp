@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the aeroframe authors
-// Output bytes: a growable Buffer that sinks format records into, and the
-// Writer that hands buffers to write(2) on a file descriptor.
+// Bytes: the storage of the input chunks and of the output buffers; a
+// growable Buffer that sinks format records into; and the Writer that hands
+// buffers to write(2) on a file descriptor.
 #pragma once
 
 #include <csignal>
 #include <cstddef>
 #include <algorithm>
 #include <cstring>
+#include <memory>
+#include <type_traits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,13 +19,39 @@
 
 namespace aeroframe::io {
 
+/// Makes a std::vector's new elements default-initialized where it would
+/// zero them: resize() leaves new chars unset.
+template <class T, class A = std::allocator<T>>
+struct Unzeroed : A {
+  template <class U>
+  struct rebind {
+    using other = Unzeroed<U, typename std::allocator_traits<A>::template rebind_alloc<U>>;
+  };
+  using A::A;
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    std::allocator_traits<A>::construct(static_cast<A&>(*this), p, std::forward<Args>(args)...);
+  }
+};
+
+/// Bytes whose room ahead is not written until it is used.  A page of
+/// memory costs most when it is first touched (~3.7 us a page here), so the
+/// pipeline's fixed cost is the pages its chunks touch (bench/README.md):
+/// zeroing a chunk's capacity ahead of the read, or an output buffer's
+/// doubled room ahead of the records, touched pages no byte ever used.
+using Bytes = std::vector<char, Unzeroed<char>>;
+
 /// A growable byte buffer with room reserved ahead: reserve(n), write up
 /// to n bytes at the pointer, commit(end).
 class Buffer {
  public:
   explicit Buffer(std::size_t capacity = 1 << 12) : buf_(capacity), pos_(0) {}
   char* reserve(std::size_t n) {
-    if (buf_.size() - pos_ < n) buf_.resize(std::max(2 * buf_.size(), pos_ + n));
+    if (buf_.size() - pos_ < n) grow(n);
     return buf_.data() + pos_;
   }
   void commit(char* end) { pos_ = static_cast<std::size_t>(end - buf_.data()); }
@@ -43,7 +72,14 @@ class Buffer {
   void truncate(std::size_t n) { pos_ = n < pos_ ? n : pos_; }
 
  private:
-  std::vector<char> buf_;
+  // Moves the bytes written, only those: the room past them was never
+  // touched, and a copy of it would touch it.
+  void grow(std::size_t n) {
+    Bytes bigger(std::max(2 * buf_.size(), pos_ + n));
+    std::memcpy(bigger.data(), buf_.data(), pos_);
+    buf_.swap(bigger);
+  }
+  Bytes buf_;
   std::size_t pos_;
 };
 

@@ -47,6 +47,15 @@ InputReader::InputReader(int fd, std::size_t chunk) : fd_(fd), chunk_(chunk) {
   may_wait_ = ::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode);
 }
 
+// The capacity is set once, for a read onto what a cut left over (two
+// reads), so that the buffer is not moved (its pages touched again) when a
+// longer partial line is left over; resizing writes nothing (Bytes).
+void InputReader::room(Bytes& b, std::size_t n) const {
+  if (b.size() >= n) return;
+  if (b.capacity() < n) b.reserve(std::max(n, 2 * chunk_ + padding));
+  b.resize(n);
+}
+
 bool InputReader::fill() {
   if (eof_) return false;
   if (begin_ > 0 && begin_ == end_) begin_ = end_ = framed_ = 0;
@@ -58,13 +67,14 @@ bool InputReader::fill() {
       framer_.rebase(begin_);
       begin_ = 0;
     }
-    if (pending_.size() < end_ + chunk_ + padding) pending_.resize(end_ + chunk_ + padding);
+    room(pending_, end_ + chunk_ + padding);
   }
   for (;;) {
     const ssize_t n = ::read(fd_, pending_.data() + end_, chunk_);
     if (n > 0) {
       end_ += static_cast<std::size_t>(n);
       read_ += static_cast<std::uint64_t>(n);
+      std::memset(pending_.data() + end_, 0, padding);  // what simdjson reads past the text: set, not stale
       return true;
     }
     if (n == 0) {
@@ -204,9 +214,10 @@ bool InputReader::next_lines(Chunk& c, bool count_lines) {
       // the chunk takes the buffer as it is (no copy of its lines); what
       // follows them moves to the chunk's old buffer, the next pending one
       const std::size_t cut = begin_ + take, rest = end_ - cut;
-      std::vector<char> next = std::move(c.bytes);
-      if (next.size() < rest + chunk_ + padding) next.resize(rest + chunk_ + padding);
+      Bytes next = std::move(c.bytes);
+      room(next, rest + chunk_ + padding);
       std::memcpy(next.data(), pending_.data() + cut, rest);
+      std::memset(next.data() + rest, 0, padding);
       c.bytes = std::move(pending_);
       c.offset = begin_;
       c.size = take;
@@ -264,8 +275,9 @@ bool InputReader::next_elements(Chunk& c) {
       const bool partial = ok && framer_.state() == JsonArrayFramer::State::in_element;
       const std::size_t cut = partial ? framer_.element_start() : end_;
       const std::size_t take = cut - begin_;
-      if (c.bytes.size() < take + padding) c.bytes.resize(take + padding);
+      room(c.bytes, take + padding);
       std::memcpy(c.bytes.data(), pending_.data() + begin_, take);
+      std::memset(c.bytes.data() + take, 0, padding);
       c.size = take;
       for (Element e : found) {
         e.offset -= begin_;

@@ -24,7 +24,7 @@ namespace aeroframe::io {
 struct Chunk {
   std::uint64_t seq = 0;
   /// Input bytes, whole lines or elements; readable SIMDJSON_PADDING past size.
-  std::vector<char> bytes;
+  Bytes bytes;
   std::size_t offset = 0;  ///< where the chunk's text starts in bytes
   std::size_t size = 0;
   std::uint64_t first_line = 1;   ///< the line number of bytes[0]
@@ -108,10 +108,11 @@ class InputReader {
 
  private:
   bool fill();  // one read(2) into pending_; false at the end
+  void room(Bytes& b, std::size_t n) const;  // b.size() at least n
   std::size_t record_cut(std::string_view text, std::size_t whole_lines) const;
   int fd_;
   std::size_t chunk_;
-  std::vector<char> pending_;  // read and not yet handed out
+  Bytes pending_;  // read and not yet handed out
   std::size_t begin_ = 0, end_ = 0;
   bool eof_ = false, broken_ = false;
   bool may_wait_ = true;

@@ -107,6 +107,10 @@ std::string message_line(const Plan& plan, std::uint64_t line, std::string_view 
 }
 
 bool Worker::process(Chunk& c) {
+  // A chunk's records take about as many bytes as its text (numbers in,
+  // numbers out): room for twice as many, set aside at once and touched
+  // only as it is written, so that the buffer does not move as it fills.
+  c.out.reserve(2 * c.size);
   switch (plan_.kind) {
     case RowKind::delimited:
     case RowKind::ndjson: {
