@@ -109,7 +109,11 @@ if(NOT AEROFRAME_LIBRARY_ONLY)
     src/aeroframe/io/engine.cpp
     src/aeroframe/io/drawing.cpp)
   find_package(Threads REQUIRED)
-  target_link_libraries(aeroframe_io PUBLIC aeroframe fmt::fmt simdjson::simdjson Threads::Threads)
+  # fmt from its headers (FMT_HEADER_ONLY): Dragonbox, a seventh of a row's
+  # work, is then compiled into the formatting of numbers instead of called
+  # through libfmt.so, and the tool loads one shared library fewer at start
+  # (bench/README.md, issue 18).
+  target_link_libraries(aeroframe_io PUBLIC aeroframe fmt::fmt-header-only simdjson::simdjson Threads::Threads)
   aeroframe_warnings(aeroframe_io)
 
   # The command-line tool: one file per command over the two libraries.
