@@ -166,6 +166,20 @@ TEST_CASE("next_lines: lines that grow past the reads, each chunk readable past 
   CHECK(r.line() == 42);  // 41 lines read
 }
 
+TEST_CASE("more_than_a_chunk: a file with more than a read left, not a pipe") {
+  TempFile in(std::string(100, 'x') + "\n");
+  InputReader small(in.fd(), 8);
+  CHECK(small.more_than_a_chunk());
+  InputReader big(in.fd(), 101);
+  CHECK_FALSE(big.more_than_a_chunk());  // 101 bytes left: one read takes them
+  int fds[2];
+  REQUIRE(::pipe(fds) == 0);
+  InputReader pipe(fds[0], 8);
+  CHECK_FALSE(pipe.more_than_a_chunk());  // its length is not known
+  ::close(fds[0]);
+  ::close(fds[1]);
+}
+
 TEST_CASE("CSV with comments, blank lines, BOM, CRLF, quotes and blanks") {
   const auto p = parse("\xEF\xBB\xBF# a comment\n\nPsi, theta ,\"phi\"\r\n30,10,20\r\n# skipped\n\n\"1\", 2 ,+3\n4,5,6");
   CHECK(p.names == std::vector<std::string>{"Psi", "theta", "phi"});  // as written, quotes and blanks off

@@ -33,12 +33,14 @@ namespace {
 
 // Chunks 0 .. n-1, the number in sweep_begin.  Optionally: throws Error
 // when asked for chunk `throw_at`, sets fatal on chunk `fatal_at`, blocks
-// reading `block_fd` when asked for chunk `block_at`.
+// reading `block_fd` when asked for chunk `block_at`; `many`: says it holds
+// more than one chunk (as a file does), so that the threads start at once.
 struct Numbers final : ChunkSource {
   std::uint64_t n, next_ = 0;
   std::uint64_t throw_at = UINT64_MAX, fatal_at = UINT64_MAX, block_at = UINT64_MAX;
   int block_fd = -1;
-  explicit Numbers(std::uint64_t count) : n(count) {}
+  bool many = false;
+  explicit Numbers(std::uint64_t count, bool many_chunks = false) : n(count), many(many_chunks) {}
   bool next(Chunk& c, bool) override {
     c.reset();
     if (next_ == throw_at) throw aeroframe::Error("read error: the disk is gone");
@@ -56,6 +58,7 @@ struct Numbers final : ChunkSource {
     return true;
   }
   bool may_block() const override { return block_fd >= 0; }
+  bool many_chunks() const override { return many && n - next_ > 1; }
 };
 
 // What the handlers saw, shared by all of them.
@@ -117,11 +120,12 @@ std::string messages(std::uint64_t to) {
 
 TEST_CASE("run_pipeline: the output in input order, whatever the threads", "[pipeline]") {
   const int threads = GENERATE(1, 2, 3, 8);
-  INFO(threads << " threads");
+  const bool many = GENERATE(false, true);  // the threads start after the first chunk, or at once
+  INFO(threads << " threads, at once " << many);
   TempFile out, err;
   Seen seen;
-  const PipelineResult r =
-      run_pipeline(std::make_shared<Numbers>(500), handlers(seen, {}), threads, {out.fd(), err.fd(), 0, {}}, threads);
+  const PipelineResult r = run_pipeline(std::make_shared<Numbers>(500, many), handlers(seen, {}), threads,
+                                        {out.fd(), err.fd(), 0, {}}, threads);
   CHECK(out.read() == lines(0, 500));
   CHECK(err.read() == messages(500));
   CHECK(seen.chunks == 500);
@@ -187,14 +191,16 @@ TEST_CASE("run_pipeline: no more workers than cores, whatever the threads", "[pi
 
 TEST_CASE("run_pipeline: Chunk::stop ends the output after that chunk", "[pipeline]") {
   const int threads = GENERATE(1, 2, 3, 8);
-  INFO(threads << " threads");
+  const bool many = GENERATE(false, true);
+  INFO(threads << " threads, at once " << many);
   for (const std::uint64_t at : {0u, 1u, 137u, 499u}) {
     INFO("stop at " << at);
     TempFile out, err;
     Seen seen;
     Options o;
     o.stop_at = at;
-    run_pipeline(std::make_shared<Numbers>(500), handlers(seen, o), threads, {out.fd(), err.fd(), 0, {}}, threads);
+    run_pipeline(std::make_shared<Numbers>(500, many), handlers(seen, o), threads, {out.fd(), err.fd(), 0, {}},
+                 threads);
     CHECK(out.read() == lines(0, at + 1));
     CHECK(err.read() == messages(at + 1));
   }
@@ -216,11 +222,12 @@ TEST_CASE("run_pipeline: a handler returning false ends the output after that ch
 
 TEST_CASE("run_pipeline: Chunk::fatal ends the output after that chunk", "[pipeline]") {
   const int threads = GENERATE(1, 2, 3, 8);
-  INFO(threads << " threads");
+  const bool many = GENERATE(false, true);
+  INFO(threads << " threads, at once " << many);
   for (const std::uint64_t at : {0u, 211u}) {
     TempFile out, err;
     Seen seen;
-    auto src = std::make_shared<Numbers>(500);
+    auto src = std::make_shared<Numbers>(500, many);
     src->fatal_at = at;
     run_pipeline(src, handlers(seen, {}), threads, {out.fd(), err.fd(), 0, {}}, threads);
     CHECK(out.read() == lines(0, at + 1));
@@ -229,12 +236,13 @@ TEST_CASE("run_pipeline: Chunk::fatal ends the output after that chunk", "[pipel
 
 TEST_CASE("run_pipeline: a failing source throws after the chunks before it", "[pipeline]") {
   const int threads = GENERATE(1, 2, 3, 8);
-  INFO(threads << " threads");
+  const bool many = GENERATE(false, true);
+  INFO(threads << " threads, at once " << many);
   for (const std::uint64_t at : {0u, 1u, 250u}) {
     INFO("throws at " << at);
     TempFile out, err;
     Seen seen;
-    auto src = std::make_shared<Numbers>(500);
+    auto src = std::make_shared<Numbers>(500, many);
     src->throw_at = at;
     CHECK_THROWS_WITH(run_pipeline(src, handlers(seen, {}), threads, {out.fd(), err.fd(), 0, {}}, threads),
                       Equals("read error: the disk is gone"));

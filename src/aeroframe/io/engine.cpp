@@ -81,6 +81,7 @@ class InputChunks final : public ChunkSource {
     if (!elements_) reader_->set_line(c.first_line + c.lines);
   }
   bool may_block() const override { return may_block_; }
+  bool many_chunks() const override { return reader_->more_than_a_chunk(); }
 
  private:
   std::unique_ptr<InputReader> reader_;
@@ -100,6 +101,7 @@ class SweepChunks final : public ChunkSource {
     c.sweep_end = next_;
     return true;
   }
+  bool many_chunks() const override { return rows_ - next_ > rows_per_chunk; }
 
  private:
   static constexpr std::uint64_t rows_per_chunk = 4096;

@@ -112,6 +112,13 @@ void InputReader::restrict_elements(std::uint64_t lo, std::uint64_t hi, bool las
   last_part_ = last_part;
 }
 
+bool InputReader::more_than_a_chunk() const {
+  struct stat st {};
+  if (may_wait_ || ::fstat(fd_, &st) != 0) return false;
+  const std::uint64_t size = std::min(static_cast<std::uint64_t>(st.st_size), stop_at_);
+  return size > offset() && size - offset() > chunk_;
+}
+
 bool InputReader::at_end() { return begin_ == end_ && !fill(); }
 
 void InputReader::skip(std::size_t bytes, std::uint64_t lines) {

@@ -70,6 +70,9 @@ class InputReader {
   bool at_end();
   /// True when a read may wait for its bytes (a pipe, a terminal), not a file.
   bool may_wait() const { return may_wait_; }
+  /// True when the input is a file and more than one read of it is left
+  /// (a hint: the file may change).
+  bool more_than_a_chunk() const;
   /// Consumes the first `bytes` of what peek shows, holding `lines` lines.
   void skip(std::size_t bytes, std::uint64_t lines);
   /// The line number of the next byte.

@@ -220,13 +220,18 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
                             int threads, const PipelineOutput& output, int cores) {
   PipelineResult result;
   OrderedWriter writer(output);
-  // the first chunk on this thread: a small input starts no thread
   auto first = std::make_unique<Chunk>();
   ChunkHandler here = make_handler();
-  if (!source->next(*first, false)) return result;
-  if (!here(*first)) first->stop = true;
-  source->handled(*first);
-  if (!writer.write(*first, result)) return result;
+  // the first chunk on this thread: a small input starts no thread; unless
+  // the input is known to be larger (a file), whose first chunk would keep
+  // the other cores waiting
+  const bool at_once = threads > 1 && source->many_chunks();
+  if (!at_once) {
+    if (!source->next(*first, false)) return result;
+    if (!here(*first)) first->stop = true;
+    source->handled(*first);
+    if (!writer.write(*first, result)) return result;
+  }
   // more threads than cores would only take the cores from each other
   // (measured with a reader thread: --threads 4 on two cores 15% slower than 2)
   threads = std::min(threads, cores > 0 ? cores : available_cores());

@@ -18,8 +18,10 @@
 // switches per 1M rows, 35 without them).  A fixed set of chunks
 // circulates (2 N + 2 for a file, N + 2 for a pipe), so memory stays flat
 // whatever the row count.  The
-// first chunk is handled on this thread alone: an input that fits in one
-// chunk (a one-liner, a few rows) starts no thread.  With --on-error abort
+// first chunk is handled on this thread alone, so that an input that fits
+// in one chunk (a one-liner, a few rows) starts no thread; a source that
+// knows it holds more (a file, a sweep: ChunkSource::many_chunks) starts
+// them at once.  With --on-error abort
 // the first bad row in input order ends the output: later chunks, done or
 // not, are dropped.
 #pragma once
@@ -41,6 +43,9 @@ class ChunkSource {
   virtual bool next(Chunk& c, bool threaded) = 0;
   /// After this thread handled chunk c itself (no threads yet).
   virtual void handled(const Chunk&) {}
+  /// True when the input is known to hold more than one chunk (a file, a
+  /// sweep): the threads start at once, not after the first chunk.
+  virtual bool many_chunks() const { return false; }
   /// True when the next read may block forever (a pipe, a terminal): the
   /// caller's thread then only writes, and a thread stopped in a read is
   /// left behind, not joined.
