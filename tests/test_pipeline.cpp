@@ -166,6 +166,51 @@ TEST_CASE("run_pipeline: every worker thread takes chunks", "[pipeline]") {
   CHECK(one.threads == std::set<std::thread::id>{std::this_thread::get_id()});
 }
 
+TEST_CASE("run_pipeline: from a file the workers write what they made, from a pipe only this thread writes", "[pipeline]") {
+  // the writer says each chunk's note (one distinct note a chunk): the thread
+  // that says it is the thread that writes the chunk
+  std::mutex m;
+  std::set<std::thread::id> writers;
+  PipelineOutput o;
+  o.note_line = [&](std::uint64_t, const std::string& note) {
+    std::lock_guard<std::mutex> lock(m);
+    writers.insert(std::this_thread::get_id());
+    return note + "\n";
+  };
+  auto make = [] {
+    return ChunkHandler([](Chunk& c) {
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+      c.out.put(fmt::format("{}\n", c.sweep_begin));
+      c.records = true;
+      c.notes.emplace_back(c.sweep_begin, fmt::format("chunk {}", c.sweep_begin));
+      return true;
+    });
+  };
+  std::string said;
+  for (std::uint64_t k = 0; k < 400; ++k) said += fmt::format("chunk {}\n", k);
+  TempFile out, err;
+  o.out_fd = out.fd();
+  o.err_fd = err.fd();
+  run_pipeline(std::make_shared<Numbers>(400, true), make, 2, o, 2);
+  CHECK(out.read() == lines(0, 400));
+  CHECK(err.read() == said);  // in order, whoever wrote
+  CHECK(writers.size() == 2);  // the worker wrote chunks too
+  int fds[2];
+  REQUIRE(::pipe(fds) == 0);
+  auto piped = std::make_shared<Numbers>(400, true);
+  piped->block_fd = fds[0];  // may_block
+  writers.clear();
+  TempFile out_piped, err_piped;
+  o.out_fd = out_piped.fd();
+  o.err_fd = err_piped.fd();
+  run_pipeline(piped, make, 2, o, 2);
+  ::close(fds[0]);
+  ::close(fds[1]);
+  CHECK(out_piped.read() == lines(0, 400));
+  CHECK(err_piped.read() == said);
+  CHECK(writers == std::set<std::thread::id>{std::this_thread::get_id()});
+}
+
 TEST_CASE("run_pipeline: no more workers than cores, whatever the threads", "[pipeline]") {
   const int cores = GENERATE(1, 2, 3);
   INFO(cores << " cores, 8 threads");

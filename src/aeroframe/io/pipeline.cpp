@@ -6,6 +6,7 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <chrono>
 #include <condition_variable>
 #include <csignal>
 #include <exception>
@@ -56,10 +57,34 @@ class OrderedWriter {
   std::vector<std::string> said_;
 };
 
+// True when a stop signal (SIGINT, SIGTERM, SIGHUP) is pending on the
+// process and `old`, the mask before the pipeline, did not hold it.
+bool stop_signal_pending(const sigset_t& old) {
+  sigset_t pending;
+  if (sigpending(&pending) != 0) return false;
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP})
+    if (sigismember(&pending, sig) == 1 && sigismember(&old, sig) != 1) return true;
+  return false;
+}
+
+// Lets a pending stop signal in, so that it ends the process here (or runs
+// the program's handler).  Called by the caller holding m with no write
+// under way, when every thread holds the stop signals because workers
+// write: none can start a write while it acts, so the output ends on a
+// whole chunk.
+void let_stop_signal_in(const sigset_t& stop, const sigset_t& old) {
+  if (!stop_signal_pending(old)) return;
+  pthread_sigmask(SIG_SETMASK, &old, nullptr);  // delivered now
+  pthread_sigmask(SIG_BLOCK, &stop, nullptr);
+}
+
 // The chunks in flight and what the threads wait for.  Shared with the
 // threads, so that a worker left blocked in read(2) keeps it alive.  A
 // thread that needs work cuts the next chunk itself, one at a time
 // (order_m), and numbers it (pipeline.hpp says why there is no reader).
+// The done chunks are written in order by one thread at a time (writing):
+// the caller, or with workers_write the worker that finished a chunk when
+// it is the next to write.
 struct Shared {
   std::shared_ptr<ChunkSource> source;
   std::vector<std::unique_ptr<Chunk>> chunks;
@@ -75,6 +100,54 @@ struct Shared {
   std::exception_ptr failure;  // from the source (a read error)
   std::exception_ptr thrown;   // from a worker's handler (out of memory): the run stops
   std::uint64_t last_seq = UINT64_MAX;  // the sequence number after the last chunk, once known
+  std::uint64_t next_write = 0;  // the next chunk to write
+  bool writing = false;          // a thread is writing: the output is its own until then
+  bool over = false;             // a write ended the run (abort, a broken input, a closed pipe, an error)
+  bool workers_write = false;    // set before the threads start, as are the three below
+  OrderedWriter* writer = nullptr;
+  PipelineResult* result = nullptr;
+  bool held = false;  // workers write: every thread holds the stop signals
+  sigset_t stop_set{}, old_mask{};  // the stop signals; the mask before the pipeline
+
+  // True when the next chunk to write is done and may be written now: no
+  // thread is writing (it would write it) and the run goes on.
+  bool writable() const { return !writing && !over && !stop && !thrown && done[next_write % done.size()]; }
+
+  // Writes the done chunks in order from next_write, unless another thread
+  // is writing (it writes them) or the run stopped.  `lock` holds m, and is
+  // let go during each write.  A stop signal held meanwhile ends the run
+  // before the next write: let in here by the caller, left to it by a worker.
+  void drain(std::unique_lock<std::mutex>& lock, bool caller) {
+    const std::size_t n = done.size();
+    while (writable()) {
+      if (held && stop_signal_pending(old_mask)) {
+        if (!caller) break;
+        let_stop_signal_in(stop_set, old_mask);
+      }
+      Chunk* ready = done[next_write % n];
+      done[next_write % n] = nullptr;
+      writing = true;
+      lock.unlock();
+      bool go_on = false;
+      try {
+        go_on = writer->write(*ready, *result);
+      } catch (...) {
+        lock.lock();
+        writing = false;
+        if (!thrown) thrown = std::current_exception();
+        over = true;
+        free.push_back(ready);
+        break;
+      }
+      lock.lock();
+      writing = false;
+      ++next_write;
+      free.push_back(ready);
+      free_cv.notify_one();
+      if (!go_on) over = true;
+    }
+    done_cv.notify_all();
+  }
 
   // Cuts the next chunk into c and numbers it; null at the end of the input,
   // after a read error, or when the run stopped (c is then free again).
@@ -131,8 +204,13 @@ struct Shared {
     if (!c) return;
     if (!handle(*c)) c->stop = true;
     {
-      std::lock_guard<std::mutex> lock(m);
+      std::unique_lock<std::mutex> lock(m);
       done[c->seq % done.size()] = c;
+      // a worker writes what it made (and what is done after it) when it
+      // is next: the bytes it formatted are in its own core's cache, and
+      // the caller that copied them to write(2) would take them from there
+      // (the worker then took 10% longer a chunk, to get them back)
+      if (workers_write && k >= 0) drain(lock, false);
     }
     done_cv.notify_one();
   }
@@ -164,46 +242,36 @@ struct Shared {
   }
 };
 
-// The caller's part: writes the chunks in order as they are done, and
-// between writes handles chunks itself when `help`.  Returns true when every
-// chunk the source gave is written, false when the run stopped before
-// (abort, a broken input, a closed pipe, a worker's exception).
-bool write_in_order(Shared& s, bool help, ChunkHandler& here, OrderedWriter& writer, PipelineResult& result) {
-  const std::size_t n = s.done.size();
-  std::uint64_t seq = 0;  // the next chunk to write
+// The caller's part: writes the done chunks in order, and between writes
+// handles chunks itself when `help`.  With `held` (the workers write), the
+// stop signals are held here too, and one that is pending is let in where
+// no write is under way.  Returns true when every chunk the source gave is
+// written, false when the run stopped before (abort, a broken input, a
+// closed pipe, an exception).
+bool write_in_order(Shared& s, bool help, ChunkHandler& here) {
   for (;;) {
-    Chunk* ready = nullptr;
     Chunk* mine = nullptr;
     {
       std::unique_lock<std::mutex> lock(s.m);
       for (;;) {
-        if (s.done[seq % n]) {
-          ready = s.done[seq % n];
-          s.done[seq % n] = nullptr;
-          break;
+        if (s.held && !s.writing) let_stop_signal_in(s.stop_set, s.old_mask);
+        if (s.writable()) {
+          s.drain(lock, true);
+          continue;
         }
-        if (seq == s.last_seq) return true;
-        if (s.thrown) return false;
+        if (s.over || s.thrown) return false;
+        if (s.next_write == s.last_seq && !s.writing) return true;
         if (help && !s.input_over && !s.free.empty()) {
           mine = s.free.back();
           s.free.pop_back();
           break;
         }
-        s.done_cv.wait(lock);
+        // a signal held on every thread wakes none: look again now and then
+        if (s.held) s.done_cv.wait_for(lock, std::chrono::milliseconds(10));
+        else s.done_cv.wait(lock);
       }
     }
-    if (mine) {
-      s.take(mine, -1, here);
-      continue;
-    }
-    const bool go_on = writer.write(*ready, result);
-    ++seq;
-    {
-      std::lock_guard<std::mutex> lock(s.m);
-      s.free.push_back(ready);
-    }
-    s.free_cv.notify_one();
-    if (!go_on) return false;
+    s.take(mine, -1, here);
   }
 }
 
@@ -246,10 +314,16 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
 
   auto s = std::make_shared<Shared>();
   s->source = source;
+  s->writer = &writer;
+  s->result = &result;
   // this thread handles chunks between its writes unless a read may wait
   // (a pipe, a terminal): a written chunk must not wait for the next read
   const bool help = !source->may_block();
   const int started = help ? threads - 1 : threads;
+  // from a file the workers write too; from a pipe only this thread does,
+  // as it takes the stop signals between its writes, and a worker may be
+  // left behind in a read (below)
+  s->workers_write = help;
   // the chunks: one a handler and two more (one done, one being written);
   // when this thread handles one, the workers go on with as many again
   // until it writes, so that none waits for a free chunk (with 64 threads,
@@ -267,25 +341,25 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
   // or from starting a thread, is thrown once the threads are stopped: a
   // joinable std::thread left behind would end the process (std::terminate).
   std::exception_ptr thrown;
+  // The stop signals go to this thread only, and only where no write is
+  // under way: a signal taken in the middle of a write would end the process
+  // there, leaving half a line.  Workers hold them (threads inherit the
+  // mask they are started with).  When only this thread writes, it holds
+  // them during its writes (write_all); when workers write, it holds them
+  // throughout and lets a pending one in between writes (write_in_order).
+  sigset_t stop, old;
+  stop_signals(stop);
+  pthread_sigmask(SIG_BLOCK, &stop, &old);
+  s->stop_set = stop;
+  s->old_mask = old;
+  s->held = s->workers_write;
   try {
-    // The stop signals go to this thread only, which holds them while it
-    // writes (write_all): a worker that took SIGINT would end the process in
-    // the middle of a write, leaving half a line.  Threads inherit the mask
-    // they are started with.
-    sigset_t stop, old;
-    stop_signals(stop);
-    pthread_sigmask(SIG_BLOCK, &stop, &old);
-    try {
-      for (int k = 0; k < started; ++k) {
-        handlers.push_back(std::make_unique<ChunkHandler>(make_handler()));
-        workers.emplace_back([s, k, h = handlers.back().get()] { s->worker(k, h); });
-      }
-    } catch (...) {
-      pthread_sigmask(SIG_SETMASK, &old, nullptr);
-      throw;
+    for (int k = 0; k < started; ++k) {
+      handlers.push_back(std::make_unique<ChunkHandler>(make_handler()));
+      workers.emplace_back([s, k, h = handlers.back().get()] { s->worker(k, h); });
     }
-    pthread_sigmask(SIG_SETMASK, &old, nullptr);
-    all_written = write_in_order(*s, help, here, writer, result);
+    if (!s->workers_write) pthread_sigmask(SIG_SETMASK, &old, nullptr);
+    all_written = write_in_order(*s, help, here);
   } catch (...) {
     thrown = std::current_exception();
   }
@@ -305,6 +379,7 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
     if (left[k]) workers[k].detach();
     else workers[k].join();
   }
+  pthread_sigmask(SIG_SETMASK, &old, nullptr);  // every write is over: a held signal is delivered here
   if (thrown) std::rethrow_exception(thrown);
   // a read error after the chunks before it; not when the run stopped
   // earlier (abort, a closed pipe), which threads ahead may have read past

@@ -2,16 +2,26 @@
 // Copyright (c) 2026 the aeroframe authors
 // The ordered pipeline: chunks of the input are cut one at a time, in
 // order, by whichever thread needs work; handlers turn each chunk into
-// output bytes on their threads; and the caller's thread writes the chunks
-// in input order as soon as each one and all before it are done.
+// output bytes on their threads; and the chunks are written in input order,
+// one thread at a time, as soon as each one and all before it are done.
 //
 //   N handler threads: cut chunk k (whole lines, whole JSON elements, or a
 //                      range of sweep rows; one thread at a time), then
 //                      parse, compute, format it into its own buffers
-//   this thread:       write chunk k's records to stdout, its messages to
-//                      stderr, then chunk k+1 ...; between writes it is
-//                      one of the N, unless a read may wait (a pipe, a
+//   this thread:       one of the N, unless a read may wait (a pipe, a
 //                      terminal: a done chunk must not wait for input)
+//   the writes:        chunk k's records to stdout, its messages to stderr,
+//                      then chunk k+1 ...: from a file, by the thread that
+//                      finished chunk k when all before it are written (the
+//                      bytes are in its core's cache: copied to write(2) by
+//                      another core, they cost the core that formats into
+//                      that buffer again 10% more a chunk); from a pipe, by
+//                      this thread only
+//
+// The stop signals (SIGINT, SIGTERM, SIGHUP) end the process only between
+// writes: this thread alone takes them, held during its own writes; when
+// workers write, every thread holds them and this thread lets a pending one
+// in where no write is under way (every 10 ms at most while it waits).
 //
 // There is no reader thread: on two cores, a reader and a writer of their
 // own woke and preempted the workers at every chunk (1800 context
