@@ -39,7 +39,7 @@ struct Unzeroed : A {
 };
 
 /// Bytes whose room ahead is not written until it is used.  A page of
-/// memory costs most when it is first touched (~3.7 us a page here), so the
+/// memory costs most when it is first touched (~3.7 ms a MiB here), so the
 /// pipeline's fixed cost is the pages its chunks touch (bench/README.md):
 /// zeroing a chunk's capacity ahead of the read, or an output buffer's
 /// doubled room ahead of the records, touched pages no byte ever used.
