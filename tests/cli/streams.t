@@ -64,8 +64,12 @@ rows written
 # From a file every thread writes the chunks it made, in turn; a stop signal
 # is held until the write under way is over, even one blocked on a slow
 # reader for longer than the signal's delay: the output still ends on a whole
-# row, and the run stops there (fewer rows than the input).
-$ aeroframe matrix b/0 --psi 0:359:0.01 --theta -80:80:20 --phi 10 -f csv --fields psi,theta,phi > /tmp/aeroframe-sig.csv; for sig in INT TERM HUP; do timeout -s $sig 0.1 aeroframe matrix b/0 --input /tmp/aeroframe-sig.csv -f csv --threads 2 | (sleep 0.4; cat) > /tmp/aeroframe-sig.out; tail -c 1 /tmp/aeroframe-sig.out | od -An -c; awk -F, 'NF != 12' /tmp/aeroframe-sig.out | wc -l; [ $(wc -l < /tmp/aeroframe-sig.out) -gt 1000 ] && [ $(wc -l < /tmp/aeroframe-sig.out) -lt 323110 ] && echo "stopped after whole rows"; done; rm -f /tmp/aeroframe-sig.csv /tmp/aeroframe-sig.out
+# row, and the run stops there (fewer rows than the input).  The reader
+# takes 2.5 MiB at once, then sleeps.  (Which thread is blocked in the write
+# is mostly the caller, which goes on writing what is done; the pipeline's
+# own tests check who writes.  A delay of 1 s: a sanitized build takes 0.2 s
+# to start.)
+$ aeroframe matrix b/0 --psi 0:359:0.01 --theta -80:80:20 --phi 10 -f csv --fields psi,theta,phi > /tmp/aeroframe-sig.csv; for sig in INT TERM HUP; do timeout -s $sig 1 aeroframe matrix b/0 --input /tmp/aeroframe-sig.csv -f csv --threads 2 | { dd bs=65536 count=40 iflag=fullblock status=none; sleep 1.5; cat; } > /tmp/aeroframe-sig.out; tail -c 1 /tmp/aeroframe-sig.out | od -An -c; awk -F, 'NF != 12' /tmp/aeroframe-sig.out | wc -l; [ $(wc -l < /tmp/aeroframe-sig.out) -gt 1000 ] && [ $(wc -l < /tmp/aeroframe-sig.out) -lt 323110 ] && echo "stopped after whole rows"; done; rm -f /tmp/aeroframe-sig.csv /tmp/aeroframe-sig.out
   \n
 0
 stopped after whole rows

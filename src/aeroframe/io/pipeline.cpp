@@ -91,7 +91,7 @@ struct Shared {
   std::mutex m;       // everything below but the source
   std::mutex order_m; // held while a chunk is cut: the source is read by one thread at a time
   std::condition_variable free_cv;  // the workers wait for a free chunk
-  std::condition_variable done_cv;  // the writer waits for the next in order (or a free chunk to handle)
+  std::condition_variable done_cv;  // the caller waits for the next in order (or a free chunk to handle)
   std::vector<Chunk*> free;
   std::vector<Chunk*> done;  // done[seq % size], null until then
   std::vector<char> cutting;  // cutting[k]: worker k is in cut() (it may wait in read(2))
@@ -104,6 +104,8 @@ struct Shared {
   bool writing = false;          // a thread is writing: the output is its own until then
   bool over = false;             // a write ended the run (abort, a broken input, a closed pipe, an error)
   bool workers_write = false;    // set before the threads start, as are the three below
+  // run_pipeline's: used by the caller, and by workers only when they write
+  // (from a file, where none is left behind in a read after it returns)
   OrderedWriter* writer = nullptr;
   PipelineResult* result = nullptr;
   bool held = false;  // workers write: every thread holds the stop signals
@@ -115,8 +117,9 @@ struct Shared {
 
   // Writes the done chunks in order from next_write, unless another thread
   // is writing (it writes them) or the run stopped.  `lock` holds m, and is
-  // let go during each write.  A stop signal held meanwhile ends the run
-  // before the next write: let in here by the caller, left to it by a worker.
+  // let go during each write.  A stop signal held meanwhile is let in before
+  // the next write (by default it ends the process): here by the caller,
+  // left to it by a worker.  A write that ends the run stops the workers.
   void drain(std::unique_lock<std::mutex>& lock, bool caller) {
     const std::size_t n = done.size();
     while (writable()) {
@@ -135,8 +138,9 @@ struct Shared {
         lock.lock();
         writing = false;
         if (!thrown) thrown = std::current_exception();
-        over = true;
+        over = stop = true;
         free.push_back(ready);
+        free_cv.notify_all();
         break;
       }
       lock.lock();
@@ -144,14 +148,17 @@ struct Shared {
       ++next_write;
       free.push_back(ready);
       free_cv.notify_one();
-      if (!go_on) over = true;
+      if (!go_on) {
+        over = stop = true;
+        free_cv.notify_all();
+      }
     }
     done_cv.notify_all();
   }
 
   // Cuts the next chunk into c and numbers it; null at the end of the input,
   // after a read error, or when the run stopped (c is then free again).
-  // `k`: the worker cutting (-1: the writer's thread).
+  // `k`: the worker cutting (-1: the caller's thread).
   Chunk* cut(Chunk* c, int k) {
     {
       std::lock_guard<std::mutex> lock(m);
@@ -198,7 +205,8 @@ struct Shared {
     return nullptr;
   }
 
-  // Cuts a chunk into c, handles it and hands it to the writer.
+  // Cuts a chunk into c, handles it and puts it with the done ones (a
+  // worker that may write then writes what is next).
   void take(Chunk* c, int k, ChunkHandler& handle) {
     c = cut(c, k);
     if (!c) return;

@@ -21,7 +21,8 @@
 // The stop signals (SIGINT, SIGTERM, SIGHUP) end the process only between
 // writes: this thread alone takes them, held during its own writes; when
 // workers write, every thread holds them and this thread lets a pending one
-// in where no write is under way (every 10 ms at most while it waits).
+// in where no write is under way: between the chunks it handles, and every
+// 10 ms at most while it waits.
 //
 // There is no reader thread: on two cores, a reader and a writer of their
 // own woke and preempted the workers at every chunk (1800 context
