@@ -57,23 +57,22 @@ class OrderedWriter {
   std::vector<std::string> said_;
 };
 
-// True when a stop signal (SIGINT, SIGTERM, SIGHUP) is pending on the
+// True when one of the stop signals (stop_signals) is pending on the
 // process and `old`, the mask before the pipeline, did not hold it.
-bool stop_signal_pending(const sigset_t& old) {
+bool stop_signal_pending(const sigset_t& stop, const sigset_t& old) {
   sigset_t pending;
   if (sigpending(&pending) != 0) return false;
-  for (const int sig : {SIGINT, SIGTERM, SIGHUP})
-    if (sigismember(&pending, sig) == 1 && sigismember(&old, sig) != 1) return true;
+  for (int sig = 1; sig < NSIG; ++sig)
+    if (sigismember(&stop, sig) == 1 && sigismember(&pending, sig) == 1 && sigismember(&old, sig) != 1) return true;
   return false;
 }
 
-// Lets a pending stop signal in, so that it ends the process here (or runs
-// the program's handler).  Called by the caller holding m with no write
-// under way, when every thread holds the stop signals because workers
+// Lets the pending stop signal in, so that it ends the process here (or
+// runs the program's handler).  Called by the caller holding m with no
+// write under way, when every thread holds the stop signals because workers
 // write: none can start a write while it acts, so the output ends on a
 // whole chunk.
 void let_stop_signal_in(const sigset_t& stop, const sigset_t& old) {
-  if (!stop_signal_pending(old)) return;
   pthread_sigmask(SIG_SETMASK, &old, nullptr);  // delivered now
   pthread_sigmask(SIG_BLOCK, &stop, nullptr);
 }
@@ -103,13 +102,15 @@ struct Shared {
   std::uint64_t next_write = 0;  // the next chunk to write
   bool writing = false;          // a thread is writing: the output is its own until then
   bool over = false;             // a write ended the run (abort, a broken input, a closed pipe, an error)
-  bool workers_write = false;    // set before the threads start, as are the three below
+  bool workers_write = false;    // set before the threads start, as are the four below; every thread then holds the stop signals
   // run_pipeline's: used by the caller, and by workers only when they write
   // (from a file, where none is left behind in a read after it returns)
   OrderedWriter* writer = nullptr;
   PipelineResult* result = nullptr;
-  bool held = false;  // workers write: every thread holds the stop signals
   sigset_t stop_set{}, old_mask{};  // the stop signals; the mask before the pipeline
+
+  // When workers write: a stop signal waits to be let in by the caller.
+  bool stop_signal_held() const { return workers_write && stop_signal_pending(stop_set, old_mask); }
 
   // True when the next chunk to write is done and may be written now: no
   // thread is writing (it would write it) and the run goes on.
@@ -123,7 +124,7 @@ struct Shared {
   void drain(std::unique_lock<std::mutex>& lock, bool caller) {
     const std::size_t n = done.size();
     while (writable()) {
-      if (held && stop_signal_pending(old_mask)) {
+      if (stop_signal_held()) {
         if (!caller) break;
         let_stop_signal_in(stop_set, old_mask);
       }
@@ -251,7 +252,7 @@ struct Shared {
 };
 
 // The caller's part: writes the done chunks in order, and between writes
-// handles chunks itself when `help`.  With `held` (the workers write), the
+// handles chunks itself when `help`.  When the workers write, the
 // stop signals are held here too, and one that is pending is let in where
 // no write is under way.  Returns true when every chunk the source gave is
 // written, false when the run stopped before (abort, a broken input, a
@@ -262,7 +263,7 @@ bool write_in_order(Shared& s, bool help, ChunkHandler& here) {
     {
       std::unique_lock<std::mutex> lock(s.m);
       for (;;) {
-        if (s.held && !s.writing) let_stop_signal_in(s.stop_set, s.old_mask);
+        if (!s.writing && s.stop_signal_held()) let_stop_signal_in(s.stop_set, s.old_mask);
         if (s.writable()) {
           s.drain(lock, true);
           continue;
@@ -275,7 +276,7 @@ bool write_in_order(Shared& s, bool help, ChunkHandler& here) {
           break;
         }
         // a signal held on every thread wakes none: look again now and then
-        if (s.held) s.done_cv.wait_for(lock, std::chrono::milliseconds(10));
+        if (s.workers_write) s.done_cv.wait_for(lock, std::chrono::milliseconds(10));
         else s.done_cv.wait(lock);
       }
     }
@@ -360,7 +361,6 @@ PipelineResult run_pipeline(std::shared_ptr<ChunkSource> source, const std::func
   pthread_sigmask(SIG_BLOCK, &stop, &old);
   s->stop_set = stop;
   s->old_mask = old;
-  s->held = s->workers_write;
   try {
     for (int k = 0; k < started; ++k) {
       handlers.push_back(std::make_unique<ChunkHandler>(make_handler()));
